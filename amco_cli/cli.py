@@ -1,0 +1,157 @@
+"""The ``amco`` command line: thin wrappers over the library functions in ``amco_cli.jobs``."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+from typing import Annotated
+
+import typer
+from rich.console import Console
+from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
+from rich.table import Table
+
+from .config import Config, load_config
+from .errors import AmcoError, NotImplementedYet
+
+app = typer.Typer(
+    name="amco",
+    help="AMCO: terrain-aware quadruped navigation coupling vision and proprioception.",
+    no_args_is_help=True,
+    pretty_exceptions_enable=False,
+    add_completion=False,
+)
+eval_app = typer.Typer(help="Evaluations of the methods.", no_args_is_help=True)
+app.add_typer(eval_app, name="eval")
+
+console = Console()
+err_console = Console(stderr=True)
+
+ConfigOpt = Annotated[Path | None, typer.Option("--config", help="YAML file overriding configs/default.yaml.")]
+SetOpt = Annotated[
+    list[str] | None, typer.Option("--set", help="Override one key, e.g. --set perception.grid_n=20 (repeatable).")
+]
+PASS_THROUGH = {"allow_extra_args": True, "ignore_unknown_options": True}
+
+
+def _config(config: Path | None, overrides: list[str] | None) -> Config:
+    return load_config(config, overrides or [])
+
+
+def _progress() -> Progress:
+    return Progress(
+        TextColumn("[bold]{task.description}"),
+        BarColumn(),
+        MofNCompleteColumn(),
+        TimeElapsedColumn(),
+        TextColumn("eta"),
+        TimeRemainingColumn(),
+        TextColumn("{task.fields[item]}"),
+        console=err_console,
+        transient=False,
+    )
+
+
+@app.command("backends")
+def backends_cmd(config: ConfigOpt = None, set_: SetOpt = None) -> None:
+    """List the installed backends (entry-point group amco.backends)."""
+    from .backends import list_backends
+
+    _config(config, set_)
+    table = Table(title="AMCO backends")
+    for col in ("name", "entry point", "description", "status"):
+        table.add_column(col)
+    for b in list_backends():
+        table.add_row(b.name, b.target, b.description, b.status)
+    console.print(table)
+
+
+@app.command("fit-ellipses")
+def fit_ellipses_cmd(
+    data: Annotated[list[Path], typer.Option("--data", help="Proprio log (CSV) or folder of logs; repeatable.")],
+    out: Annotated[Path, typer.Option("--out", help="Ellipse model to write (YAML); a PNG is written beside it.")],
+    config: ConfigOpt = None,
+    set_: SetOpt = None,
+) -> None:
+    """Fit gait–terrain ellipses (ProNav PCA) from labelled proprio logs."""
+    from .jobs import area_table, fit_ellipses
+
+    cfg = _config(config, set_)
+    model = fit_ellipses(list(data), out, cfg)
+    table = Table(title=f"Ellipse areas ({model.confidence:.0%} confidence; * = best gait)")
+    table.add_column("terrain")
+    for g in ("trot", "crawl", "amble"):
+        table.add_column(g, justify="right")
+    for row in area_table(model):
+        table.add_row(*row)
+    console.print(table)
+    evr = model.explained_variance_ratio
+    console.print(f"PCA explains {evr[0]:.1%} + {evr[1]:.1%} of the standardized variance")
+    console.print(f"wrote {out} and {out.with_suffix('.png')}")
+
+
+@app.command("costmaps")
+def costmaps_cmd(
+    images: Annotated[Path, typer.Option("--images", help="Folder of RGB images.")],
+    labels: Annotated[Path | None, typer.Option("--labels", help="Folder of label images (same stems).")] = None,
+    segmenter: Annotated[str | None, typer.Option("--segmenter", help="Segmenter checkpoint instead of labels.")] = None,
+    ellipses: Annotated[Path | None, typer.Option("--ellipses", help="Ellipse model (default: config).")] = None,
+    proprio: Annotated[Path | None, typer.Option("--proprio", help="Proprio log aligned by timestamps.")] = None,
+    out: Annotated[Path | None, typer.Option("--out", help="Run directory (new or empty).")] = None,
+    label_format: Annotated[str, typer.Option("--label-format", help="auto | amco | rugd-index | rugd-color")] = "auto",
+    skip_bad: Annotated[bool, typer.Option("--skip-bad", help="Record bad frames in the summary and go on.")] = False,
+    no_panels: Annotated[bool, typer.Option("--no-panels", help="Skip the PNG panels (faster).")] = False,
+    config: ConfigOpt = None,
+    set_: SetOpt = None,
+) -> None:
+    """Build the four AMCO cost maps, ξ and g* for every image of a folder."""
+    from .jobs import build_costmaps
+
+    cfg = _config(config, set_)
+    with _progress() as prog:
+        task = prog.add_task("cost maps", total=None, item="")
+
+        def report(done: int, total: int, item: str) -> None:
+            prog.update(task, completed=done, total=total, item=item)
+
+        run = build_costmaps(
+            images, cfg, labels, segmenter, ellipses, proprio, out, label_format, skip_bad, not no_panels, report
+        )
+    msg = f"{run.frames} frames → {run.out}"
+    if run.failed:
+        msg += f" ({run.failed} failed, see summary.csv)"
+    console.print(msg)
+
+
+@app.command("train-blur", context_settings=PASS_THROUGH)
+def train_blur_cmd(ctx: typer.Context, config: ConfigOpt = None, set_: SetOpt = None) -> None:
+    """Train the motion-blur regressor (ResNet) on folders of images."""
+    raise NotImplementedYet("amco train-blur", "issue 4, vision models")
+
+
+@app.command("navigate", context_settings=PASS_THROUGH)
+def navigate_cmd(ctx: typer.Context, config: ConfigOpt = None, set_: SetOpt = None) -> None:
+    """Drive a robot with the AMCO planner on a backend (pybullet, spot, replay)."""
+    raise NotImplementedYet("amco navigate", "issue 5, navigation")
+
+
+@eval_app.command("scenarios", context_settings=PASS_THROUGH)
+def eval_scenarios_cmd(ctx: typer.Context, config: ConfigOpt = None, set_: SetOpt = None) -> None:
+    """Compare the methods over scenarios × trials in simulation (paper Table II)."""
+    raise NotImplementedYet("amco eval scenarios", "issue 6, evaluation")
+
+
+def main() -> None:
+    """Console entry point: user errors print one line and exit 1 (data) or 2 (usage)."""
+    try:
+        app()
+    except AmcoError as exc:
+        err_console.print(f"[red]amco: error:[/red] {exc}", highlight=False, soft_wrap=True)
+        sys.exit(exc.exit_code)
+    except KeyboardInterrupt:
+        err_console.print("amco: interrupted")
+        sys.exit(130)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,29 @@
+"""Errors a user can act on: each prints as one line and maps to an exit code, never a traceback."""
+
+from __future__ import annotations
+
+
+class AmcoError(Exception):
+    """Base class of errors that the CLI reports as one line."""
+
+    exit_code = 1
+
+
+class UsageError(AmcoError):
+    """The command line or the configuration is wrong (exit code 2)."""
+
+    exit_code = 2
+
+
+class DataError(AmcoError):
+    """An input file is unreadable, truncated or inconsistent (exit code 1)."""
+
+    exit_code = 1
+
+
+class NotImplementedYet(UsageError):
+    """A capability that the CLI names but that is not built yet (exit code 2)."""
+
+    def __init__(self, what: str, issue: str | None = None) -> None:
+        where = f" (tracked in {issue})" if issue else ""
+        super().__init__(f"{what} is not implemented yet{where}")

@@ -1,0 +1,75 @@
+"""The data that flows between a backend, perception and the planner (DESIGN.md §3)."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from enum import Enum
+
+import numpy as np
+
+#: Joint order of every proprioceptive vector: Spot's legs fl, fr, hl, hr × hx, hy, kn.
+LEGS: tuple[str, ...] = ("fl", "fr", "hl", "hr")
+JOINT_AXES: tuple[str, ...] = ("hx", "hy", "kn")
+JOINT_NAMES: tuple[str, ...] = tuple(f"{leg}.{axis}" for leg in LEGS for axis in JOINT_AXES)
+
+
+class Gait(str, Enum):
+    """The three gaits of the paper (§III-A)."""
+
+    TROT = "trot"
+    CRAWL = "crawl"
+    AMBLE = "amble"
+
+    @classmethod
+    def parse(cls, value: str | Gait) -> Gait:
+        """Gait from its name, with a clear error for anything else."""
+        if isinstance(value, Gait):
+            return value
+        try:
+            return cls(str(value).strip().lower())
+        except ValueError:
+            names = ", ".join(g.value for g in cls)
+            raise ValueError(f"unknown gait {value!r} (expected one of: {names})") from None
+
+
+GAITS: tuple[Gait, ...] = (Gait.TROT, Gait.CRAWL, Gait.AMBLE)
+
+
+@dataclass(frozen=True)
+class Command:
+    """A velocity command: forward speed v (m/s), yaw rate omega (rad/s) and the gait to use."""
+
+    v: float
+    omega: float
+    gait: Gait = Gait.TROT
+
+    def __post_init__(self) -> None:
+        if not (math.isfinite(self.v) and math.isfinite(self.omega)):
+            raise ValueError(f"command velocities must be finite, got v={self.v}, omega={self.omega}")
+        object.__setattr__(self, "gait", Gait.parse(self.gait))
+
+    @classmethod
+    def stop(cls, gait: Gait = Gait.TROT) -> Command:
+        """The zero-velocity command a watchdog sends."""
+        return cls(0.0, 0.0, gait)
+
+
+@dataclass
+class Observation:
+    """One reading of the robot: image, proprioception, optional IMU, pose and obstacle ranges."""
+
+    t: float
+    joint_position: np.ndarray  # (12,) rad, order JOINT_NAMES
+    joint_velocity: np.ndarray  # (12,) rad/s
+    joint_torque: np.ndarray  # (12,) N·m (Spot: joint load)
+    foot_contact: np.ndarray  # (4,) bool, order LEGS
+    battery_current: float  # A
+    battery_voltage: float  # V
+    pose: tuple[float, float, float]  # x, y, yaw in the odometry frame
+    rgb: np.ndarray | None = None  # (H, W, 3) uint8
+    imu_accel: np.ndarray | None = None  # (3,) m/s²
+    imu_gyro: np.ndarray | None = None  # (3,) rad/s
+    ranges: np.ndarray | None = None  # obstacle ranges (m), one per beam
+    range_angles: np.ndarray | None = None  # beam angles (rad, robot frame)
+    extra: dict[str, object] = field(default_factory=dict)

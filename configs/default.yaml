@@ -1,0 +1,103 @@
+# AMCO default configuration: every parameter of the paper (§V-A) with the equation it belongs
+# to, plus our own. Override with --config FILE (same shape, only the keys you change) and
+# --set key.path=value. Unknown keys and wrong types are errors.
+
+perception:
+  grid_n: 40                 # eq. 1: n, cell size in pixels (paper: 40)
+  gamma: 1.0                 # eq. 1: γ, area → cost scale (paper: 1); see rescale_units
+  rescale_units: true        # re-derive γ and δ from the ellipse model so all maps share 0–255
+                             # (docs/method.md "Units"); false uses gamma and proprio_map.delta as given
+  ellipses: models/ellipses/default.yaml   # gait–terrain ellipse model (amco fit-ellipses)
+  ellipse_confidence: 0.95   # ours: ellipse at this χ²(2 dof) confidence, area = π·k²·√det Σ
+  reference:                 # ours (ProNav): the stable reference features are standardized against
+    terrain: stable
+    gait: trot
+  features:                  # ours (ProNav): raw signals → window → feature vector → PCA → p
+    signals:                 # default: 4 hip (hx) positions, 4 knee loads, battery current
+      - joint_position.fl.hx
+      - joint_position.fr.hx
+      - joint_position.hl.hx
+      - joint_position.hr.hx
+      - joint_torque.fl.kn
+      - joint_torque.fr.kn
+      - joint_torque.hl.kn
+      - joint_torque.hr.kn
+      - battery_current
+    stats: [mean, std]       # statistics of each signal over a window
+    window_s: 0.5            # window length (s)
+    hop_s: 0.25              # step between windows when fitting (s)
+  costs:                     # ours: cost (0–255) of labels that are not terrain
+    obstacle: 255.0
+    water: 255.0
+    unknown: 127.0           # sky / void: nothing known about it
+  reliability:               # eq. 4
+    rho: [0.299, 0.587, 0.114]                 # ρ1–ρ3, luma weights (paper)
+    lambdas: [0.0008, 0.001, 0.0025, 0.003]    # λ1–λ4 (paper)
+    haar_threshold: 35.0     # Tong et al. 2004 edge threshold
+    haar_min_zero: 0.05      # Tong et al. 2004 MinZero
+    blur_net: null           # checkpoint of the blur regressor (O); null: O = r_hwt
+  history:                   # eq. 3
+    alpha: 4.5               # α (paper: 4.5)
+    window_s: 10.0           # ours: the sum runs over the last window_s seconds ...
+    rate_hz: 2.0             # ... of samples taken at most rate_hz times a second
+  proprio_map:               # eq. 5
+    U: 127.0                 # U, cost of a moderate terrain (paper: 127)
+    delta: 31.875            # δ, cost per unit of s (paper: 31.875); see rescale_units
+  gait_patch:                # eq. 2: predominant terrain of this ground patch picks g*
+    ahead_m: 0.5             # ours: distance from the camera to the patch's near edge (m)
+    size_m: 1.0              # paper: 1 m × 1 m
+  camera:                    # ours: pinhole model for projections (patch, planner's sur)
+    width: 320
+    height: 240
+    fx: 230.0
+    fy: 230.0
+    cx: 160.0
+    cy: 120.0
+    mount_height: 0.5        # m above the ground
+    mount_forward: 0.3       # m ahead of the body centre
+    pitch_deg: 20.0          # downward pitch
+  segmenter: labels          # labels (read from --labels), a checkpoint path, or oracle (sim only)
+
+planner:                     # eq. 7–9
+  v_max: 0.6                 # v_max (paper: 0.6 m/s)
+  v_max_crawl: 0.2           # ours: crawl is slower (tops out near 0.2 m/s in the simulator)
+  omega_max: 0.2             # ω_max (paper: 0.2 rad/s)
+  beta_goal: 2.4             # β1 (paper)
+  beta_obs: 3.2              # β2 (paper)
+  beta_sur: 0.05             # β3 (paper)
+  horizon_s: 2.0             # ours: ΔT of each rollout (s)
+  dt: 0.1                    # ours: rollout integration step (s)
+  v_samples: 7               # ours: samples of v in the dynamic window
+  omega_samples: 15          # ours: samples of ω
+  accel_v: 0.5               # ours: linear acceleration limit (m/s²) for the dynamic window
+  accel_omega: 1.0           # ours: angular acceleration limit (rad/s²)
+
+method:                      # paper §V-B; presets in configs/methods/
+  name: amco
+  use_reliability: true      # false: ξ ≡ 1 (amco-no-reliability)
+  use_history: true          # false: C_h ≡ 0 (amco-no-history)
+  use_proprio_map: true
+
+backend:
+  name: pybullet             # pybullet | spot | replay (entry-point group amco.backends)
+  pybullet:
+    gui: false
+    control_hz: 500.0
+    camera_hz: 10.0
+  spot:
+    hostname: ""             # credentials: BOSDYN_CLIENT_USERNAME / BOSDYN_CLIENT_PASSWORD only
+    ca_cert: null
+    image_source: null
+    command_timeout_s: 0.6   # end time of every velocity command, so a lost link stops the robot
+  replay:
+    path: null
+    rate: 0.0                # 0: as fast as possible; 1.0: real time
+
+scenario:
+  name: scenario1
+  goal: null                 # [x, y] in the odometry frame; null: the scenario's own goal
+
+run:
+  root: runs                 # run directories: <root>/<command>/<timestamp>_<name>
+  name: ""
+  seed: 0
