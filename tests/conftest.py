@@ -1,0 +1,46 @@
+"""Shared fixtures: the default config, the shipped sample data and small synthetic logs."""
+
+from __future__ import annotations
+
+import csv
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from amco_cli.config import load_config
+
+ROOT = Path(__file__).resolve().parent.parent
+SAMPLE_SCENES = ROOT / "datasets" / "sample_scenes"
+SAMPLE_PROPRIO = ROOT / "datasets" / "sample_proprio"
+DEFAULT_ELLIPSES = ROOT / "models" / "ellipses" / "default.yaml"
+
+
+@pytest.fixture()
+def cfg():
+    return load_config()
+
+
+def run_amco(*args: str, cwd: Path | None = None) -> subprocess.CompletedProcess:
+    """Run the real CLI in a subprocess, as a user would."""
+    return subprocess.run(
+        [sys.executable, "-c", "from amco_cli.cli import main; main()", *args],
+        capture_output=True,
+        text=True,
+        cwd=cwd or ROOT,
+        timeout=120,
+    )
+
+
+def write_log(path: Path, columns: dict[str, np.ndarray | list]) -> Path:
+    """A CSV proprio log from columns."""
+    names = list(columns)
+    n = len(columns[names[0]])
+    with path.open("w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(names)
+        for i in range(n):
+            w.writerow([columns[c][i] for c in names])
+    return path
