@@ -32,7 +32,9 @@ class PinholeCamera:
     @classmethod
     def from_config(cls, cfg: CameraConfig) -> PinholeCamera:
         """The camera of the configuration."""
-        return cls(cfg.width, cfg.height, cfg.fx, cfg.fy, cfg.cx, cfg.cy, cfg.mount_height, cfg.mount_forward, cfg.pitch_deg)
+        return cls(
+            cfg.width, cfg.height, cfg.fx, cfg.fy, cfg.cx, cfg.cy, cfg.mount_height, cfg.mount_forward, cfg.pitch_deg
+        )
 
     def resized(self, width: int, height: int) -> PinholeCamera:
         """The same camera for an image of another size (intrinsics scale with it)."""
@@ -40,8 +42,15 @@ class PinholeCamera:
             return self
         sx, sy = width / self.width, height / self.height
         return PinholeCamera(
-            width, height, self.fx * sx, self.fy * sy, self.cx * sx, self.cy * sy,
-            self.mount_height, self.mount_forward, self.pitch_deg,
+            width,
+            height,
+            self.fx * sx,
+            self.fy * sy,
+            self.cx * sx,
+            self.cy * sy,
+            self.mount_height,
+            self.mount_forward,
+            self.pitch_deg,
         )
 
     def project_ground(self, x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

@@ -48,7 +48,7 @@ def _progress() -> Progress:
         TimeRemainingColumn(),
         TextColumn("{task.fields[item]}"),
         console=err_console,
-        transient=False,
+        transient=True,
     )
 
 
@@ -94,7 +94,9 @@ def fit_ellipses_cmd(
 def costmaps_cmd(
     images: Annotated[Path, typer.Option("--images", help="Folder of RGB images.")],
     labels: Annotated[Path | None, typer.Option("--labels", help="Folder of label images (same stems).")] = None,
-    segmenter: Annotated[str | None, typer.Option("--segmenter", help="Segmenter checkpoint instead of labels.")] = None,
+    segmenter: Annotated[
+        str | None, typer.Option("--segmenter", help="Segmenter checkpoint instead of labels.")
+    ] = None,
     ellipses: Annotated[Path | None, typer.Option("--ellipses", help="Ellipse model (default: config).")] = None,
     proprio: Annotated[Path | None, typer.Option("--proprio", help="Proprio log aligned by timestamps.")] = None,
     out: Annotated[Path | None, typer.Option("--out", help="Run directory (new or empty).")] = None,
@@ -108,15 +110,19 @@ def costmaps_cmd(
     from .jobs import build_costmaps
 
     cfg = _config(config, set_)
-    with _progress() as prog:
-        task = prog.add_task("cost maps", total=None, item="")
+    prog = _progress()
+    task = prog.add_task("cost maps", total=None, item="")
 
-        def report(done: int, total: int, item: str) -> None:
-            prog.update(task, completed=done, total=total, item=item)
+    def report(done: int, total: int, item: str) -> None:
+        prog.start()  # only once the inputs have been checked; idempotent
+        prog.update(task, completed=done, total=total, item=item)
 
+    try:
         run = build_costmaps(
             images, cfg, labels, segmenter, ellipses, proprio, out, label_format, skip_bad, not no_panels, report
         )
+    finally:
+        prog.stop()
     msg = f"{run.frames} frames → {run.out}"
     if run.failed:
         msg += f" ({run.failed} failed, see summary.csv)"

@@ -103,7 +103,7 @@ class TerrainHistory:
         self.alpha = alpha
         self.window_s = window_s
         self.period = 1.0 / rate_hz
-        self.capacity = max(1, int(round(window_s * rate_hz)))
+        self.capacity = max(1, round(window_s * rate_hz))
         self._samples: dict[int, deque[tuple[float, float]]] = {}
         self._last_t: float | None = None
 

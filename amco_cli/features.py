@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+import itertools
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -158,15 +159,15 @@ def cut_windows(log: ProprioLog, window_s: float, hop_s: float, stats: list[str]
     dt = float(np.median(np.diff(log.t))) if len(log.t) > 1 else 0.0
     if dt <= 0:
         raise DataError(f"{log.path}: timestamps do not advance (column t)")
-    length = max(2, int(round(window_s / dt)))
-    hop = max(1, int(round(hop_s / dt)))
+    length = max(2, round(window_s / dt))
+    hop = max(1, round(hop_s / dt))
     breaks = np.flatnonzero(np.diff(log.t) > 3.0 * dt) + 1
     if log.terrain is not None and log.gait is not None:
         change = (log.terrain[1:] != log.terrain[:-1]) | (log.gait[1:] != log.gait[:-1])
         breaks = np.union1d(breaks, np.flatnonzero(change) + 1)
     bounds = np.concatenate([[0], breaks, [len(log.t)]]).astype(int)
     feats, terr, gaits, tend = [], [], [], []
-    for a, b in zip(bounds[:-1], bounds[1:], strict=True):
+    for a, b in itertools.pairwise(bounds):
         if b - a < length:
             continue
         seg = log.values[a:b].T  # (C, n)

@@ -84,8 +84,23 @@ class CostmapRun:
 
 
 SUMMARY_COLUMNS = [
-    "image", "t", "status", "xi", "r_mean", "r_luma", "r_hwt", "o", "gait", "terrain_ahead",
-    "terrain_underfoot", "s", "felt_cost", "cg_mean", "ch_mean", "cp_mean", "cc_mean",
+    "image",
+    "t",
+    "status",
+    "xi",
+    "r_mean",
+    "r_luma",
+    "r_hwt",
+    "o",
+    "gait",
+    "terrain_ahead",
+    "terrain_underfoot",
+    "s",
+    "felt_cost",
+    "cg_mean",
+    "ch_mean",
+    "cp_mean",
+    "cc_mean",
 ]
 
 
@@ -105,7 +120,10 @@ def image_times(folder: Path, images: list[Path]) -> dict[str, float]:
                     raise DataError(f"{table}: row {i + 2}: t={row.get('t')!r} is not a number") from None
         missing = [p.name for p in images if p.stem not in out]
         if missing:
-            raise DataError(f"{table}: no timestamp for {missing[0]}" + (f" and {len(missing) - 1} more" if len(missing) > 1 else ""))
+            raise DataError(
+                f"{table}: no timestamp for {missing[0]}"
+                + (f" and {len(missing) - 1} more" if len(missing) > 1 else "")
+            )
         return out
     out = {}
     for p in images:
@@ -203,8 +221,13 @@ def build_costmaps(
             "proprio": str(proprio) if proprio else None,
             "maps": "maps/<image>.npy: float array (4, H//n, W//n) = C_g, C_h, C_p, C_c in cost units",
             "cost_scales": {
-                "gamma": s.gamma, "kappa": s.kappa, "delta": s.delta, "s_mod": s.s_mod,
-                "U": s.U, "alpha": s.alpha, "derived_from_ellipses": s.derived,
+                "gamma": s.gamma,
+                "kappa": s.kappa,
+                "delta": s.delta,
+                "s_mod": s.s_mod,
+                "U": s.U,
+                "alpha": s.alpha,
+                "derived_from_ellipses": s.derived,
             },
             "notes": []
             if log is not None
@@ -260,12 +283,23 @@ def _one_frame(
         plot_costmap_panel(rgb, colorize(labels), result, stage / "panels" / f"{image.stem}.png", image.name)
     rel = result.reliability
     return {
-        "image": image.name, "t": t, "status": "ok", "xi": result.xi, "r_mean": rel.r_mean,
-        "r_luma": rel.r_luma, "r_hwt": rel.r_hwt, "o": rel.o, "gait": result.gait.value,
-        "terrain_ahead": _name(result.terrain_ahead), "terrain_underfoot": _name(underfoot),
-        "s": s, "felt_cost": None if s is None else mapper.felt_cost(s),
-        "cg_mean": float(result.c_g.mean()), "ch_mean": float(result.c_h.mean()),
-        "cp_mean": float(result.c_p.mean()), "cc_mean": float(result.c_c.mean()),
+        "image": image.name,
+        "t": t,
+        "status": "ok",
+        "xi": result.xi,
+        "r_mean": rel.r_mean,
+        "r_luma": rel.r_luma,
+        "r_hwt": rel.r_hwt,
+        "o": rel.o,
+        "gait": result.gait.value,
+        "terrain_ahead": _name(result.terrain_ahead),
+        "terrain_underfoot": _name(underfoot),
+        "s": s,
+        "felt_cost": None if s is None else mapper.felt_cost(s),
+        "cg_mean": float(result.c_g.mean()),
+        "ch_mean": float(result.c_h.mean()),
+        "cp_mean": float(result.c_p.mean()),
+        "cc_mean": float(result.c_c.mean()),
     }
 
 

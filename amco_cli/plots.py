@@ -8,15 +8,15 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-from matplotlib.patches import Ellipse as EllipsePatch  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib.patches import Ellipse as EllipsePatch
 
-from .costmaps import COST_MAX, CostMapResult  # noqa: E402
-from .io import atomic_path  # noqa: E402
-from .proprio import EllipseModel  # noqa: E402
-from .terrain import TERRAIN_TYPES  # noqa: E402
-from .types import GAITS, Gait  # noqa: E402
+from .costmaps import COST_MAX, CostMapResult
+from .io import atomic_path
+from .proprio import EllipseModel
+from .terrain import TERRAIN_TYPES
+from .types import GAITS, Gait
 
 #: Line style of each gait, as in the paper's Fig. 3.
 GAIT_STYLES = {Gait.TROT: "-", Gait.AMBLE: "--", Gait.CRAWL: "-."}
@@ -45,8 +45,14 @@ def plot_ellipses(model: EllipseModel, path: str | Path, points: dict | None = N
             width, height = 2 * k * math.sqrt(vals[1]), 2 * k * math.sqrt(vals[0])
             ax.add_patch(
                 EllipsePatch(
-                    tuple(e.mean), width, height, angle=angle, fill=False,
-                    linestyle=GAIT_STYLES[gait], color=GAIT_COLORS[gait], linewidth=2,
+                    tuple(e.mean),
+                    width,
+                    height,
+                    angle=angle,
+                    fill=False,
+                    linestyle=GAIT_STYLES[gait],
+                    color=GAIT_COLORS[gait],
+                    linewidth=2,
                     label=f"{gait.value}: area {e.area(model.k2):.2f}",
                 )
             )

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from enum import Enum
+from enum import StrEnum
 
 import numpy as np
 
@@ -14,7 +14,7 @@ JOINT_AXES: tuple[str, ...] = ("hx", "hy", "kn")
 JOINT_NAMES: tuple[str, ...] = tuple(f"{leg}.{axis}" for leg in LEGS for axis in JOINT_AXES)
 
 
-class Gait(str, Enum):
+class Gait(StrEnum):
     """The three gaits of the paper (§III-A)."""
 
     TROT = "trot"

@@ -21,8 +21,17 @@ def test_default_holds_the_paper_values():
 
 def test_default_yaml_names_the_equation_of_each_paper_parameter():
     lines = default_config_path().read_text().splitlines()
-    for key, eq in [("grid_n:", "eq. 1"), ("gamma:", "eq. 1"), ("alpha:", "α"), ("U:", "U"), ("delta:", "δ"),
-                    ("rho:", "ρ"), ("lambdas:", "λ"), ("v_max:", "v_max"), ("beta_sur:", "β3")]:
+    for key, eq in [
+        ("grid_n:", "eq. 1"),
+        ("gamma:", "eq. 1"),
+        ("alpha:", "α"),
+        ("U:", "U"),
+        ("delta:", "δ"),
+        ("rho:", "ρ"),
+        ("lambdas:", "λ"),
+        ("v_max:", "v_max"),
+        ("beta_sur:", "β3"),
+    ]:
         line = next(ln for ln in lines if ln.strip().startswith(key))
         assert "#" in line and eq in line, line
 
@@ -60,7 +69,7 @@ def test_config_file_merges_and_bad_files_fail_clearly(tmp_path):
     assert c.perception.history.alpha == 2.0 and c.perception.grid_n == 40
     bad = tmp_path / "bad.yaml"
     bad.write_text("perception: [\n")
-    with pytest.raises(UsageError, match="bad.yaml: line .* is not valid YAML"):
+    with pytest.raises(UsageError, match=r"bad\.yaml: line \d+ is not valid YAML"):
         load_config(bad)
     with pytest.raises(UsageError, match="config file not found"):
         load_config(tmp_path / "missing.yaml")

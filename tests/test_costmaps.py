@@ -112,7 +112,9 @@ def test_couple_by_hand():
 label_images = st.integers(1, 6).flatmap(
     lambda n: st.tuples(
         st.just(n),
-        arrays(np.uint8, st.tuples(st.integers(n, 5 * n), st.integers(n, 5 * n)), elements=st.integers(0, NUM_LABELS - 1)),
+        arrays(
+            np.uint8, st.tuples(st.integers(n, 5 * n), st.integers(n, 5 * n)), elements=st.integers(0, NUM_LABELS - 1)
+        ),
     )
 )
 

@@ -29,8 +29,13 @@ def test_read_log_and_windows_by_hand(tmp_path):
     t = np.arange(10) * 0.1
     path = write_log(
         tmp_path / "a.csv",
-        {"t": t, "joint_position.fl.hx": np.arange(10.0), "battery_current": np.full(10, 3.0),
-         "terrain": ["sand"] * 10, "gait": ["trot"] * 5 + ["crawl"] * 5},
+        {
+            "t": t,
+            "joint_position.fl.hx": np.arange(10.0),
+            "battery_current": np.full(10, 3.0),
+            "terrain": ["sand"] * 10,
+            "gait": ["trot"] * 5 + ["crawl"] * 5,
+        },
     )
     log = read_log(path, SIGNALS, labelled=True)
     assert log.terrain.tolist() == [int(Label.GRANULAR)] * 10
@@ -48,13 +53,19 @@ def test_read_log_and_windows_by_hand(tmp_path):
 @pytest.mark.parametrize(
     "columns, message",
     [
-        ({"t": [0, 0.1, 0.2], "joint_position.fl.hx": [0, float("nan"), 0], "battery_current": [1, 1, 1]},
-         r"row 3, column joint_position.fl.hx: nan \(expected a finite number\)"),
+        (
+            {"t": [0, 0.1, 0.2], "joint_position.fl.hx": [0, float("nan"), 0], "battery_current": [1, 1, 1]},
+            r"row 3, column joint_position.fl.hx: nan \(expected a finite number\)",
+        ),
         ({"t": [0, 0.1, 0.2], "joint_position.fl.hx": [0, 1, 2]}, r"missing column\(s\) battery_current"),
-        ({"t": [0, 0.1, 0.2], "joint_position.fl.hx": [0, "x", 2], "battery_current": [1, 1, 1]},
-         r"row 3, column joint_position.fl.hx: 'x' is not a number"),
-        ({"t": [0, 0.2, 0.1], "joint_position.fl.hx": [0, 1, 2], "battery_current": [1, 1, 1]},
-         r"row 4: time goes backwards"),
+        (
+            {"t": [0, 0.1, 0.2], "joint_position.fl.hx": [0, "x", 2], "battery_current": [1, 1, 1]},
+            r"row 3, column joint_position.fl.hx: 'x' is not a number",
+        ),
+        (
+            {"t": [0, 0.2, 0.1], "joint_position.fl.hx": [0, 1, 2], "battery_current": [1, 1, 1]},
+            r"row 4: time goes backwards",
+        ),
     ],
 )
 def test_bad_logs_name_file_row_and_column(tmp_path, columns, message):
@@ -83,8 +94,13 @@ def _synthetic_windows(seed: int = 0) -> Windows:
             terr += [int(terrain)] * 60
             gaits += [gait.value] * 60
     f = np.concatenate(feats)
-    return Windows(f, np.array(terr), np.array(gaits, dtype=object), np.arange(len(f), dtype=float),
-                   np.full(len(f), "synthetic", dtype=object))
+    return Windows(
+        f,
+        np.array(terr),
+        np.array(gaits, dtype=object),
+        np.arange(len(f), dtype=float),
+        np.full(len(f), "synthetic", dtype=object),
+    )
 
 
 def _fit(w: Windows) -> EllipseModel:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import math
 
 import cv2
@@ -122,7 +123,7 @@ def motion_blur(img: np.ndarray, length: int, angle: float = 30.0) -> np.ndarray
 def test_growing_motion_blur_lowers_sharpness_monotonically(name):
     img = getattr(skimage.data, name)()
     sharp = [haar_blur(motion_blur(img, n)).sharpness for n in (1, 3, 5, 9, 15, 25)]
-    assert all(a >= b for a, b in zip(sharp, sharp[1:], strict=False)), sharp
+    assert all(a >= b for a, b in itertools.pairwise(sharp)), sharp
     assert sharp[0] - sharp[-1] > 50.0, sharp
 
 

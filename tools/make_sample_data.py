@@ -60,8 +60,15 @@ def _ar(rng: np.random.Generator, n: int, tau_s: float) -> np.ndarray:
     return out
 
 
-def proprio_signals(rng: np.random.Generator, terrain: str, gait: str, n: int, t0: float, spread: float | None = None,
-                    shift: float | None = None) -> dict[str, np.ndarray]:
+def proprio_signals(
+    rng: np.random.Generator,
+    terrain: str,
+    gait: str,
+    n: int,
+    t0: float,
+    spread: float | None = None,
+    shift: float | None = None,
+) -> dict[str, np.ndarray]:
     """Synthetic proprio signals of n samples."""
     t = t0 + np.arange(n) / RATE
     f = GAIT_FREQ[gait]
@@ -90,9 +97,13 @@ def proprio_signals(rng: np.random.Generator, terrain: str, gait: str, n: int, t
     return out
 
 
-COLUMNS = ["t"] + [f"joint_position.{j}" for j in JOINT_NAMES] + [f"joint_torque.{j}" for j in JOINT_NAMES] + [
-    f"foot_contact.{leg}" for leg in LEGS
-] + ["battery_current", "battery_voltage"]
+COLUMNS = (
+    ["t"]
+    + [f"joint_position.{j}" for j in JOINT_NAMES]
+    + [f"joint_torque.{j}" for j in JOINT_NAMES]
+    + [f"foot_contact.{leg}" for leg in LEGS]
+    + ["battery_current", "battery_voltage"]
+)
 
 
 def write_log(path: Path, parts: list[tuple[str | None, str | None, dict[str, np.ndarray]]]) -> None:
@@ -117,7 +128,12 @@ MATERIAL_COLORS = {
     "grass": (62, 128, 48),
     "rocks": (118, 112, 104),
 }
-MATERIAL_LABEL = {"concrete": Label.STABLE, "sand": Label.GRANULAR, "grass": Label.HIGH_RESISTANCE, "rocks": Label.POOR_FOOTHOLD}
+MATERIAL_LABEL = {
+    "concrete": Label.STABLE,
+    "sand": Label.GRANULAR,
+    "grass": Label.HIGH_RESISTANCE,
+    "rocks": Label.POOR_FOOTHOLD,
+}
 
 
 def material_at(x: np.ndarray, y: np.ndarray) -> np.ndarray:
@@ -188,7 +204,9 @@ def render(cam, pose_x: float, rng: np.random.Generator) -> tuple[np.ndarray, np
         u1 = cam.cx + cam.fx * (-(ty - r)) / zc
         vb = cam.cy + cam.fy * (-dx * math.sin(th) + cam.mount_height * math.cos(th)) / zc
         top_dz = 3.0 - cam.mount_height
-        vt = cam.cy + cam.fy * (-dx * math.sin(th) - top_dz * math.cos(th)) / (dx * math.cos(th) - top_dz * math.sin(th))
+        vt = cam.cy + cam.fy * (-dx * math.sin(th) - top_dz * math.cos(th)) / (
+            dx * math.cos(th) - top_dz * math.sin(th)
+        )
         trunk = (u >= u0) & (u <= u1) & (v <= vb) & (v >= vt)
         rgb[trunk] = np.array([90, 60, 35]) + 10 * np.sin(u[trunk] * 0.9)[:, None]
         labels[trunk] = Label.OBSTACLE

@@ -1,0 +1,252 @@
+"""The real ``amco`` command in a subprocess: outputs, exit codes and one-line errors."""
+
+from __future__ import annotations
+
+import csv
+import shutil
+
+import cv2
+import numpy as np
+import pytest
+import yaml
+
+from amco_cli.config import load_config
+
+from .conftest import DEFAULT_ELLIPSES, SAMPLE_PROPRIO, SAMPLE_SCENES, run_amco, write_log
+
+RGB = SAMPLE_SCENES / "rgb"
+LABELS = SAMPLE_SCENES / "labels"
+PROPRIO = SAMPLE_SCENES / "proprio.csv"
+
+
+def one_line_error(proc, code: int, *needles: str) -> None:
+    assert proc.returncode == code, proc.stderr + proc.stdout
+    err = proc.stderr.strip()
+    assert "Traceback" not in err
+    last = err.splitlines()[-1]
+    assert last.startswith("amco: error:"), err
+    for needle in needles:
+        assert needle in err, err
+
+
+def test_costmaps_on_the_sample_data_with_proprio(tmp_path):
+    out = tmp_path / "run"
+    proc = run_amco(
+        "costmaps", "--images", str(RGB), "--labels", str(LABELS), "--proprio", str(PROPRIO), "--out", str(out)
+    )
+    assert proc.returncode == 0, proc.stderr
+    frames = sorted(p.stem for p in RGB.glob("*.png"))
+    for stem in frames:
+        maps = np.load(out / "maps" / f"{stem}.npy")
+        assert maps.shape == (4, 6, 8) and np.isfinite(maps).all()
+        assert (out / "panels" / f"{stem}.png").stat().st_size > 1000
+    rows = list(csv.DictReader((out / "summary.csv").open()))
+    assert [r["image"] for r in rows] == [f"{s}.png" for s in frames]
+    assert all(r["status"] == "ok" for r in rows)
+    xi = {r["image"]: float(r["xi"]) for r in rows}
+    # frame 5 is dark and frame 6 motion-blurred: both less reliable than the clear frames
+    clear = min(v for k, v in xi.items() if k not in ("frame_005.png", "frame_006.png"))
+    assert xi["frame_005.png"] < 0.2 < clear and xi["frame_006.png"] < clear
+    # the wet sand felt worse than sand typically does: positive history on granular cells
+    last = np.load(out / "maps" / "frame_007.npy")
+    assert last[1].max() > 0
+    assert load_config(out / "config.yaml") == load_config()
+    meta = yaml.safe_load((out / "run.yaml").read_text())
+    assert meta["notes"] == [] and meta["cost_scales"]["derived_from_ellipses"] is True
+    assert not list(tmp_path.glob(".*partial*"))
+
+
+def test_costmaps_without_proprio_says_what_history_and_proprio_are(tmp_path):
+    out = tmp_path / "run"
+    proc = run_amco(
+        "costmaps",
+        "--images",
+        str(RGB),
+        "--labels",
+        str(LABELS),
+        "--out",
+        str(out),
+        "--no-panels",
+        "--set",
+        "perception.grid_n=20",
+    )
+    assert proc.returncode == 0, proc.stderr
+    maps = np.load(out / "maps" / "frame_000.npy")
+    assert maps.shape == (4, 12, 16)
+    assert not maps[1].any() and not maps[2].any()
+    assert "C_h ≡ 0" in yaml.safe_load((out / "run.yaml").read_text())["notes"][0]
+    assert not (out / "panels").exists()
+
+
+def test_run_directory_is_never_overwritten(tmp_path):
+    out = tmp_path / "run"
+    out.mkdir()
+    (out / "keep.txt").write_text("mine")
+    proc = run_amco("costmaps", "--images", str(RGB), "--labels", str(LABELS), "--out", str(out))
+    one_line_error(proc, 2, "already exists and is not empty")
+    assert (out / "keep.txt").read_text() == "mine"
+
+
+def test_default_run_directory_layout(tmp_path):
+    proc = run_amco(
+        "costmaps",
+        "--images",
+        str(RGB),
+        "--labels",
+        str(LABELS),
+        "--no-panels",
+        "--set",
+        f"run.root={tmp_path}",
+        "--set",
+        "run.name=demo",
+    )
+    assert proc.returncode == 0, proc.stderr
+    (run,) = (tmp_path / "costmaps").iterdir()
+    assert run.name.endswith("_demo") and (run / "summary.csv").is_file()
+
+
+def _copy_scenes(tmp_path, n=3):
+    rgb, lab = tmp_path / "rgb", tmp_path / "labels"
+    rgb.mkdir()
+    lab.mkdir()
+    for p in sorted(RGB.glob("*.png"))[:n]:
+        shutil.copy(p, rgb / p.name)
+        shutil.copy(LABELS / p.name, lab / p.name)
+    shutil.copy(RGB / "timestamps.csv", rgb / "timestamps.csv")
+    return rgb, lab
+
+
+def test_corrupt_image_fails_with_one_line_and_no_output(tmp_path):
+    rgb, lab = _copy_scenes(tmp_path)
+    data = (rgb / "frame_001.png").read_bytes()
+    (rgb / "frame_001.png").write_bytes(data[: len(data) // 3])  # truncated
+    out = tmp_path / "out"
+    proc = run_amco("costmaps", "--images", str(rgb), "--labels", str(lab), "--out", str(out))
+    one_line_error(proc, 1, "frame_001.png", "cannot decode image")
+    assert not out.exists()
+    assert not list(tmp_path.glob(".out*"))
+
+
+def test_skip_bad_records_the_frame_and_goes_on(tmp_path):
+    rgb, lab = _copy_scenes(tmp_path)
+    (rgb / "frame_001.png").write_bytes(b"not a png")
+    out = tmp_path / "out"
+    proc = run_amco("costmaps", "--images", str(rgb), "--labels", str(lab), "--out", str(out), "--skip-bad")
+    assert proc.returncode == 0, proc.stderr
+    rows = list(csv.DictReader((out / "summary.csv").open()))
+    assert [r["status"][:5] for r in rows] == ["ok", "error", "ok"]
+    assert (out / "maps" / "frame_002.npy").exists() and not (out / "maps" / "frame_001.npy").exists()
+
+
+@pytest.mark.parametrize(
+    "damage, needle",
+    [
+        (lambda lab: cv2.imwrite(str(lab / "frame_000.png"), np.zeros((100, 100), np.uint8)), "label image is 100×100"),
+        (
+            lambda lab: cv2.imwrite(str(lab / "frame_000.png"), np.full((240, 320), 42, np.uint8)),
+            "unknown label ids [42]",
+        ),
+        (lambda lab: (lab / "frame_000.png").unlink(), "no label image named frame_000"),
+    ],
+)
+def test_bad_labels_fail_clearly(tmp_path, damage, needle):
+    rgb, lab = _copy_scenes(tmp_path)
+    damage(lab)
+    proc = run_amco("costmaps", "--images", str(rgb), "--labels", str(lab), "--out", str(tmp_path / "o"))
+    one_line_error(proc, 1, needle)
+    assert not (tmp_path / "o").exists()
+
+
+def test_rugd_colour_labels_are_mapped(tmp_path):
+    from amco_cli.terrain import RUGD_CLASSES
+
+    rgb, _ = _copy_scenes(tmp_path, n=1)
+    lab = tmp_path / "rugd"
+    lab.mkdir()
+    img = np.zeros((240, 320, 3), np.uint8)
+    colors = {name: c for name, c, _ in RUGD_CLASSES}
+    img[:120] = colors["sky"]
+    img[120:, :160] = colors["concrete"]
+    img[120:, 160:] = colors["rock"]
+    cv2.imwrite(str(lab / "frame_000.png"), cv2.cvtColor(img, cv2.COLOR_RGB2BGR))
+    out = tmp_path / "o"
+    proc = run_amco("costmaps", "--images", str(rgb), "--labels", str(lab), "--out", str(out), "--no-panels")
+    assert proc.returncode == 0, proc.stderr
+    c_g = np.load(out / "maps" / "frame_000.npy")[0]
+    assert c_g[-1, -1] > c_g[-1, 0]  # rocks cost more than concrete
+    img[0, 0] = (1, 2, 3)
+    cv2.imwrite(str(lab / "frame_000.png"), cv2.cvtColor(img, cv2.COLOR_RGB2BGR))
+    proc = run_amco("costmaps", "--images", str(rgb), "--labels", str(lab), "--out", str(tmp_path / "o2"))
+    one_line_error(proc, 1, "colours that are not RUGD classes")
+
+
+def test_bad_ellipses_and_logs_fail_clearly(tmp_path):
+    rgb, lab = _copy_scenes(tmp_path)
+    data = yaml.safe_load(DEFAULT_ELLIPSES.read_text())
+    data["ellipses"] = [e for e in data["ellipses"] if e["terrain"] != "granular"]
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(yaml.safe_dump(data))
+    proc = run_amco("costmaps", "--images", str(rgb), "--labels", str(lab), "--ellipses", str(bad))
+    one_line_error(proc, 1, "bad.yaml: no ellipse for terrain granular")
+    log = tmp_path / "nan.csv"
+    text = PROPRIO.read_text().splitlines()
+    cols = text[3].split(",")
+    cols[1] = "nan"  # joint_position.fl.hx, a signal the model uses
+    text[3] = ",".join(cols)
+    log.write_text("\n".join(text) + "\n")
+    proc = run_amco(
+        "costmaps", "--images", str(rgb), "--labels", str(lab), "--proprio", str(log), "--set", f"run.root={tmp_path}"
+    )
+    one_line_error(proc, 1, "nan.csv: row 4, column", "expected a finite number")
+
+
+def test_usage_errors_exit_2(tmp_path):
+    one_line_error(
+        run_amco("costmaps", "--images", str(RGB), "--labels", str(LABELS), "--set", "perception.gama=1"),
+        2,
+        "unknown config key 'perception.gama'",
+    )
+    one_line_error(run_amco("costmaps", "--images", str(RGB)), 2, "exactly one of --labels DIR or --segmenter")
+    one_line_error(run_amco("costmaps", "--images", str(RGB), "--segmenter", "seg.pt"), 2, "not implemented yet")
+    one_line_error(run_amco("costmaps", "--images", str(tmp_path), "--labels", str(LABELS)), 2, "no images found")
+
+
+@pytest.mark.parametrize(
+    "args", [["train-blur", "--images", "x"], ["navigate", "--backend", "pybullet"], ["eval", "scenarios", "--quick"]]
+)
+def test_commands_not_built_yet_say_so(args):
+    one_line_error(run_amco(*args), 2, "not implemented yet")
+
+
+def test_fit_ellipses_writes_model_figure_and_table(tmp_path):
+    out = tmp_path / "e.yaml"
+    proc = run_amco("fit-ellipses", "--data", str(SAMPLE_PROPRIO), "--out", str(out))
+    assert proc.returncode == 0, proc.stderr
+    assert "Ellipse areas" in proc.stdout and "poor_foothold" in proc.stdout
+    assert out.with_suffix(".png").stat().st_size > 5000
+    from amco_cli.proprio import EllipseModel
+
+    fitted, shipped = EllipseModel.load(out), EllipseModel.load(DEFAULT_ELLIPSES)
+    for key in shipped.ellipses:  # the shipped model is what this command makes of the sample logs
+        assert fitted.area(*key) == pytest.approx(shipped.area(*key), rel=1e-6)
+
+
+def test_fit_ellipses_bad_log(tmp_path):
+    log = write_log(tmp_path / "x.csv", {"t": [0, 1, 2], "battery_current": [1, 2, 3]})
+    proc = run_amco("fit-ellipses", "--data", str(log), "--out", str(tmp_path / "e.yaml"))
+    one_line_error(proc, 1, "x.csv: missing column(s) joint_position.fl.hx")
+    assert not (tmp_path / "e.yaml").exists()
+
+
+def test_backends_are_listed_and_loaded_through_entry_points():
+    proc = run_amco("backends")
+    assert proc.returncode == 0
+    for name in ("pybullet", "spot", "replay"):
+        assert name in proc.stdout
+    from amco_cli import load_backend
+    from amco_cli.errors import NotImplementedYet, UsageError
+
+    with pytest.raises(UsageError, match="unknown backend 'nope'"):
+        load_backend("nope")
+    with pytest.raises(NotImplementedYet, match="pybullet backend is not implemented yet"):
+        load_backend("pybullet")
