@@ -127,6 +127,8 @@ def costmaps_cmd(
     if run.failed:
         msg += f" ({run.failed} failed, see summary.csv)"
     console.print(msg)
+    for note in run.notes:
+        console.print(f"note: {note}")
 
 
 @app.command("train-blur", context_settings=PASS_THROUGH)

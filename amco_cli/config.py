@@ -17,6 +17,7 @@ from typing import Any, Literal, Union, get_args, get_origin, get_type_hints
 import yaml
 
 from .errors import UsageError
+from .features import parse_signal
 from .paths import project_root
 
 
@@ -389,8 +390,6 @@ def _check(cfg: Config) -> None:
     need(pl.v_samples >= 2 and pl.omega_samples >= 2, "planner", "v_samples, omega_samples >= 2")
     if cfg.scenario.goal is not None:
         need(len(cfg.scenario.goal) == 2, "scenario.goal", "[x, y] in metres")
-    from .features import parse_signal
-
     for i, s in enumerate(p.features.signals):
         try:
             parse_signal(s)

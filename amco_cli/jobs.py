@@ -81,6 +81,7 @@ class CostmapRun:
     frames: int
     failed: int
     summary: Path
+    notes: list[str]
 
 
 SUMMARY_COLUMNS = [
@@ -213,7 +214,7 @@ def build_costmaps(
         write_text(stage / "summary.csv", buf.getvalue())
         write_text(stage / "config.yaml", cfg.to_yaml())
         s = mapper.scales
-        meta = {
+        meta: dict = {
             "command": "costmaps",
             "images": str(images_dir),
             "labels": str(labels_dir),
@@ -243,7 +244,7 @@ def build_costmaps(
         raise
     run_dir.rmdir()
     os.replace(stage, run_dir)
-    return CostmapRun(run_dir, len(images), failed, run_dir / "summary.csv")
+    return CostmapRun(run_dir, len(images), failed, run_dir / "summary.csv", meta["notes"])
 
 
 def _one_frame(

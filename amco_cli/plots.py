@@ -31,9 +31,9 @@ def _save(fig: plt.Figure, path: str | Path, dpi: int) -> None:
 
 def plot_ellipses(model: EllipseModel, path: str | Path, points: dict | None = None) -> None:
     """One panel per terrain, one ellipse per gait (line style per gait), optional window points."""
-    fig, axes = plt.subplots(1, len(TERRAIN_TYPES), figsize=(4 * len(TERRAIN_TYPES), 4), squeeze=False)
+    fig, axes = plt.subplots(1, len(TERRAIN_TYPES), figsize=(4.5 * len(TERRAIN_TYPES), 4.5), squeeze=False)
     k = math.sqrt(model.k2)
-    lim = 1.0
+    lo, hi = np.zeros(2), np.zeros(2)  # the reference (origin) is always in view
     for ax, terrain in zip(axes[0], TERRAIN_TYPES, strict=True):
         for gait in GAITS:
             e = model.ellipses.get((terrain, gait))
@@ -59,16 +59,17 @@ def plot_ellipses(model: EllipseModel, path: str | Path, points: dict | None = N
             if points and (terrain, gait) in points:
                 pts = points[(terrain, gait)]
                 ax.scatter(pts[:, 0], pts[:, 1], s=3, color=GAIT_COLORS[gait], alpha=0.25)
-            lim = max(lim, float(np.abs(e.mean).max() + max(width, height) / 2))
+            half = k * np.sqrt(np.diag(e.cov))  # the ellipse's bounding box
+            lo, hi = np.minimum(lo, e.mean - half), np.maximum(hi, e.mean + half)
         ax.set_title(f"{terrain.name.lower().replace('_', ' ')} (best: {model.best_gait(terrain).value})")
         ax.set_xlabel("PC 1")
         ax.set_ylabel("PC 2")
-        ax.set_aspect("equal")
         ax.legend(loc="upper right", fontsize=8)
         ax.grid(alpha=0.3)
+    pad = 0.08 * float((hi - lo).max()) + 1e-9
     for ax in axes[0]:
-        ax.set_xlim(-lim * 1.1, lim * 1.1)
-        ax.set_ylim(-lim * 1.1, lim * 1.1)
+        ax.set_xlim(lo[0] - pad, hi[0] + pad)
+        ax.set_ylim(lo[1] - pad, hi[1] + pad)
     fig.suptitle(f"Gait–terrain ellipses ({model.confidence:.0%} confidence)")
     _save(fig, path, dpi=90)
 
