@@ -12,7 +12,7 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 from rich.table import Table
 
 from .config import Config, load_config
-from .errors import AmcoError, NotImplementedYet
+from .errors import AmcoError, NotImplementedYet, UsageError
 
 app = typer.Typer(
     name="amco",
@@ -129,6 +129,87 @@ def costmaps_cmd(
     console.print(msg)
     for note in run.notes:
         console.print(f"note: {note}")
+
+
+def _backend(name: str, cfg: Config):
+    from .backends import load_backend
+
+    cfg.backend.name = name
+    return load_backend(name, cfg)
+
+
+@app.command("collect")
+def collect_cmd(
+    terrain: Annotated[list[str], typer.Option("--terrain", help="Material of the terrain library; repeatable.")],
+    gait: Annotated[list[str], typer.Option("--gait", help="trot | crawl | amble; repeatable.")],
+    seconds: Annotated[float, typer.Option("--seconds", help="Logged seconds per (terrain, gait).")] = 30.0,
+    out: Annotated[Path, typer.Option("--out", help="Folder for the CSV logs.")] = Path("runs/collect"),
+    backend: Annotated[str, typer.Option("--backend", help="A simulator backend.")] = "pybullet",
+    seed: Annotated[list[int] | None, typer.Option("--seed", help="Seed(s); repeatable.")] = None,
+    speed: Annotated[float | None, typer.Option("--speed", help="Forward speed (default: per gait).")] = None,
+    config: ConfigOpt = None,
+    set_: SetOpt = None,
+) -> None:
+    """Record labelled proprio logs (the format fit-ellipses reads) on single-terrain courses."""
+    from .collect import collect_proprio
+    from .types import Gait
+
+    cfg = _config(config, set_)
+    try:
+        gaits = [Gait.parse(g) for g in gait]
+    except ValueError as exc:
+        raise UsageError(f"--gait: {exc}") from None
+    seeds = seed or [cfg.run.seed]
+    if backend == "pybullet":
+        cfg.backend.pybullet.camera_hz = 0.0  # proprio logs need no camera: render nothing, run faster
+    sim = _backend(backend, cfg)
+    jobs = [(t, g, s) for s in seeds for t in terrain for g in gaits]
+    try:
+        with _progress() as prog:
+            task = prog.add_task("collect", total=len(jobs) * seconds, item="")
+            for k, (t, g, s) in enumerate(jobs):
+
+                def report(done: float, total: float, k: int = k, t: str = t, g: Gait = g) -> None:
+                    prog.update(task, completed=k * seconds + min(done, seconds), item=f"{t}/{g.value}")
+
+                path = collect_proprio(sim, t, g, seconds, out, s, speed, report)
+                console.print(f"wrote {path}")
+    finally:
+        sim.close()
+
+
+@app.command("collect-images")
+def collect_images_cmd(
+    scenario: Annotated[list[str], typer.Option("--scenario", help="Scenario name or YAML; repeatable.")],
+    seconds: Annotated[float, typer.Option("--seconds", help="Simulated seconds per scenario.")] = 30.0,
+    out: Annotated[Path | None, typer.Option("--out", help="Run directory (new or empty).")] = None,
+    backend: Annotated[str, typer.Option("--backend", help="A simulator backend.")] = "pybullet",
+    seed: Annotated[int | None, typer.Option("--seed")] = None,
+    config: ConfigOpt = None,
+    set_: SetOpt = None,
+) -> None:
+    """Write (RGB, label) pairs from simulator walks, for segmenter training."""
+    from .collect import collect_images
+    from .io import make_run_dir, write_text
+
+    cfg = _config(config, set_)
+    s = cfg.run.seed if seed is None else seed
+    run_dir = make_run_dir(cfg.run.root, "collect-images", cfg.run.name, out)
+    sim = _backend(backend, cfg)
+    try:
+        with _progress() as prog:
+            task = prog.add_task("images", total=len(scenario) * seconds, item="")
+            for k, name in enumerate(scenario):
+                sub = run_dir / name.replace("/", "_").removesuffix(".yaml")
+
+                def report(done: float, total: float, k: int = k, name: str = name) -> None:
+                    prog.update(task, completed=k * seconds + done, item=name)
+
+                n = collect_images(sim, name, seconds, sub, s + k, report)
+                console.print(f"{name}: {n} frames → {sub}")
+    finally:
+        sim.close()
+    write_text(run_dir / "config.yaml", cfg.to_yaml())
 
 
 @app.command("train-blur", context_settings=PASS_THROUGH)

@@ -152,8 +152,15 @@ class PybulletConfig:
     """The PyBullet simulator backend."""
 
     gui: bool
-    control_hz: float
+    physics_hz: float
+    step_hz: float
     camera_hz: float
+    exposure_s: float
+    max_exposure_s: float
+    lidar_beams: int
+    lidar_range_m: float
+    sink_depth_m: float
+    terrains: str
 
 
 @dataclass

@@ -67,7 +67,8 @@ class Observation:
     battery_current: float  # A
     battery_voltage: float  # V
     pose: tuple[float, float, float]  # x, y, yaw in the odometry frame
-    rgb: np.ndarray | None = None  # (H, W, 3) uint8
+    rgb: np.ndarray | None = None  # (H, W, 3) uint8, the latest camera frame
+    rgb_t: float | None = None  # when that frame was taken (frames come slower than observations)
     imu_accel: np.ndarray | None = None  # (3,) m/s²
     imu_gyro: np.ndarray | None = None  # (3,) rad/s
     ranges: np.ndarray | None = None  # obstacle ranges (m), one per beam

@@ -82,8 +82,15 @@ backend:
   name: pybullet             # pybullet | spot | replay (entry-point group amco.backends)
   pybullet:
     gui: false
-    control_hz: 500.0
-    camera_hz: 10.0
+    physics_hz: 500.0        # PD torque control and physics step rate
+    step_hz: 50.0            # one step(): a command is applied and an observation returned
+    camera_hz: 10.0          # RGB + label mask rate (the observation carries the latest frame)
+    exposure_s: 0.03         # camera exposure in full light (motion blur follows the body's rotation)
+    max_exposure_s: 0.12     # exposure grows as 1/light gain in the dark, up to this
+    lidar_beams: 72          # obstacle ranges: horizontal ray casts around the body
+    lidar_range_m: 6.0
+    sink_depth_m: 0.07       # feet this deep below the surface for 1 s: sunk
+    terrains: configs/terrains.yaml   # terrain library (materials: physics + look)
   spot:
     hostname: ""             # credentials: BOSDYN_CLIENT_USERNAME / BOSDYN_CLIENT_PASSWORD only
     ca_cert: null

@@ -248,5 +248,5 @@ def test_backends_are_listed_and_loaded_through_entry_points():
 
     with pytest.raises(UsageError, match="unknown backend 'nope'"):
         load_backend("nope")
-    with pytest.raises(NotImplementedYet, match="pybullet backend is not implemented yet"):
-        load_backend("pybullet")
+    with pytest.raises(NotImplementedYet, match="spot backend is not implemented yet"):
+        load_backend("spot")

@@ -1,12 +1,38 @@
-"""PyBullet quadruped simulator: terrains, camera, proprioception and scenarios."""
+"""PyBullet quadruped simulator: an A1 walking on outdoor terrains, with camera, proprioception and scenarios."""
 
 from __future__ import annotations
 
-from amco_cli.errors import NotImplementedYet
+import ctypes
+import os
+import sys
 
-STATUS = "not implemented yet (issue 3)"
+STATUS = "available"
+
+
+def _import_pybullet_quietly() -> None:
+    """PyBullet prints its build time to stdout on import; keep the CLI's output clean."""
+    if "pybullet" in sys.modules:
+        return
+    sys.stdout.flush()
+    libc = ctypes.CDLL(None)
+    libc.fflush(None)
+    saved = os.dup(1)
+    try:
+        with open(os.devnull, "w") as null:
+            os.dup2(null.fileno(), 1)
+            import pybullet  # noqa: F401
+
+            libc.fflush(None)  # the message sits in C's stdout buffer: flush it here
+    finally:
+        os.dup2(saved, 1)
+        os.close(saved)
+
+
+_import_pybullet_quietly()
 
 
 def create(config: object) -> object:
-    """The simulator backend; not built yet."""
-    raise NotImplementedYet("the pybullet backend", "issue 3")
+    """The simulator backend for a configuration."""
+    from .backend import PybulletBackend
+
+    return PybulletBackend(config)  # type: ignore[arg-type]

@@ -1,0 +1,280 @@
+"""The PyBullet simulator as an AMCO backend: reset(scenario, seed), step(command), truth(), close().
+
+Outcomes come from physics and perception only: the world and the robot know nothing of which
+method drives; failures (fall, stuck, sunk, collision) are read off the simulated body.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import deque
+from dataclasses import dataclass
+
+import numpy as np
+import pybullet as p
+
+from amco_cli.camera import PinholeCamera
+from amco_cli.config import Config, load_config
+from amco_cli.errors import UsageError
+from amco_cli.paths import resource
+from amco_cli.terrain import Label
+from amco_cli.types import Command, Gait, Observation
+
+from .locomotion import GaitController
+from .robot import A1Robot, RobotState, configure_physics
+from .scenario import Scenario, load_library, load_scenario, parse_scenario, single_terrain
+from .sensors import GRAVITY, BodyCamera, Frame, Lidar, MotorPowerModel, rotation
+from .world import Region, World
+
+SETTLE_S = 0.5  # standing still after reset, before the first observation
+FALL_HEIGHT = 0.12  # m: body this low is a fall
+FALL_TILT_DEG = 50.0
+
+
+@dataclass(frozen=True)
+class Truth:
+    """What only the simulator knows: for evaluation and data collection, never for a method."""
+
+    t: float
+    fallen: bool
+    stuck: bool
+    collided: bool
+    sunk: bool
+    terrain: str  # material under the body
+    terrain_label: Label
+    region: str
+    labels: np.ndarray | None  # label mask of the last camera frame
+    base_height: float
+    position: tuple[float, float, float]
+
+    @property
+    def failure(self) -> str | None:
+        """The first failure that happened, or None."""
+        for name in ("fallen", "collided", "sunk", "stuck"):
+            if getattr(self, name):
+                return name
+        return None
+
+
+def yaw_of(quat: np.ndarray) -> float:
+    """Heading of an (x, y, z, w) quaternion."""
+    x, y, z, w = quat
+    return math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
+
+
+def roll_pitch_of(quat: np.ndarray) -> tuple[float, float]:
+    """Roll and pitch of an (x, y, z, w) quaternion (rad)."""
+    roll, pitch, _ = p.getEulerFromQuaternion(quat.tolist())
+    return roll, pitch
+
+
+class PybulletBackend:
+    """A walking A1 quadruped on the terrains of a scenario, with camera, lidar, IMU and battery."""
+
+    def __init__(self, config: Config | None = None) -> None:
+        self.cfg = config or load_config()
+        pb = self.cfg.backend.pybullet
+        if pb.physics_hz % pb.step_hz or pb.physics_hz < pb.step_hz:
+            raise UsageError("backend.pybullet: physics_hz must be a whole multiple of step_hz")
+        self.client = p.connect(p.GUI if pb.gui else p.DIRECT)
+        self.library = load_library(resource(pb.terrains))
+        self.substeps = int(pb.physics_hz // pb.step_hz)
+        self.dt = 1.0 / pb.physics_hz
+        self.camera_model = PinholeCamera.from_config(self.cfg.perception.camera)
+        self.power = MotorPowerModel()
+        self.world: World | None = None
+        self.robot: A1Robot | None = None
+        self.scenario: Scenario | None = None
+
+    # ---- episode -----------------------------------------------------------------------------
+    def reset(self, scenario: str | Scenario | dict = "flat", seed: int = 0) -> Observation:
+        """Build the scenario with this seed, stand the robot at its start, return the first observation.
+
+        ``scenario``: a name in configs/scenarios/, a path to a scenario YAML, a parsed mapping, or
+        ``terrain:NAME`` for a long straight course of one material (data collection).
+        """
+        if isinstance(scenario, str) and scenario.startswith("terrain:"):
+            material = scenario.split(":", 1)[1]
+            if material not in self.library:
+                known = ", ".join(self.library)
+                raise UsageError(f"unknown terrain {material!r} (terrain library: {known})")
+            scenario = parse_scenario(single_terrain(material), scenario, self.library)
+        elif isinstance(scenario, str):
+            scenario = load_scenario(scenario, self.library)
+        elif isinstance(scenario, dict):
+            scenario = parse_scenario(scenario, "scenario", self.library)
+        self.scenario = scenario
+        if self.world is not None:
+            self.world.close()
+        cid = self.client
+        p.resetSimulation(physicsClientId=cid)
+        configure_physics(cid)
+        p.setTimeStep(self.dt, physicsClientId=cid)
+        self.seed = seed
+        self.rng = np.random.default_rng([seed, 31337])
+        self.world = World(cid, scenario, self.library, seed)
+        sx, sy, syaw = scenario.start
+        self.robot = A1Robot(cid, start_pos=(sx, sy, 0.32), start_yaw=syaw)
+        self.robot.reset((sx, sy, 0.32), syaw)
+        self.controller = GaitController(self.dt)
+        self.controller.reset()
+        self.lut = self.world.label_lut(self.robot.body_id)
+        pb = self.cfg.backend.pybullet
+        self.lidar = Lidar(cid, pb.lidar_beams, pb.lidar_range_m)
+        self.t = 0.0
+        self.sim_t = 0.0
+        self.command = Command.stop()
+        self._rates: deque[np.ndarray] = deque(maxlen=max(1, int(pb.max_exposure_s / self.dt)))
+        self._vel_hist: deque[np.ndarray] = deque(maxlen=5)
+        self._progress: deque[tuple[float, float, float, float]] = deque()
+        self._sunk_since: float | None = None
+        self._flags = {"fallen": False, "stuck": False, "collided": False, "sunk": False}
+        self.frame: Frame | None = None
+        self._next_frame_t = 0.0
+        self._power_acc = 0.0
+        self._power_n = 0
+        for _ in range(int(SETTLE_S / self.dt)):
+            self._physics_step(Command.stop())
+        st = self.robot.read_state()
+        self.camera = BodyCamera(
+            cid, self.camera_model, self.camera_model.mount_height - float(st.base_pos[2]), self.rng
+        )
+        self.sim_t = 0.0
+        self.t = 0.0
+        return self._observe(st)
+
+    def step(self, command: Command) -> Observation:
+        """Apply ``command`` for one step period (1/step_hz) of physics, then observe."""
+        if self.robot is None:
+            raise UsageError("call reset() before step()")
+        self.command = command
+        for _ in range(self.substeps):
+            self._physics_step(command)
+        self.t += self.substeps * self.dt
+        st = self.robot.read_state()
+        self._check_failures(st)
+        return self._observe(st)
+
+    def _physics_step(self, command: Command) -> None:
+        robot = self.robot
+        st = robot.read_state()
+        tau = self.controller.torques(self.sim_t, st, float(command.v), float(command.omega), Gait(command.gait).value)
+        applied = robot.apply_torques(tau)
+        self._apply_drag(st)
+        p.stepSimulation(physicsClientId=self.client)
+        self.sim_t += self.dt
+        self._power_acc += self.power.power(applied, st.dq)
+        self._power_n += 1
+        r = rotation(st.base_quat)
+        self._rates.append(r.T @ st.base_ang_vel)
+        self._vel_hist.append(st.base_lin_vel.copy())
+
+    def _apply_drag(self, st: RobotState) -> None:
+        """Vegetation and mud drag the lower legs: F = −c·v_xy while the foot is below the drag height."""
+        w = self.world
+        rid = w.region_index(st.foot_pos[:, 0], st.foot_pos[:, 1])
+        c = w.region_drag[rid]
+        below = st.foot_pos[:, 2] < w.region_drag_h[rid]
+        active = (c > 0) & below
+        if not active.any():
+            return
+        links = self.robot.lower_leg_links
+        states = p.getLinkStates(self.robot.body_id, links, computeLinkVelocity=1, physicsClientId=self.client)
+        for k in np.flatnonzero(active):
+            v = np.array(states[k][6])
+            force = [-c[k] * v[0], -c[k] * v[1], 0.0]
+            p.applyExternalForce(
+                self.robot.body_id, links[k], force, states[k][0], p.WORLD_FRAME, physicsClientId=self.client
+            )
+
+    # ---- sensing -----------------------------------------------------------------------------
+    def _observe(self, st: RobotState) -> Observation:
+        pb = self.cfg.backend.pybullet
+        if pb.camera_hz > 0 and self.t + 1e-9 >= self._next_frame_t:
+            gain = self.scenario.lighting.at(float(st.base_pos[0]))
+            exposure = min(pb.max_exposure_s, pb.exposure_s / max(gain, 1e-3))
+            n = max(1, int(exposure / self.dt))
+            rates = np.array(list(self._rates)[-n:]) if self._rates else np.zeros((1, 3))
+            self.frame = self.camera.render(self.t, st.base_pos, st.base_quat, rates, gain, exposure, self.lut)
+            self._next_frame_t += 1.0 / pb.camera_hz
+        power = self._power_acc / max(self._power_n, 1)
+        self._power_acc, self._power_n = 0.0, 0
+        current, voltage = self.power.current_voltage(power)
+        r = rotation(st.base_quat)
+        if len(self._vel_hist) >= 2:
+            acc = (self._vel_hist[-1] - self._vel_hist[0]) / ((len(self._vel_hist) - 1) * self.dt)
+        else:
+            acc = np.zeros(3)
+        specific_force = r.T @ (acc - GRAVITY) + self.rng.normal(0, 0.05, 3)
+        gyro = r.T @ st.base_ang_vel + self.rng.normal(0, 0.005, 3)
+        yaw = yaw_of(st.base_quat)
+        ranges = self.lidar.scan(st.base_pos, yaw, self.world.obstacle_ids)
+        return Observation(
+            t=self.t,
+            joint_position=st.q.copy(),
+            joint_velocity=st.dq.copy(),
+            joint_torque=st.tau.copy(),
+            foot_contact=st.foot_contact.copy(),
+            battery_current=float(current),
+            battery_voltage=float(voltage),
+            pose=(float(st.base_pos[0]), float(st.base_pos[1]), float(yaw)),
+            rgb=self.frame.rgb if self.frame else None,
+            rgb_t=self.frame.t if self.frame else None,
+            imu_accel=specific_force,
+            imu_gyro=gyro,
+            ranges=ranges,
+            range_angles=self.lidar.angles.copy(),
+        )
+
+    def _check_failures(self, st: RobotState) -> None:
+        f = self._flags
+        roll, pitch = roll_pitch_of(st.base_quat)
+        if st.base_pos[2] < FALL_HEIGHT or max(abs(roll), abs(pitch)) > math.radians(FALL_TILT_DEG):
+            f["fallen"] = True
+        near = [o for o in self.world.obstacle_ids]
+        for ob in near:
+            if p.getContactPoints(bodyA=self.robot.body_id, bodyB=ob, physicsClientId=self.client):
+                f["collided"] = True
+                break
+        depth = -float(np.mean(st.foot_pos[:, 2]))
+        if depth > self.cfg.backend.pybullet.sink_depth_m:
+            self._sunk_since = self.t if self._sunk_since is None else self._sunk_since
+            if self.t - self._sunk_since >= 1.0:
+                f["sunk"] = True
+        else:
+            self._sunk_since = None
+        # Stuck: commanded forward but no progress over the scenario's stuck window.
+        self._progress.append((self.t, float(st.base_pos[0]), float(st.base_pos[1]), float(self.command.v)))
+        window = self.scenario.stuck_s
+        while self._progress and self._progress[0][0] < self.t - window:
+            self._progress.popleft()
+        t0, x0, y0, _ = self._progress[0]
+        if self.t - t0 >= window - 1e-6:
+            moved = math.hypot(st.base_pos[0] - x0, st.base_pos[1] - y0)
+            mean_v = float(np.mean([q[3] for q in self._progress]))
+            if mean_v > 0.1 and moved < 0.2 * mean_v * window:
+                f["stuck"] = True
+
+    def truth(self) -> Truth:
+        """The simulator's ground truth now (never for a method)."""
+        st = self.robot.read_state()
+        region: Region = self.world.region_at(float(st.base_pos[0]), float(st.base_pos[1]))
+        return Truth(
+            t=self.t,
+            labels=self.frame.labels if self.frame else None,
+            terrain=region.material,
+            terrain_label=region.label,
+            region=region.name,
+            base_height=float(st.base_pos[2]),
+            position=tuple(float(v) for v in st.base_pos),  # type: ignore[arg-type]
+            **self._flags,
+        )
+
+    def close(self) -> None:
+        """Disconnect the physics client and remove temporary files."""
+        if self.world is not None:
+            self.world.close()
+            self.world = None
+        if self.client is not None and p.isConnected(self.client):
+            p.disconnect(self.client)
+        self.client = None

@@ -1,0 +1,281 @@
+"""The simulated ground and obstacles: one static body per merged patch rectangle, each with the
+physics of its material (friction, soft contacts, rock bumps, leg drag) and a tiled texture."""
+
+from __future__ import annotations
+
+import math
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+
+import cv2
+import numpy as np
+import pybullet as p
+
+from amco_cli.terrain import Label
+
+from .scenario import Material, Physics, Scenario, with_overrides
+from .textures import make_texture
+
+BOX_DEPTH = 0.5  # soft ground is a thick box: on a heightfield soft contacts let feet tunnel through
+OBSTACLE_COLORS = {
+    "tree": (0.36, 0.25, 0.14, 1.0),
+    "pole": (0.55, 0.55, 0.58, 1.0),
+    "bush": (0.16, 0.36, 0.13, 1.0),
+    "boulder": (0.45, 0.43, 0.40, 1.0),
+}
+
+
+@dataclass(frozen=True)
+class Region:
+    """One patch as built: material, look, label and the physics after overrides and jitter."""
+
+    index: int
+    name: str
+    material: str
+    look: str
+    label: Label
+    physics: Physics
+
+
+def _jitter(phys: Physics, rng: np.random.Generator) -> Physics:
+    """Per-seed variation of a patch's physics (relative, uniform in ±jitter)."""
+    j = phys.jitter
+
+    def f(v: float | None) -> float | None:
+        return None if v is None else float(v * (1.0 + rng.uniform(-j, j)))
+
+    return Physics(
+        friction=f(phys.friction),  # type: ignore[arg-type]
+        stiffness=f(phys.stiffness),
+        damping=f(phys.damping),
+        drag=f(phys.drag),  # type: ignore[arg-type]
+        drag_height=phys.drag_height,
+        bumps=phys.bumps,
+        bump_scale=phys.bump_scale,
+        jitter=phys.jitter,
+    )
+
+
+def merge_rectangles(grid: np.ndarray) -> list[tuple[int, int, int, int, int]]:
+    """Cover a 2-D grid of region ids with rectangles (i0, i1, j0, j1, id), greedy by rows."""
+    nx, ny = grid.shape
+    rects: list[list[int]] = []
+    open_runs: dict[tuple[int, int, int], int] = {}
+    for j in range(ny):
+        col = grid[:, j]
+        edges = np.flatnonzero(np.diff(col)) + 1
+        starts = np.concatenate([[0], edges])
+        ends = np.concatenate([edges, [nx]])
+        new_runs: dict[tuple[int, int, int], int] = {}
+        for a, b in zip(starts, ends, strict=True):
+            key = (int(a), int(b), int(col[a]))
+            if key in open_runs:
+                k = open_runs[key]
+                rects[k][3] = j + 1
+            else:
+                rects.append([int(a), int(b), j, j + 1, int(col[a])])
+                k = len(rects) - 1
+            new_runs[key] = k
+        open_runs = new_runs
+    return [tuple(r) for r in rects]  # type: ignore[misc]
+
+
+def _quad_obj(path: Path, sx: float, sy: float, cx: float, cy: float, tile: float) -> None:
+    """A flat rectangle with UVs from world coordinates, so the texture tiles continuously."""
+    xs, ys = (-sx / 2, sx / 2), (-sy / 2, sy / 2)
+    verts = [(xs[0], ys[0]), (xs[1], ys[0]), (xs[1], ys[1]), (xs[0], ys[1])]
+    lines = [f"v {x:.4f} {y:.4f} 0" for x, y in verts]
+    lines += [f"vt {(x + cx) / tile:.5f} {(y + cy) / tile:.5f}" for x, y in verts]
+    lines += ["vn 0 0 1", "f 1/1/1 2/2/1 3/3/1", "f 1/1/1 3/3/1 4/4/1"]
+    path.write_text("\n".join(lines) + "\n")
+
+
+def _grid_obj(path: Path, hx: np.ndarray, hy: np.ndarray, z: np.ndarray, cx: float, cy: float, tile: float) -> None:
+    """A height-mapped grid mesh (rocks) with world-coordinate UVs."""
+    X, Y = np.meshgrid(hx, hy, indexing="ij")
+    n, m = X.shape
+    lines = [f"v {x:.4f} {y:.4f} {h:.4f}" for x, y, h in zip(X.ravel(), Y.ravel(), z.ravel(), strict=True)]
+    lines += [f"vt {(x + cx) / tile:.5f} {(y + cy) / tile:.5f}" for x, y in zip(X.ravel(), Y.ravel(), strict=True)]
+    lines.append("vn 0 0 1")
+    idx = np.arange(n * m).reshape(n, m) + 1
+    for i in range(n - 1):
+        for j in range(m - 1):
+            a, b, c, d = idx[i, j], idx[i + 1, j], idx[i + 1, j + 1], idx[i, j + 1]
+            lines.append(f"f {a}/{a}/1 {b}/{b}/1 {c}/{c}/1")
+            lines.append(f"f {a}/{a}/1 {c}/{c}/1 {d}/{d}/1")
+    path.write_text("\n".join(lines) + "\n")
+
+
+def rock_heights(x: np.ndarray, y: np.ndarray, amplitude: float, scale: float, seed: int) -> np.ndarray:
+    """Static rock bumps: a seeded field of smooth stones (≥ 0, up to ``amplitude``)."""
+    rng = np.random.default_rng(seed)
+    x0, x1, y0, y1 = x.min(), x.max(), y.min(), y.max()
+    count = max(1, int((x1 - x0) * (y1 - y0) / (scale * scale) * 0.9))
+    cxs = rng.uniform(x0, x1, count)
+    cys = rng.uniform(y0, y1, count)
+    hs = rng.uniform(0.35, 1.0, count) * amplitude
+    rs = rng.uniform(0.5, 1.0, count) * scale
+    h = np.zeros_like(x)
+    for k in range(count):  # build time only
+        d2 = (x - cxs[k]) ** 2 + (y - cys[k]) ** 2
+        h = np.maximum(h, hs[k] * np.clip(1.0 - d2 / (rs[k] ** 2), 0.0, None) ** 0.5)
+    return h
+
+
+class World:
+    """Builds a scenario's ground and obstacles in a PyBullet client and answers questions about it."""
+
+    def __init__(self, client: int, scenario: Scenario, library: dict[str, Material], seed: int) -> None:
+        self.client = client
+        self.scenario = scenario
+        self.library = library
+        self.seed = seed
+        self._tmp = tempfile.TemporaryDirectory(prefix="amco-world-")
+        self.tmp = Path(self._tmp.name)
+        rng = np.random.default_rng([seed, 7919])
+        sc = scenario
+        base = library[sc.base]
+        self.regions: list[Region] = [Region(0, "base", base.name, base.name, base.label, _jitter(base.physics, rng))]
+        for i, patch in enumerate(sc.patches, start=1):
+            mat = library[patch.material]
+            look = patch.look or patch.material
+            phys = _jitter(with_overrides(mat.physics, patch.physics), rng)
+            self.regions.append(Region(i, patch.name, mat.name, look, mat.label, phys))
+        x0, x1, y0, y1 = sc.bounds
+        c = sc.cell_m
+        self.nx, self.ny = int(math.ceil((x1 - x0) / c)), int(math.ceil((y1 - y0) / c))
+        xc = x0 + (np.arange(self.nx) + 0.5) * c
+        yc = y0 + (np.arange(self.ny) + 0.5) * c
+        grid = np.zeros((self.nx, self.ny), dtype=np.int32)
+        for i, patch in enumerate(sc.patches, start=1):
+            px0, px1, py0, py1 = patch.rect
+            sx = (xc >= px0) & (xc < px1)
+            sy = (yc >= py0) & (yc < py1)
+            grid[np.ix_(sx, sy)] = i
+        self.grid = grid
+        self.region_label = np.array([r.label for r in self.regions], dtype=np.uint8)
+        self.region_drag = np.array([r.physics.drag for r in self.regions])
+        self.region_drag_h = np.array([r.physics.drag_height for r in self.regions])
+        self.body_label: dict[int, int] = {}
+        self.ground_ids: set[int] = set()
+        self.obstacle_ids: set[int] = set()
+        self._textures: dict[str, int] = {}
+        self._build_ground()
+        self._build_obstacles()
+
+    # ---- building ----------------------------------------------------------------------------
+    def _texture(self, look: str) -> int:
+        if look not in self._textures:
+            lk = self.library[look].look
+            img = make_texture(lk.pattern, lk.color, lk.contrast, seed=hash((look, self.seed)) % (2**31))
+            path = self.tmp / f"{look}.png"
+            cv2.imwrite(str(path), cv2.cvtColor(img, cv2.COLOR_RGB2BGR))
+            self._textures[look] = p.loadTexture(str(path), physicsClientId=self.client)
+        return self._textures[look]
+
+    def _build_ground(self) -> None:
+        x0, _, y0, _ = self.scenario.bounds
+        c = self.scenario.cell_m
+        cid = self.client
+        for k, (i0, i1, j0, j1, rid) in enumerate(merge_rectangles(self.grid)):
+            region = self.regions[rid]
+            phys = region.physics
+            rx0, rx1 = x0 + i0 * c, x0 + i1 * c
+            ry0, ry1 = y0 + j0 * c, y0 + j1 * c
+            sx, sy = rx1 - rx0, ry1 - ry0
+            cx, cy = (rx0 + rx1) / 2, (ry0 + ry1) / 2
+            tile = self.library[region.look].look.tile_m
+            if phys.bumps > 0:
+                res = 0.05
+                hx = np.linspace(-sx / 2, sx / 2, max(2, int(round(sx / res)) + 1))
+                hy = np.linspace(-sy / 2, sy / 2, max(2, int(round(sy / res)) + 1))
+                X, Y = np.meshgrid(hx + cx, hy + cy, indexing="ij")
+                z = rock_heights(X, Y, phys.bumps, phys.bump_scale, seed=self.seed * 1000 + k)
+                z[[0, -1], :] = 0.0
+                z[:, [0, -1]] = 0.0
+                col = p.createCollisionShape(
+                    p.GEOM_HEIGHTFIELD,
+                    meshScale=[hx[1] - hx[0], hy[1] - hy[0], 1.0],
+                    heightfieldData=z.T.ravel().tolist(),  # x fastest
+                    numHeightfieldRows=len(hx),
+                    numHeightfieldColumns=len(hy),
+                    physicsClientId=cid,
+                )
+                obj = self.tmp / f"ground{k}.obj"
+                vis_step = max(1, int(round(0.1 / res)))
+                _grid_obj(obj, hx[::vis_step], hy[::vis_step], z[::vis_step, ::vis_step], cx, cy, tile)
+                vis = p.createVisualShape(p.GEOM_MESH, fileName=str(obj), physicsClientId=cid)
+                zc = (z.max() + z.min()) / 2.0
+                body = p.createMultiBody(0, col, -1, basePosition=[cx, cy, zc], physicsClientId=cid)
+                vbody = p.createMultiBody(0, -1, vis, basePosition=[cx, cy, 0.0], physicsClientId=cid)
+                p.changeVisualShape(vbody, -1, textureUniqueId=self._texture(region.look), physicsClientId=cid)
+                self.body_label[vbody] = int(region.label)
+                self.ground_ids.add(vbody)
+            else:
+                col = p.createCollisionShape(
+                    p.GEOM_BOX, halfExtents=[sx / 2, sy / 2, BOX_DEPTH / 2], physicsClientId=cid
+                )
+                obj = self.tmp / f"ground{k}.obj"
+                _quad_obj(obj, sx, sy, cx, cy, tile)
+                vis = p.createVisualShape(
+                    p.GEOM_MESH, fileName=str(obj), visualFramePosition=[0, 0, BOX_DEPTH / 2], physicsClientId=cid
+                )
+                body = p.createMultiBody(0, col, vis, basePosition=[cx, cy, -BOX_DEPTH / 2], physicsClientId=cid)
+                p.changeVisualShape(body, -1, textureUniqueId=self._texture(region.look), physicsClientId=cid)
+            dyn: dict = {"lateralFriction": phys.friction, "restitution": 0.0}
+            if phys.stiffness is not None:
+                dyn["contactStiffness"] = phys.stiffness
+                dyn["contactDamping"] = phys.damping
+            p.changeDynamics(body, -1, physicsClientId=cid, **dyn)
+            self.body_label[body] = int(region.label)
+            self.ground_ids.add(body)
+
+    def _build_obstacles(self) -> None:
+        cid = self.client
+        for ob in self.scenario.obstacles:
+            color = OBSTACLE_COLORS[ob.kind]
+            if ob.kind in ("tree", "pole"):
+                col = p.createCollisionShape(p.GEOM_CYLINDER, radius=ob.radius, height=ob.height, physicsClientId=cid)
+                vis = p.createVisualShape(
+                    p.GEOM_CYLINDER, radius=ob.radius, length=ob.height, rgbaColor=color, physicsClientId=cid
+                )
+                z = ob.height / 2
+            else:
+                col = p.createCollisionShape(p.GEOM_SPHERE, radius=ob.radius, physicsClientId=cid)
+                vis = p.createVisualShape(p.GEOM_SPHERE, radius=ob.radius, rgbaColor=color, physicsClientId=cid)
+                z = ob.radius * (0.6 if ob.kind == "bush" else 0.4)
+            body = p.createMultiBody(0, col, vis, basePosition=[ob.x, ob.y, z], physicsClientId=cid)
+            self.body_label[body] = int(Label.OBSTACLE)
+            self.obstacle_ids.add(body)
+            if ob.kind == "tree":
+                crown = p.createVisualShape(
+                    p.GEOM_SPHERE, radius=1.2, rgbaColor=(0.2, 0.42, 0.16, 1.0), physicsClientId=cid
+                )
+                top = p.createMultiBody(0, -1, crown, basePosition=[ob.x, ob.y, ob.height + 0.6], physicsClientId=cid)
+                self.body_label[top] = int(Label.OBSTACLE)
+
+    # ---- queries -----------------------------------------------------------------------------
+    def region_index(self, x: np.ndarray | float, y: np.ndarray | float) -> np.ndarray:
+        """Region id at world points (the base region outside every patch and the bounds)."""
+        x0, _, y0, _ = self.scenario.bounds
+        c = self.scenario.cell_m
+        i = np.clip(((np.asarray(x) - x0) / c).astype(int), 0, self.nx - 1)
+        j = np.clip(((np.asarray(y) - y0) / c).astype(int), 0, self.ny - 1)
+        return self.grid[i, j]
+
+    def region_at(self, x: float, y: float) -> Region:
+        """The region under a point."""
+        return self.regions[int(self.region_index(x, y))]
+
+    def label_lut(self, robot_id: int) -> np.ndarray:
+        """Segmentation body id (+1) → AMCO label; sky and the robot map to background."""
+        size = max([*self.body_label, robot_id]) + 2
+        lut = np.full(size, int(Label.BACKGROUND), dtype=np.uint8)
+        for body, label in self.body_label.items():
+            lut[body + 1] = label
+        return lut
+
+    def close(self) -> None:
+        """Remove temporary texture and mesh files."""
+        self._tmp.cleanup()

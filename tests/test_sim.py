@@ -1,0 +1,148 @@
+"""The PyBullet backend end to end: contract, walking, sensors, failures, determinism."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from amco_cli import Command, Gait, load_backend
+from amco_cli.camera import PinholeCamera
+from amco_cli.config import load_config
+from amco_cli.terrain import Label
+
+
+def scenario(patches=(), obstacles=(), lighting=None, goal=(10.0, 0.0)):
+    data = {
+        "name": "test",
+        "bounds": [-3.0, 25.0, -5.0, 5.0],
+        "base": "concrete",
+        "start": [0.0, 0.0, 0.0],
+        "goal": list(goal),
+        "time_limit_s": 60,
+        "stuck_s": 4,
+        "patches": list(patches),
+        "obstacles": list(obstacles),
+    }
+    if lighting is not None:
+        data["lighting"] = lighting
+    return data
+
+
+@pytest.fixture(scope="module")
+def sim():
+    b = load_backend("pybullet", load_config())
+    yield b
+    b.close()
+
+
+def walk(sim, seconds, v=0.4, omega=0.0, gait=Gait.TROT):
+    obs = None
+    for _ in range(int(round(seconds * 50))):
+        obs = sim.step(Command(v, omega, gait))
+    return obs
+
+
+def test_observation_contract(sim):
+    obs = sim.reset("flat", 0)
+    for name in ("joint_position", "joint_velocity", "joint_torque"):
+        arr = getattr(obs, name)
+        assert arr.shape == (12,) and np.isfinite(arr).all()
+    assert obs.foot_contact.shape == (4,) and obs.foot_contact.all()  # standing
+    assert obs.rgb.shape == (240, 320, 3) and obs.rgb.dtype == np.uint8
+    assert obs.imu_accel.shape == (3,) and obs.imu_gyro.shape == (3,)
+    # standing for 1 s: the specific force averages to gravity, pointing up in the body frame
+    acc = np.mean([sim.step(Command.stop()).imu_accel for _ in range(50)], axis=0)
+    assert acc[2] == pytest.approx(9.81, abs=0.5) and np.abs(acc[:2]).max() < 0.5
+    assert 0 < obs.battery_current < 20 and 20 < obs.battery_voltage < 26
+    assert obs.ranges.shape == obs.range_angles.shape
+    truth = sim.truth()
+    assert truth.terrain == "concrete" and truth.terrain_label == Label.STABLE and truth.failure is None
+    # knee joints bent backwards in Spot's convention: kn < 0, as Spot reports it
+    assert np.all(obs.joint_position[2::3] < 0)
+
+
+def test_trot_tracks_speed_and_turns_follow_omega(sim):
+    sim.reset("flat", 0)
+    walk(sim, 1.0, 0.4)
+    x0 = sim.truth().position[0]
+    walk(sim, 4.0, 0.4)
+    speed = (sim.truth().position[0] - x0) / 4.0
+    assert 0.3 <= speed <= 0.5, speed
+    obs = walk(sim, 1.0, 0.3, 0.2)
+    yaw0 = obs.pose[2]
+    obs = walk(sim, 3.0, 0.3, 0.2)
+    rate = (obs.pose[2] - yaw0) / 3.0
+    assert 0.13 <= rate <= 0.27, rate
+    assert sim.truth().failure is None
+
+
+def test_same_seed_same_trajectory(sim):
+    poses = []
+    for _ in range(2):
+        sim.reset("scenario1", 3)
+        obs = walk(sim, 2.0, 0.4, 0.1, Gait.AMBLE)
+        poses.append((obs.pose, obs.joint_position.copy(), obs.rgb.copy()))
+    assert poses[0][0] == poses[1][0]
+    assert np.array_equal(poses[0][1], poses[1][1]) and np.array_equal(poses[0][2], poses[1][2])
+
+
+def test_patch_in_view_is_labelled_and_dark_lowers_brightness(sim):
+    cfg = load_config()
+    grass = {"material": "grass", "rect": [2.0, 4.0, -1.0, 1.0]}
+    obs = sim.reset(scenario([grass]), 0)
+    labels = sim.truth().labels
+    cam = PinholeCamera.from_config(cfg.perception.camera)
+    u, v, _ = cam.project_ground(np.array([3.0]), np.array([0.0]))
+    assert labels[int(v[0]), int(u[0])] == Label.HIGH_RESISTANCE
+    u, v, _ = cam.project_ground(np.array([1.2]), np.array([0.0]))
+    assert labels[int(v[0]), int(u[0])] == Label.STABLE
+    assert (labels[0] == Label.BACKGROUND).all()  # the sky at the top
+    bright = obs.rgb.mean()
+    dark = sim.reset(scenario([grass], lighting={"gain": 0.2}), 0).rgb.mean()
+    assert dark < 0.3 * bright
+
+
+def test_pole_is_seen_by_lidar_and_walking_into_it_collides(sim):
+    obs = sim.reset(scenario(obstacles=[{"kind": "pole", "at": [2.0, 0.0], "radius": 0.1}]), 0)
+    ahead = int(np.argmin(np.abs(obs.range_angles)))
+    assert obs.ranges[ahead] == pytest.approx(2.0 - 0.1, abs=0.1)
+    assert obs.ranges[(ahead + len(obs.ranges) // 2) % len(obs.ranges)] == sim.lidar.max_range
+    for _ in range(10 * 50):
+        sim.step(Command(0.4, 0.0, Gait.TROT))
+        if sim.truth().collided:
+            break
+    assert sim.truth().collided
+
+
+def test_deep_mud_traps_the_robot(sim):
+    deep = {
+        "material": "mud",
+        "rect": [0.8, 20.0, -5.0, 5.0],
+        "physics": {"stiffness": 60.0, "damping": 15.0, "drag": 40.0, "drag_height": 0.12, "friction": 0.35},
+    }
+    sim.reset(scenario([deep]), 0)
+    for _ in range(20 * 50):
+        sim.step(Command(0.4, 0.0, Gait.TROT))
+        if sim.truth().failure:
+            break
+    assert sim.truth().failure in ("stuck", "sunk", "fallen")
+    assert sim.truth().position[0] < 6.0
+
+
+def test_unknown_scenario_and_terrain_are_clear_errors(sim):
+    from amco_cli.errors import UsageError
+
+    with pytest.raises(UsageError, match="unknown scenario 'nope'"):
+        sim.reset("nope", 0)
+    with pytest.raises(UsageError, match="unknown terrain 'lava'"):
+        sim.reset("terrain:lava", 0)
+
+
+def test_motion_blur_follows_body_rotation():
+    from amco_pybullet.sensors import line_kernel
+
+    k = line_kernel(9.0, 0.0)
+    assert k.shape == (9, 9) and k.sum() == pytest.approx(1.0) and np.count_nonzero(k[4]) == 9
+    assert math.isclose(float(k[:, 4].sum()), 1 / 9, rel_tol=1e-5)
