@@ -98,7 +98,8 @@ def collect_images(
 ) -> int:
     """Walk a scenario along a weaving path and write every camera frame with its true label mask.
 
-    Layout: ``rgb/<t>.png``, ``labels/<t>.png`` (AMCO ids), ``rgb/timestamps.csv``.
+    Layout: ``rgb/<t>.png``, ``labels/<t>.png`` (AMCO ids), ``rgb/timestamps.csv``, and
+    ``proprio.csv``: the walk's proprio log at the step rate, with the true terrain and the gait.
     """
     if not hasattr(backend, "truth"):
         raise UsageError("collect-images needs a simulator backend (one with truth())")
@@ -112,6 +113,9 @@ def collect_images(
     t0 = obs.t
     last_t = None
     stamps = ["image,t"]
+    log = io.StringIO()
+    log_w = csv.writer(log, lineterminator="\n")
+    log_w.writerow([*LOG_COLUMNS, "terrain", "gait"])
     phase = rng.uniform(0, 2 * math.pi)
     gait = Gait.TROT
     try:
@@ -123,6 +127,7 @@ def collect_images(
             v = min(COLLECT_SPEED[gait], 0.35)
             obs = backend.step(Command(v, _heading_hold(obs, y_ref), gait))  # type: ignore[attr-defined]
             truth = backend.truth()  # type: ignore[attr-defined]
+            log_w.writerow([*observation_row(obs), truth.terrain, gait.value])
             if truth.failure:
                 break
             if obs.rgb is not None and obs.rgb_t != last_t and truth.labels is not None:
@@ -134,6 +139,7 @@ def collect_images(
             if progress:
                 progress(min(obs.t - t0, seconds), seconds)
         write_text(stage / "rgb" / "timestamps.csv", "\n".join(stamps) + "\n")
+        write_text(stage / "proprio.csv", log.getvalue())
     except BaseException:
         shutil.rmtree(stage, ignore_errors=True)
         raise

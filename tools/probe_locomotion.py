@@ -44,7 +44,7 @@ class Ground:
             gid = p.loadURDF("plane.urdf", physicsClientId=c)
             p.changeDynamics(gid, -1, lateralFriction=0.8, physicsClientId=c)
         elif kind in ("sand", "mud"):
-            half = (10.0, 2.0, 0.25)
+            half = (10.0, 7.0, 0.25)  # wider than the 20 x 4 m world strip so that turning runs stay on it
             col = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=c)
             gid = p.createMultiBody(0, col, basePosition=(0.0, 0.0, -half[2]), physicsClientId=c)
             k, d = (700.0, 150.0) if kind == "sand" else (350.0, 250.0)
@@ -55,7 +55,7 @@ class Ground:
             raise ValueError(kind)
         self.ground_id = gid
 
-    def _rocks(self, seed: int, size=(14.0, 6.0), res=0.025, amp=0.045) -> int:
+    def _rocks(self, seed: int, size=(14.0, 12.0), res=0.025, amp=0.045) -> int:
         c = self.client
         rng = np.random.default_rng(seed)
         nx, ny = round(size[0] / res), round(size[1] / res)
@@ -67,8 +67,12 @@ class Ground:
         field = (field - field.min()) / (field.max() - field.min()) * amp
         self.hf = (field, res, size)
         col = p.createCollisionShape(
-            p.GEOM_HEIGHTFIELD, meshScale=[res, res, 1.0], heightfieldData=field.ravel().tolist(),
-            numHeightfieldRows=nx, numHeightfieldColumns=ny, physicsClientId=c,
+            p.GEOM_HEIGHTFIELD,
+            meshScale=[res, res, 1.0],
+            heightfieldData=field.ravel().tolist(),
+            numHeightfieldRows=nx,
+            numHeightfieldColumns=ny,
+            physicsClientId=c,
         )
         # Bullet centres a heightfield on the middle of its height range
         gid = p.createMultiBody(0, col, basePosition=(0.0, 0.0, amp / 2.0), physicsClientId=c)
@@ -92,7 +96,8 @@ def run(ground: Ground, gait: str, v: float, omega: float, seconds: float = 10.0
     """Walk for ``seconds``; ``schedule`` is an optional list of (t, gait) switches."""
     c = ground.client
     x0 = -4.0 if ground.kind != "rocks" else -5.0
-    robot = A1Robot(c, start_pos=(x0, 0.0, 0.32 + ground.height(x0, 0.0)))
+    y0 = -2.5 * math.copysign(1.0, omega) if omega else 0.0  # turning runs curve back towards y = 0
+    robot = A1Robot(c, start_pos=(x0, y0, 0.32 + ground.height(x0, y0)))
     ctrl = GaitController(TIME_STEP)
     n = round(seconds / TIME_STEP)
     tail = round(min(5.0, seconds / 2) / TIME_STEP)
@@ -115,8 +120,12 @@ def run(ground: Ground, gait: str, v: float, omega: float, seconds: float = 10.0
                 if s.foot_pos[i, 2] < VEG_HEIGHT:
                     vel = st[6]
                     p.applyExternalForce(
-                        robot.body_id, robot.lower_leg_links[i], (-VEG_DRAG * vel[0], -VEG_DRAG * vel[1], 0.0),
-                        st[0], p.WORLD_FRAME, physicsClientId=c,
+                        robot.body_id,
+                        robot.lower_leg_links[i],
+                        (-VEG_DRAG * vel[0], -VEG_DRAG * vel[1], 0.0),
+                        st[0],
+                        p.WORLD_FRAME,
+                        physicsClientId=c,
                     )
         p.stepSimulation(physicsClientId=c)
         qx, qy, qz, qw = s.base_quat
@@ -173,14 +182,22 @@ def main() -> None:
                     flush=True,
                 )
         if args.switch:
-            for a, b in [("trot", "amble"), ("amble", "trot"), ("trot", "crawl"), ("crawl", "trot"),
-                         ("amble", "crawl"), ("crawl", "amble")]:
+            for a, b in [
+                ("trot", "amble"),
+                ("amble", "trot"),
+                ("trot", "crawl"),
+                ("crawl", "trot"),
+                ("amble", "crawl"),
+                ("crawl", "amble"),
+            ]:
                 v = min(COMMANDS[a], COMMANDS[b])
                 sched = [(3.0, b), (6.0, a), (9.0, b)]
                 r = run(ground, a, v, 0.0, 12.0, schedule=sched)
-                print(f"{g:<11}{a + '>' + b:<13}{v:>4.2f}{r['v']:>7.3f}  switch  roll_sd {r['roll_std']:.2f} "
-                      f"pitch_sd {r['pitch_std']:.2f} h_min {r['hmin']:.3f} fell {'YES' if r['fell'] else 'no'}",
-                      flush=True)
+                print(
+                    f"{g:<11}{a + '>' + b:<13}{v:>4.2f}{r['v']:>7.3f}  switch  roll_sd {r['roll_std']:.2f} "
+                    f"pitch_sd {r['pitch_std']:.2f} h_min {r['hmin']:.3f} fell {'YES' if r['fell'] else 'no'}",
+                    flush=True,
+                )
         ground.close()
 
 

@@ -136,9 +136,8 @@ class PybulletBackend:
         for _ in range(int(SETTLE_S / self.dt)):
             self._physics_step(Command.stop())
         st = self.robot.read_state()
-        self.camera = BodyCamera(
-            cid, self.camera_model, self.camera_model.mount_height - float(st.base_pos[2]), self.rng
-        )
+        dz = self.camera_model.mount_height - float(st.base_pos[2])
+        self.camera = BodyCamera(cid, self.camera_model, dz, seed)
         self.sim_t = 0.0
         self.t = 0.0
         return self._observe(st)

@@ -1,26 +1,31 @@
 """A phase-based gait controller for the A1: trot, crawl and amble driven by (v, omega).
 
-Structure (all vectorised over the four legs, order fl, fr, hl, hr):
+Structure (vectorised over the four legs, order fl, fr, hl, hr):
 
-* A master gait clock and one phase per leg, measured from lift-off: a leg swings for ``1 - duty`` of the cycle,
-  then stands.  Gaits differ by frequency, duty factor, swing height and the lift-off time of each leg.  Crawl and
-  amble are the same lateral sequence (hl, fl, hr, fr); a trot is that sequence with the front legs a quarter cycle
-  later, so gait switches only move each leg's phase by at most an eighth of a cycle.  Switches are blended: the leg
-  phases converge on the new offsets through a bounded phase correction, and frequency, duty and swing height are
-  rate-limited.  A swing always finishes with the duration it started with.
-* Foot targets live in the heading frame (yaw only) relative to the trunk centre.  A stance foot moves backwards with
-  the stride velocity (forward, lateral and yaw); a swing foot goes from its lift-off point to a Raibert foothold on a
-  cycloid with a raised-cosine lift.
-* Feedback: a PI speed loop on the measured forward and lateral velocity and on the yaw rate sets the stride
-  velocity (so the measured speed matches the command on soft or draggy ground), a PID on roll and pitch changes the
-  stance leg lengths, and an integrator holds the trunk height above the stance feet.
-* Targets are rotated into the trunk frame (so legs stay vertical on a tilted trunk), converted to joint angles with
-  analytic leg IK, and tracked with joint PD plus a gravity feed-forward on stance legs (τ = Jᵀ f).
+* Gait clock.  A master clock and one phase per leg, counted from lift-off: a leg swings for ``1 - duty`` of the
+  cycle, then stands.  Gaits differ by frequency, duty factor, swing height and ``lag``, the delay from a hind leg's
+  lift-off to that of the fore leg on the same side (0.25: lateral-sequence walk, 0.5: trot).  A swing always keeps
+  the duration it started with.  Gait switches are blended: the leg phases converge on the new offsets through a
+  bounded phase correction (each leg at most ±50 % faster or slower, never backwards), and frequency, duty and
+  swing height are rate-limited, so a switch never makes a leg jump or lift off early.
+* Foot targets, trunk frame, relative to the trunk centre.  A stance foot moves backwards with the stride velocity
+  (forward, lateral, yaw); a swing foot goes from its lift-off point to a Raibert foothold (half the stance stride
+  plus a gain times the velocity error; laterally the measured velocity) on a cycloid with a raised-cosine lift.
+* Feedback.  A PI loop on the measured forward speed and one on the yaw rate set the stride velocity and the
+  differential stride (so that the speed matches the command on soft or draggy ground), a slow integral removes
+  lateral drift, a roll/pitch-rate term (IMU) shortens or lengthens the stance legs, and an integrator holds the trunk
+  height above the stance feet.  Targets in the trunk frame make stiff stance legs level the trunk by themselves.
+* Joints.  Analytic leg IK, joint PD, plus a gravity feed-forward on the stance legs (τ = Jᵀ f, the weight shared
+  over the stance legs, ramped in after touch-down and out before lift-off).
+
+The ``t`` argument of :meth:`GaitController.torques` is accepted for the interface; the controller keeps its own
+clock, advanced by ``control_dt`` per call, which keeps it deterministic.
 """
 
 from __future__ import annotations
 
 import math
+from typing import ClassVar
 
 import numpy as np
 
@@ -29,90 +34,98 @@ from .robot import ABD_OFFSET, CALF_LENGTH, HIP_OFFSETS, KD, KP, THIGH_LENGTH, T
 GAITS = ("trot", "crawl", "amble")
 
 
-
 def liftoff_offsets(lag: float) -> np.ndarray:
-    """Lift-off time of each leg (fl, fr, hl, hr) as a cycle fraction for a lateral-sequence gait whose fore leg
-    lifts ``lag`` after the hind leg of the same side (0.25: walk, 0.5: trot), centred so that changing ``lag``
-    moves the front and the hind legs by the same amount."""
+    """Lift-off time of each leg (fl, fr, hl, hr) as a fraction of the cycle for a lateral-sequence gait whose fore
+    leg lifts ``lag`` after the hind leg of the same side, centred so that changing ``lag`` moves the front and the
+    hind legs by the same amount (trot <-> amble <-> crawl switches move a phase by at most 0.125)."""
     return (np.array([lag, 0.5 + lag, 0.0, 0.5]) - lag / 2.0) % 1.0
 
 
 GAIT_PARAMS: dict[str, dict[str, float]] = {
     "trot": {"freq": 2.5, "duty": 0.55, "lift": 0.07, "lag": 0.5},
-    "amble": {"freq": 1.8, "duty": 0.62, "lift": 0.07, "lag": 0.25},
+    "amble": {"freq": 2.0, "duty": 0.65, "lift": 0.07, "lag": 0.3},
     "crawl": {"freq": 1.2, "duty": 0.8, "lift": 0.07, "lag": 0.25},
 }
 _LIFTOFF = {g: liftoff_offsets(v["lag"]) for g, v in GAIT_PARAMS.items()}
+_LIFTOFF_LISTS = {g: v.tolist() for g, v in _LIFTOFF.items()}
 
 BODY_HEIGHT = 0.27  # trunk centre above the toe-sphere centres (m)
-NOMINAL_FEET = np.array([[0.183, 0.132], [0.183, -0.132], [-0.183, 0.132], [-0.183, -0.132]])  # heading frame
-_HIPS = HIP_OFFSETS - TRUNK_COM  # hip joints relative to the base (inertial) frame
-_LEG_X = NOMINAL_FEET[:, 0].copy()
-_LEG_Y = NOMINAL_FEET[:, 1].copy()
+NOMINAL_FEET = np.array([[0.183, 0.132], [0.183, -0.132], [-0.183, 0.132], [-0.183, -0.132]])  # x, y from the trunk
+_HIPS = HIP_OFFSETS - TRUNK_COM  # hip joints relative to the base (inertial) frame that PyBullet reports
+_NOM = [tuple(r) for r in NOMINAL_FEET.tolist()]
+_HIP_LIST = [(*h, d) for h, d in zip(_HIPS.tolist(), ABD_OFFSET.tolist(), strict=True)]
+_TWO_PI = 2.0 * math.pi
 
 
-def _wrap(x: np.ndarray) -> np.ndarray:
-    """Wrap phase differences into [-0.5, 0.5)."""
-    return (x + 0.5) % 1.0 - 0.5
+def _clip(x: float, lo: float, hi: float) -> float:
+    return lo if x < lo else hi if x > hi else x
 
 
 class GaitController:
-    """Joint torques for a commanded forward speed ``v_cmd`` (m/s) and yaw rate ``omega_cmd`` (rad/s)."""
+    """Joint torques (Spot order) for a commanded forward speed ``v_cmd`` (m/s) and yaw rate ``omega_cmd`` (rad/s)."""
 
-    V_MAX: dict[str, float] = {"trot": 0.6, "amble": 0.5, "crawl": 0.2}  # see tools/probe_locomotion.py
+    # fastest speed each gait held within ±5 % with no fall on every probe ground, straight and turning
+    # (tools/probe_locomotion.py; flat alone: trot 1.0, amble 0.7, crawl 0.35 m/s)
+    V_MAX: ClassVar[dict[str, float]] = {"trot": 0.8, "amble": 0.6, "crawl": 0.3}
 
-    # feedback gains
+    MASS = 12.458  # kg, the A1 URDF
+    # joint gains: stance / swing
+    KP_STANCE = KP
+    KD_STANCE = KD
+    KP_SWING = KP
+    KD_SWING = KD
+    FF_GAIN = 1.0  # fraction of the weight in the stance feed-forward
+    FF_RAMP = 0.15  # fraction of the stance over which the feed-forward ramps in / out
+    # speed / yaw loops
     K_SPEED_P = 0.3
     K_SPEED_I = 1.5
     SPEED_I_MAX = 0.4
+    K_LAT_I = 0.5
     K_YAW_P = 0.3
     K_YAW_I = 1.5
     YAW_I_MAX = 0.6
+    # foot placement
     K_RAIBERT = 0.05
     K_RAIBERT_Y = 0.03
-    K_LAT_I = 0.5
-    K_ATT_P = 0.0
+    # attitude / height (leg-length corrections)
+    K_ATT_P = 0.0  # trunk-frame targets already level the trunk through the stiff stance legs
     K_ATT_I = 0.0
-    K_ATT_D = 0.02
+    K_ATT_D = 0.08
     ATT_I_MAX = 0.25
     K_HEIGHT_I = 2.0
     HEIGHT_I_MAX = 0.05
-    ACCEL = 1.0  # m/s² command ramp
-    ALPHA_ACCEL = 2.0  # rad/s² command ramp
+    # filters and ramps
     VEL_FILTER_TAU = 0.05
     RATE_FILTER_TAU = 0.01
-    ATT_FILTER_TAU = 0.03
-    SYNC_RATE = 1.5  # phase correction per cycle per unit phase error during gait switches
-    DUTY_RATE = 0.5  # per second
-    USE_RP = False
-    FREQ_RATE = 2.0  # Hz per second
+    ACCEL = 1.0  # m/s², command ramp
+    ALPHA_ACCEL = 2.0  # rad/s², command ramp
+    SYNC_RATE = 1.5  # phase correction per unit phase error during gait switches
+    DUTY_RATE = 0.5  # 1/s
+    FREQ_RATE = 2.0  # Hz/s
+    LIFT_RATE = 0.1  # m/s
 
     def __init__(self, control_dt: float = 1 / 500):
         self.dt = float(control_dt)
-        self.kp = KP
-        self.kd = KD
         self.reset()
 
     def reset(self) -> None:
         """Forget all state; the next call starts the requested gait from a four-foot stance."""
         self.gait = ""
         self._start_gait("trot")
-        self.v_ref = 0.0
-        self.feet = NOMINAL_FEET.copy()
-        self.lift_xy = NOMINAL_FEET.copy()
+        self.feet = NOMINAL_FEET.tolist()  # per leg [x, y], trunk frame
+        self.lift_xy = NOMINAL_FEET.tolist()
         self.v_ref = 0.0
         self.w_ref = 0.0
-        self.v_f = np.zeros(2)
+        self.v_f = [0.0, 0.0]
         self.w_f = 0.0
-        self.i_v = np.zeros(2)
+        self.rate_f = [0.0, 0.0]
+        self.i_v = [0.0, 0.0]
         self.i_w = 0.0
-        self.i_att = np.zeros(2)
-        self.rate_f = np.zeros(2)
-        self.att_f = np.zeros(2)
+        self.i_att = [0.0, 0.0]
         self.i_h = 0.0
         self.h_meas = BODY_HEIGHT
-        self.q_des = np.zeros(12)
         self.started = False
+        self.q_des = np.zeros(12)
 
     def _start_gait(self, gait: str) -> None:
         prm = GAIT_PARAMS[gait]
@@ -120,155 +133,175 @@ class GaitController:
         self.duty = prm["duty"]
         self.lift = prm["lift"]
         self.clock = 0.0
-        # leg phase counted from lift-off; every leg starts in stance (phase past its swing part)
-        self.phase = np.maximum((self.clock - _LIFTOFF[gait]) % 1.0, 1.0 - self.duty)
-        self.swing = np.zeros(4, dtype=bool)
-        self.swing_len = np.full(4, 1.0 - self.duty)
+        # every leg starts in stance (its phase past its swing part)
+        self.phase = np.maximum((self.clock - _LIFTOFF[gait]) % 1.0, 1.0 - self.duty).tolist()
+        self.swing = [False] * 4
+        self.swing_len = [1.0 - self.duty] * 4
 
-    # ------------------------------------------------------------------ main entry
+    @property
+    def stance(self) -> np.ndarray:
+        """Planned stance legs (fl, fr, hl, hr)."""
+        return ~np.array(self.swing)
+
     def torques(self, t: float, state: RobotState, v_cmd: float, omega_cmd: float, gait: str) -> np.ndarray:
-        dt = self.dt
-        if gait not in GAIT_PARAMS:
+        """Joint torques (12,), Spot order, unclipped; call once per control step of ``control_dt``."""
+        prm = GAIT_PARAMS.get(gait)
+        if prm is None:
             raise ValueError(f"unknown gait {gait!r}; expected one of {GAITS}")
-        prm = GAIT_PARAMS[gait]
+        dt = self.dt
+        sin, cos, atan2 = math.sin, math.cos, math.atan2
 
-        # --- orientation (rotation matrix from the quaternion), heading frame
-        x, y, z, w = state.base_quat
-        r00 = 1 - 2 * (y * y + z * z)
-        r01 = 2 * (x * y - z * w)
-        r10 = 2 * (x * y + z * w)
-        r11 = 1 - 2 * (x * x + z * z)
-        r20 = 2 * (x * z - y * w)
-        r21 = 2 * (y * z + x * w)
-        r22 = 1 - 2 * (x * x + y * y)
-        yaw = math.atan2(r10, r00)
-        cy, sy = math.cos(yaw), math.sin(yaw)
-        pitch = -math.asin(max(-1.0, min(1.0, r20)))
-        roll = math.atan2(r21, r22)
-        # low-passed attitude: used to keep the legs vertical (placement) and for the attitude P term, so that the
-        # attitude -> joint-target loop acts only below ~5 Hz (at high rates the legs level the trunk mechanically)
-        c_ = dt / (self.ATT_FILTER_TAU + dt)
-        self.att_f[0] += c_ * (roll - self.att_f[0])
-        self.att_f[1] += c_ * (pitch - self.att_f[1])
-        rf, pf = self.att_f
-        cr, sr, cp, sp = math.cos(rf), math.sin(rf), math.cos(pf), math.sin(pf)
-        rp = np.array([[cp, sp * sr, sp * cr], [0.0, cr, -sr], [-sp, cp * sr, cp * cr]])  # Ry(pitch) Rx(roll)
-
-        # --- measured velocities in the heading frame (low-pass)
-        vx_w, vy_w, _ = state.base_lin_vel
+        # --- attitude from the quaternion (ZYX Euler) and velocities in the heading frame
+        x, y, z, w = state.base_quat.tolist()
+        r20 = 2.0 * (x * z - y * w)
+        r21 = 2.0 * (y * z + x * w)
+        r22 = 1.0 - 2.0 * (x * x + y * y)
+        yaw = atan2(2.0 * (x * y + z * w), 1.0 - 2.0 * (y * y + z * z))
+        pitch = -math.asin(_clip(r20, -1.0, 1.0))
+        roll = atan2(r21, r22)
+        cy, sy = cos(yaw), sin(yaw)
+        lvx, lvy, _ = state.base_lin_vel.tolist()
+        awx, awy, awz = state.base_ang_vel.tolist()
         a = dt / (self.VEL_FILTER_TAU + dt)
-        vx = cy * vx_w + sy * vy_w
-        vy = -sy * vx_w + cy * vy_w
-        self.v_f[0] += a * (vx - self.v_f[0])
-        self.v_f[1] += a * (vy - self.v_f[1])
-        self.w_f += a * (state.base_ang_vel[2] - self.w_f)
-        wx_w, wy_w = state.base_ang_vel[0], state.base_ang_vel[1]
+        v_f = self.v_f
+        v_f[0] += a * (cy * lvx + sy * lvy - v_f[0])
+        v_f[1] += a * (-sy * lvx + cy * lvy - v_f[1])
+        self.w_f += a * (awz - self.w_f)
         b = dt / (self.RATE_FILTER_TAU + dt)
-        self.rate_f[0] += b * (cy * wx_w + sy * wy_w - self.rate_f[0])
-        self.rate_f[1] += b * (-sy * wx_w + cy * wy_w - self.rate_f[1])
-        roll_rate, pitch_rate = self.rate_f
+        rate_f = self.rate_f
+        rate_f[0] += b * (cy * awx + sy * awy - rate_f[0])
+        rate_f[1] += b * (-sy * awx + cy * awy - rate_f[1])
 
         # --- command ramps
-        dv = self.ACCEL * dt
-        self.v_ref += max(-dv, min(dv, v_cmd - self.v_ref))
-        dw = self.ALPHA_ACCEL * dt
-        self.w_ref += max(-dw, min(dw, omega_cmd - self.w_ref))
+        self.v_ref += _clip(v_cmd - self.v_ref, -self.ACCEL * dt, self.ACCEL * dt)
+        self.w_ref += _clip(omega_cmd - self.w_ref, -self.ALPHA_ACCEL * dt, self.ALPHA_ACCEL * dt)
 
-        # --- gait parameter blending
+        # --- gait parameters (blended)
         if not self.gait:
             self._start_gait(gait)
         self.gait = gait
-        df = self.FREQ_RATE * dt
-        self.freq += max(-df, min(df, float(prm["freq"]) - self.freq))
-        dd = self.DUTY_RATE * dt
-        self.duty += max(-dd, min(dd, float(prm["duty"]) - self.duty))
-        self.lift += max(-0.1 * dt, min(0.1 * dt, float(prm["lift"]) - self.lift))
-        freq = self.freq
+        self.freq += _clip(prm["freq"] - self.freq, -self.FREQ_RATE * dt, self.FREQ_RATE * dt)
+        self.duty += _clip(prm["duty"] - self.duty, -self.DUTY_RATE * dt, self.DUTY_RATE * dt)
+        self.lift += _clip(prm["lift"] - self.lift, -self.LIFT_RATE * dt, self.LIFT_RATE * dt)
+        freq, duty = self.freq, self.duty
+        self.clock = clock = (self.clock + freq * dt) % 1.0
+        offsets = _LIFTOFF_LISTS[gait]
 
-        # --- phases and events
-        self.clock = (self.clock + freq * dt) % 1.0
-        err = _wrap((self.clock - _LIFTOFF[gait]) - self.phase)
-        rate = 1.0 + np.minimum(np.maximum(self.SYNC_RATE * err, -0.5), 0.5)
-        ph = self.phase + freq * dt * rate
-        liftoff = ph >= 1.0
-        ph -= liftoff
-        self.phase = ph
-        if liftoff.any():
-            self.swing |= liftoff
-            self.swing_len[liftoff] = 1.0 - self.duty
-            self.lift_xy[liftoff] = self.feet[liftoff]
-        sw_prog = ph / self.swing_len
-        touchdown = self.swing & (sw_prog >= 1.0)
-        if touchdown.any():
-            self.swing &= ~touchdown
-        swing = self.swing
-        stance = ~swing
-
-        # --- speed / yaw loops -> stride velocity
-        ev = np.array([self.v_ref - self.v_f[0], -self.v_f[1]])
+        # --- speed, lateral and yaw loops -> stride velocity
+        ev = self.v_ref - v_f[0]
         ew = self.w_ref - self.w_f
-        if self.started or abs(v_cmd) + abs(omega_cmd) > 0.0:
+        if self.started or v_cmd != 0.0 or omega_cmd != 0.0:
             self.started = True
-            self.i_v[0] += self.K_SPEED_I * ev[0] * dt
-            self.i_v[1] += self.K_LAT_I * ev[1] * dt
-            np.clip(self.i_v, -self.SPEED_I_MAX, self.SPEED_I_MAX, out=self.i_v)
-            self.i_w = max(-self.YAW_I_MAX, min(self.YAW_I_MAX, self.i_w + self.K_YAW_I * ew * dt))
-        vs = np.array([self.v_ref + self.K_SPEED_P * ev[0], 0.0]) + self.i_v
+            self.i_v[0] = _clip(self.i_v[0] + self.K_SPEED_I * ev * dt, -self.SPEED_I_MAX, self.SPEED_I_MAX)
+            self.i_v[1] = _clip(self.i_v[1] - self.K_LAT_I * v_f[1] * dt, -self.SPEED_I_MAX, self.SPEED_I_MAX)
+            self.i_w = _clip(self.i_w + self.K_YAW_I * ew * dt, -self.YAW_I_MAX, self.YAW_I_MAX)
+        vsx = self.v_ref + self.K_SPEED_P * ev + self.i_v[0]
+        vsy = self.i_v[1]
         ws = self.w_ref + self.K_YAW_P * ew + self.i_w
+        half = 0.5 * duty / freq
+        rx = half * vsx + self.K_RAIBERT * (v_f[0] - self.v_ref)  # Raibert foothold offsets
+        ry = (half + self.K_RAIBERT_Y) * v_f[1]
 
-        # stance-foot velocity relative to the trunk: -(v + w x p)
-        feet = self.feet
-        ux = -vs[0] + ws * feet[:, 1]
-        uy = -vs[1] - ws * feet[:, 0]
-        t_st = self.duty / freq
-        # stance: integrate
-        feet[:, 0] += np.where(stance, ux * dt, 0.0)
-        feet[:, 1] += np.where(stance, uy * dt, 0.0)
-        # swing: cycloid towards the Raibert foothold
-        s = np.minimum(sw_prog, 1.0)
-        tgt_x = _LEG_X - 0.5 * t_st * (-vs[0] + ws * _LEG_Y) + self.K_RAIBERT * (self.v_f[0] - self.v_ref)
-        tgt_y = _LEG_Y + 0.5 * t_st * (self.v_f[1] + ws * _LEG_X) + self.K_RAIBERT_Y * self.v_f[1]
-        sig = s - np.sin(2 * np.pi * s) / (2 * np.pi)
-        feet[:, 0] = np.where(swing, self.lift_xy[:, 0] + (tgt_x - self.lift_xy[:, 0]) * sig, feet[:, 0])
-        feet[:, 1] = np.where(swing, self.lift_xy[:, 1] + (tgt_y - self.lift_xy[:, 1]) * sig, feet[:, 1])
+        # --- height hold: trunk above the planned-stance feet that touch the ground
+        contact = state.foot_contact.tolist()
+        foot_z = state.foot_pos[:, 2].tolist()
+        n, hs = 0, 0.0
+        for i in range(4):
+            if contact[i] and not self.swing[i]:
+                n += 1
+                hs += foot_z[i]
+        if n:
+            self.h_meas = float(state.base_pos[2]) - hs / n
+            self.i_h = _clip(
+                self.i_h + self.K_HEIGHT_I * (BODY_HEIGHT - self.h_meas) * dt, -self.HEIGHT_I_MAX, self.HEIGHT_I_MAX
+            )
+        # attitude feedback -> stance leg lengths
+        if self.K_ATT_I:
+            self.i_att[0] = _clip(self.i_att[0] + self.K_ATT_I * roll * dt, -self.ATT_I_MAX, self.ATT_I_MAX)
+            self.i_att[1] = _clip(self.i_att[1] + self.K_ATT_I * pitch * dt, -self.ATT_I_MAX, self.ATT_I_MAX)
+        c_roll = self.K_ATT_P * roll + self.i_att[0] + self.K_ATT_D * rate_f[0]
+        c_pitch = self.K_ATT_P * pitch + self.i_att[1] + self.K_ATT_D * rate_f[1]
+        z0 = -(BODY_HEIGHT + self.i_h)
+        lift = self.lift
 
-        # --- attitude and height feedback -> leg lengths
-        n_st = 0
-        hsum = 0.0
-        fz = state.foot_pos[:, 2]
-        contact = state.foot_contact & stance
-        if contact.any():
-            n_st = int(contact.sum())
-            hsum = float(state.base_pos[2] * n_st - fz[contact].sum())
-            self.h_meas = hsum / n_st
-            self.i_h = max(-self.HEIGHT_I_MAX, min(self.HEIGHT_I_MAX, self.i_h + self.K_HEIGHT_I * (BODY_HEIGHT - self.h_meas) * dt))
-        self.i_att[0] = max(-self.ATT_I_MAX, min(self.ATT_I_MAX, self.i_att[0] + self.K_ATT_I * roll * dt))
-        self.i_att[1] = max(-self.ATT_I_MAX, min(self.ATT_I_MAX, self.i_att[1] + self.K_ATT_I * pitch * dt))
-        c_roll = self.K_ATT_P * rf + self.i_att[0] + self.K_ATT_D * roll_rate
-        c_pitch = self.K_ATT_P * pf + self.i_att[1] + self.K_ATT_D * pitch_rate
-        zc = -(BODY_HEIGHT + self.i_h) + c_roll * _LEG_Y - c_pitch * _LEG_X
-        zc = zc + np.where(swing, self.lift * 0.5 * (1.0 - np.cos(2 * np.pi * s)), 0.0)
-
-        # --- heading frame -> trunk frame, relative to each hip
-        ph_ = np.empty((4, 3))
-        ph_[:, 0] = feet[:, 0]
-        ph_[:, 1] = feet[:, 1]
-        ph_[:, 2] = zc
-        leg = (ph_ @ rp if self.USE_RP else ph_) - _HIPS
-
-        # --- analytic IK
-        lx, ly, lz = leg[:, 0], leg[:, 1], leg[:, 2]
-        d = ABD_OFFSET
-        r2 = np.maximum(ly * ly + lz * lz - d * d, 1e-6)
-        zp = -np.sqrt(r2)
-        hx = np.arctan2(lz, ly) - np.arctan2(zp, d)
+        # --- per leg: phase, foot target, IK
+        phase, swing, swing_len, feet, lift_xy = self.phase, self.swing, self.swing_len, self.feet, self.lift_xy
+        sync, fdt = self.SYNC_RATE, freq * dt
         l1, l2 = THIGH_LENGTH, CALF_LENGTH
-        c2 = np.minimum(np.maximum((lx * lx + r2 - l1 * l1 - l2 * l2) / (2 * l1 * l2), -1.0), 0.999)
-        kn = -np.arccos(c2)
-        s2 = np.sin(kn)
-        hy = np.arctan2(-lx, -zp) - np.arctan2(l2 * s2, l1 + l2 * c2)
-        q_des = self.q_des
-        q_des[0::3] = hx
-        q_des[1::3] = hy
-        q_des[2::3] = kn
-        return self.kp * (q_des - state.q) - self.kd * state.dq
+        k_ik = 1.0 / (2.0 * l1 * l2)
+        q_des = [0.0] * 12
+        legs = [None] * 4
+        wsum = 0.0
+        inv_ramp = 1.0 / self.FF_RAMP
+        for i in range(4):
+            err = (clock - offsets[i] - phase[i] + 0.5) % 1.0 - 0.5
+            ph = phase[i] + fdt * (1.0 + _clip(sync * err, -0.5, 0.5))
+            foot = feet[i]
+            if ph >= 1.0:  # lift-off
+                ph -= 1.0
+                swing[i] = True
+                swing_len[i] = 1.0 - duty
+                lift_xy[i] = [foot[0], foot[1]]
+            phase[i] = ph
+            s = ph / swing_len[i]
+            if swing[i] and s >= 1.0:  # touch-down
+                swing[i] = False
+            nx, ny = _NOM[i]
+            if swing[i]:
+                sig = s - sin(_TWO_PI * s) / _TWO_PI
+                lx0, ly0 = lift_xy[i]
+                fx = lx0 + (nx + rx - ws * half * ny - lx0) * sig
+                fy = ly0 + (ny + ry + ws * half * nx - ly0) * sig
+                dz = 0.5 * lift * (1.0 - cos(_TWO_PI * s))
+                wgt = 0.0
+            else:
+                fx0, fy0 = foot
+                fx = fx0 + (ws * fy0 - vsx) * dt
+                fy = fy0 + (-ws * fx0 - vsy) * dt
+                dz = 0.0
+                u = (ph - swing_len[i]) / (1.0 - swing_len[i])
+                wgt = _clip(min(u, 1.0 - u) * inv_ramp, 0.1, 1.0)
+            foot[0] = fx
+            foot[1] = fy
+            hxo, hyo, hzo, d = _HIP_LIST[i]
+            lx = fx - hxo
+            ly = fy - hyo
+            lz = z0 + c_roll * ny - c_pitch * nx + dz - hzo
+            r2 = ly * ly + lz * lz - d * d
+            zp = -math.sqrt(r2 if r2 > 1e-6 else 1e-6)
+            hx = atan2(lz, ly) - atan2(zp, d)
+            c2 = _clip((lx * lx + r2 - (l1 * l1 + l2 * l2)) * k_ik, -1.0, 0.999)
+            kn = -math.acos(c2)
+            hy = atan2(-lx, -zp) - atan2(l2 * sin(kn), l1 + l2 * c2)
+            q_des[3 * i] = hx
+            q_des[3 * i + 1] = hy
+            q_des[3 * i + 2] = kn
+            legs[i] = (lx, ly, lz, zp, hx, hy + kn, wgt)
+            wsum += wgt
+
+        # --- joint PD + gravity feed-forward on the stance legs: tau = J^T F, F = foot force on the ground
+        self.q_des[:] = q_des
+        q = state.q.tolist()
+        dq = state.dq.tolist()
+        tau = [0.0] * 12
+        fscale = self.FF_GAIN * self.MASS * 9.81 / wsum if wsum > 0.0 else 0.0
+        kps, kds, kpw, kdw = self.KP_STANCE, self.KD_STANCE, self.KP_SWING, self.KD_SWING
+        for i in range(4):
+            lx, ly, lz, zp, hx, a12, wgt = legs[i]
+            j = 3 * i
+            if swing[i]:
+                kp, kd = kpw, kdw
+                t0 = t1 = t2 = 0.0
+            else:
+                kp, kd = kps, kds
+                f = wgt * fscale
+                gx, gy, gz = -f * r20, -f * r21, -f * r22
+                sphi, cphi = sin(hx), cos(hx)
+                s12, c12 = sin(a12), cos(a12)
+                t0 = ly * gz - lz * gy
+                t1 = zp * gx + lx * (sphi * gy - cphi * gz)
+                t2 = l2 * (s12 * (cphi * gz - sphi * gy) - c12 * gx)
+            tau[j] = t0 + kp * (q_des[j] - q[j]) - kd * dq[j]
+            tau[j + 1] = t1 + kp * (q_des[j + 1] - q[j + 1]) - kd * dq[j + 1]
+            tau[j + 2] = t2 + kp * (q_des[j + 2] - q[j + 2]) - kd * dq[j + 2]
+        return np.array(tau)

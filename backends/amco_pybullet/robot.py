@@ -52,7 +52,7 @@ class RobotState:
     q: np.ndarray = field(default_factory=lambda: np.zeros(12))
     dq: np.ndarray = field(default_factory=lambda: np.zeros(12))
     tau: np.ndarray = field(default_factory=lambda: np.zeros(12))
-    base_pos: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    base_pos: np.ndarray = field(default_factory=lambda: np.zeros(3))  # trunk inertial frame (COM), world
     base_quat: np.ndarray = field(default_factory=lambda: np.array([0.0, 0.0, 0.0, 1.0]))  # x, y, z, w
     base_lin_vel: np.ndarray = field(default_factory=lambda: np.zeros(3))  # world frame
     base_ang_vel: np.ndarray = field(default_factory=lambda: np.zeros(3))  # world frame
@@ -93,7 +93,11 @@ class A1Robot:
         )
         for link in self.foot_links:
             p.changeDynamics(
-                self.body_id, link, lateralFriction=FOOT_FRICTION, spinningFriction=0.0, rollingFriction=0.0,
+                self.body_id,
+                link,
+                lateralFriction=FOOT_FRICTION,
+                spinningFriction=0.0,
+                rollingFriction=0.0,
                 physicsClientId=client,
             )
         for j in range(-1, p.getNumJoints(self.body_id, physicsClientId=client)):
@@ -137,7 +141,7 @@ class A1Robot:
         dq = np.fromiter((s[1] for s in js), float, 12)
         pos, quat = p.getBasePositionAndOrientation(self.body_id, physicsClientId=c)
         lin, ang = p.getBaseVelocity(self.body_id, physicsClientId=c)
-        ls = p.getLinkStates(self.body_id, self.foot_links, physicsClientId=c)
+        ls = p.getLinkStates(self.body_id, self.foot_links, computeForwardKinematics=1, physicsClientId=c)
         foot_pos = np.array([s[4] for s in ls])
         contact = np.zeros(4, dtype=bool)
         for cp in p.getContactPoints(bodyA=self.body_id, physicsClientId=c):
@@ -147,6 +151,13 @@ class A1Robot:
             if i is not None:
                 contact[i] = True
         return RobotState(
-            q=q, dq=dq, tau=self._tau.copy(), base_pos=np.array(pos), base_quat=np.array(quat),
-            base_lin_vel=np.array(lin), base_ang_vel=np.array(ang), foot_contact=contact, foot_pos=foot_pos,
+            q=q,
+            dq=dq,
+            tau=self._tau.copy(),
+            base_pos=np.array(pos),
+            base_quat=np.array(quat),
+            base_lin_vel=np.array(lin),
+            base_ang_vel=np.array(ang),
+            foot_contact=contact,
+            foot_pos=foot_pos,
         )

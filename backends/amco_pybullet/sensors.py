@@ -52,11 +52,11 @@ class BodyCamera:
     motion blur along the body's rotation during the exposure are applied to the RGB only.
     """
 
-    def __init__(self, client: int, cam: PinholeCamera, dz: float, rng: np.random.Generator) -> None:
+    def __init__(self, client: int, cam: PinholeCamera, dz: float, seed: int) -> None:
         self.client = client
+        cv2.setRNGSeed(seed)
         self.cam = cam
         self.dz = dz
-        self.rng = rng
         self.proj = projection_matrix(cam)
         th = math.radians(cam.pitch_deg)
         self.forward_b = np.array([math.cos(th), 0.0, -math.sin(th)])
@@ -100,21 +100,25 @@ class BodyCamera:
         seg = np.asarray(seg, dtype=np.int64).reshape(h, w)
         labels = label_lut[np.clip(seg + 1, 0, len(label_lut) - 1)]
         img = rgba[..., :3].astype(np.float32)
-        sky = seg < 0
-        img[sky] = self.sky[sky]
-        # Motion blur: the image moves by f·ω·T pixels during the exposure (yaw → u, pitch → v).
+        np.copyto(img, self.sky, where=(seg < 0)[..., None])
+        # Motion blur: the image moves by f·Δθ during the exposure, where Δθ is the extent of the
+        # body's rotation (rates integrated over the exposure): pitch → v, yaw → u, roll → around.
         rates = np.atleast_2d(body_rates)
-        rms = np.sqrt((rates**2).mean(axis=0)) * np.sign(rates.mean(axis=0) + 1e-12)
-        du = self.cam.fx * rms[2] * exposure_s
-        dv = self.cam.fy * rms[1] * exposure_s
-        roll = 0.5 * math.hypot(w, h) * abs(rms[0]) * exposure_s
+        angle = np.cumsum(rates, axis=0) * (exposure_s / len(rates))
+        extent = np.ptp(np.vstack([np.zeros(3), angle]), axis=0)
+        net = angle[-1]
+        du = self.cam.fx * extent[2] * (1.0 if net[2] >= 0 else -1.0)
+        dv = self.cam.fy * extent[1] * (1.0 if net[1] >= 0 else -1.0)
+        roll = 0.38 * math.hypot(w, h) * extent[0]  # mean distance of a pixel from the centre
         length = math.hypot(du, dv) + roll
         if length >= 1.0:
-            img = cv2.filter2D(
-                img, -1, line_kernel(length, math.degrees(math.atan2(dv, du))), borderType=cv2.BORDER_REFLECT
-            )
-        noise = self.rng.normal(0.0, 1.5 + 6.0 * (1.0 - min(gain, 1.0)), img.shape).astype(np.float32)
-        out = np.clip(img * gain + noise, 0, 255).astype(np.uint8)
+            kernel = line_kernel(length, math.degrees(math.atan2(dv, du)))
+            img = cv2.filter2D(img, -1, kernel, borderType=cv2.BORDER_REFLECT)
+        noise = np.empty_like(img)
+        cv2.randn(noise, 0.0, 1.5 + 6.0 * (1.0 - min(gain, 1.0)))  # seeded per episode: cv2.setRNGSeed
+        img *= gain
+        img += noise
+        out = np.clip(img, 0, 255).astype(np.uint8)
         return Frame(t, out, labels.astype(np.uint8), gain, length)
 
 

@@ -58,6 +58,11 @@ def make_texture(pattern: str, color: list[int] | tuple[int, ...], contrast: flo
     else:
         raise ValueError(f"unknown texture pattern {pattern!r}")
     v = v / (np.abs(v).max() + 1e-12)
+    # Crisp grains (aggregate, sand grains, pebble rims): hard-edged specks that stay sharp when
+    # the texture is magnified, as a real surface photographed in focus does.
+    specks = _periodic_noise(rng, 1.2)
+    crisp = (specks > 1.0).astype(float) - (specks < -1.0).astype(float)
     tint = rng.normal(0.0, 0.04) + rng.normal(0.0, 0.01, 3)  # per-seed brightness and hue jitter
-    rgb = base[None, None, :] * (1.0 + contrast * v[..., None] + tint[None, None, :])
+    shade = contrast * v + max(contrast, 0.3) * crisp
+    rgb = base[None, None, :] * (1.0 + shade[..., None] + tint[None, None, :])
     return np.clip(rgb, 0, 255).astype(np.uint8)

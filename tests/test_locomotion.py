@@ -1,0 +1,142 @@
+"""The A1 robot wrapper and the gait controller on flat ground (PyBullet DIRECT, a few seconds simulated each)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pybullet as p
+import pybullet_data
+import pytest
+from amco_pybullet.locomotion import GaitController
+from amco_pybullet.robot import SPOT_ORDER, STAND_Q, TIME_STEP, TORQUE_LIMIT, A1Robot, configure_physics
+
+COMMANDS = {"trot": 0.5, "amble": 0.4, "crawl": 0.2}
+
+
+@pytest.fixture()
+def world():
+    c = p.connect(p.DIRECT)
+    configure_physics(c)
+    p.setAdditionalSearchPath(pybullet_data.getDataPath(), physicsClientId=c)
+    plane = p.loadURDF("plane.urdf", physicsClientId=c)
+    p.changeDynamics(plane, -1, lateralFriction=0.8, physicsClientId=c)
+    yield c
+    p.disconnect(c)
+
+
+def walk(c: int, seconds: float, v: float, omega: float, gait, start_yaw: float = 0.0) -> np.ndarray:
+    """Walk and log (vx heading frame, yaw rate, roll, pitch, z, x, y) per step; ``gait`` may be a function of t."""
+    robot = A1Robot(c, start_yaw=start_yaw)
+    ctrl = GaitController(TIME_STEP)
+    n = round(seconds / TIME_STEP)
+    log = np.zeros((n, 7))
+    for k in range(n):
+        t = k * TIME_STEP
+        s = robot.read_state()
+        g = gait(t) if callable(gait) else gait
+        robot.apply_torques(ctrl.torques(t, s, v, omega, g))
+        p.stepSimulation(physicsClientId=c)
+        roll, pitch, yaw = p.getEulerFromQuaternion(s.base_quat)
+        vx = math.cos(yaw) * s.base_lin_vel[0] + math.sin(yaw) * s.base_lin_vel[1]
+        log[k] = (vx, s.base_ang_vel[2], roll, pitch, s.base_pos[2], s.base_pos[0], s.base_pos[1])
+    p.removeBody(robot.body_id, physicsClientId=c)
+    return log
+
+
+def assert_upright(log: np.ndarray) -> None:
+    assert log[:, 4].min() > 0.2
+    assert np.abs(log[:, 2:4]).max() < math.radians(25)
+
+
+def test_spot_order_names_and_links(world):
+    robot = A1Robot(world)
+    assert len(SPOT_ORDER) == 12 and SPOT_ORDER[:3] == ("fl.hx", "fl.hy", "fl.kn") and SPOT_ORDER[-1] == "hr.kn"
+    a1 = {"fl": "FL", "fr": "FR", "hl": "RL", "hr": "RR"}
+    part = {"hx": "hip", "hy": "upper", "kn": "lower"}
+    for name, j in zip(SPOT_ORDER, robot.joint_ids, strict=True):
+        leg, joint = name.split(".")
+        assert p.getJointInfo(robot.body_id, j, physicsClientId=world)[1].decode() == f"{a1[leg]}_{part[joint]}_joint"
+    for leg, toe, calf in zip(("fl", "fr", "hl", "hr"), robot.foot_links, robot.lower_leg_links, strict=True):
+        assert p.getJointInfo(robot.body_id, toe, physicsClientId=world)[12].decode() == f"{a1[leg]}_toe"
+        assert p.getJointInfo(robot.body_id, calf, physicsClientId=world)[12].decode() == f"{a1[leg]}_lower"
+    assert 12.0 < robot.MASS < 13.0
+
+
+def test_moving_one_joint_moves_the_expected_foot(world):
+    robot = A1Robot(world, start_pos=(0.0, 0.0, 1.0))
+
+    def feet(q):
+        for j, qq in zip(robot.joint_ids, q, strict=True):
+            p.resetJointState(robot.body_id, j, float(qq), physicsClientId=world)
+        ls = p.getLinkStates(robot.body_id, robot.foot_links, computeForwardKinematics=1, physicsClientId=world)
+        return np.array([s[4] for s in ls])
+
+    base = feet(STAND_Q)
+    assert (base[[0, 1], 0] > 0).all() and (base[[2, 3], 0] < 0).all()  # fl, fr in front
+    assert (base[[0, 2], 1] > 0).all() and (base[[1, 3], 1] < 0).all()  # fl, hl on the left
+    for i, name in enumerate(SPOT_ORDER):
+        q = STAND_Q.copy()
+        q[i] += 0.3
+        moved = np.linalg.norm(feet(q) - base, axis=1) > 1e-3
+        assert moved.tolist() == [k == i // 3 for k in range(4)], name
+    # signs: +hx moves the foot to +y on both sides, +hy swings the foot backwards
+    q = STAND_Q.copy()
+    q[SPOT_ORDER.index("fr.hx")] += 0.2
+    q[SPOT_ORDER.index("hl.hy")] += 0.2
+    d = feet(q) - base
+    assert d[1, 1] > 0.02 and d[2, 0] < -0.02
+
+
+def test_read_state_and_torque_clip(world):
+    robot = A1Robot(world)
+    for _ in range(300):
+        s = robot.read_state()
+        robot.apply_torques(200.0 * (STAND_Q - s.q) - 3.0 * s.dq)
+        p.stepSimulation(physicsClientId=world)
+    s = robot.read_state()
+    assert s.q.shape == s.dq.shape == s.tau.shape == (12,)
+    assert s.foot_pos.shape == (4, 3) and s.foot_contact.dtype == bool
+    assert s.foot_contact.all()
+    assert 0.25 < s.base_pos[2] < 0.33
+    tau = robot.apply_torques(np.full(12, 100.0))
+    assert np.allclose(tau, TORQUE_LIMIT)
+    assert np.allclose(robot.read_state().tau, TORQUE_LIMIT)
+
+
+@pytest.mark.parametrize("gait", ["trot", "amble", "crawl"])
+def test_gait_tracks_speed_on_flat(world, gait):
+    v = COMMANDS[gait]
+    log = walk(world, 6.0, v, 0.0, gait)
+    assert_upright(log)
+    mean_v = log[round(1.0 / TIME_STEP) :, 0].mean()
+    assert abs(mean_v - v) < 0.25 * v, mean_v
+
+
+@pytest.mark.parametrize("omega", [0.3, -0.3])
+def test_turn_rate(world, omega):
+    log = walk(world, 5.0, 0.3, omega, "trot", start_yaw=0.5)
+    assert_upright(log)
+    w = log[round(1.5 / TIME_STEP) :, 1].mean()
+    assert np.sign(w) == np.sign(omega) and abs(w - omega) < 0.35 * abs(omega), w
+
+
+def test_gait_switches_while_walking(world):
+    def gait(t):
+        return "trot" if t < 2.0 else "amble" if t < 4.0 else "crawl" if t < 6.0 else "trot"
+
+    log = walk(world, 8.0, 0.2, 0.0, gait)
+    assert_upright(log)
+    assert abs(log[-round(1.0 / TIME_STEP) :, 0].mean() - 0.2) < 0.05
+
+
+def test_deterministic(world):
+    a = walk(world, 1.5, 0.4, 0.1, "amble")
+    b = walk(world, 1.5, 0.4, 0.1, "amble")
+    assert np.array_equal(a, b)
+
+
+def test_unknown_gait_rejected(world):
+    robot = A1Robot(world)
+    with pytest.raises(ValueError):
+        GaitController().torques(0.0, robot.read_state(), 0.1, 0.0, "gallop")
