@@ -147,6 +147,9 @@ def collect_cmd(
     backend: Annotated[str, typer.Option("--backend", help="A simulator backend.")] = "pybullet",
     seed: Annotated[list[int] | None, typer.Option("--seed", help="Seed(s); repeatable.")] = None,
     speed: Annotated[float | None, typer.Option("--speed", help="Forward speed (default: per gait).")] = None,
+    features_only: Annotated[
+        bool, typer.Option("--features-only", help="Log only the configured feature signals (small files).")
+    ] = False,
     config: ConfigOpt = None,
     set_: SetOpt = None,
 ) -> None:
@@ -172,7 +175,8 @@ def collect_cmd(
                 def report(done: float, total: float, k: int = k, t: str = t, g: Gait = g) -> None:
                     prog.update(task, completed=k * seconds + min(done, seconds), item=f"{t}/{g.value}")
 
-                path = collect_proprio(sim, t, g, seconds, out, s, speed, report)
+                cols = cfg.perception.features.signals if features_only else None
+                path = collect_proprio(sim, t, g, seconds, out, s, speed, report, cols)
                 console.print(f"wrote {path}")
     finally:
         sim.close()
@@ -185,10 +189,14 @@ def collect_images_cmd(
     out: Annotated[Path | None, typer.Option("--out", help="Run directory (new or empty).")] = None,
     backend: Annotated[str, typer.Option("--backend", help="A simulator backend.")] = "pybullet",
     seed: Annotated[int | None, typer.Option("--seed")] = None,
+    every: Annotated[float, typer.Option("--every", help="Keep a frame at most every this many seconds.")] = 0.0,
+    features_only: Annotated[
+        bool, typer.Option("--features-only", help="Log only the configured feature signals (small files).")
+    ] = False,
     config: ConfigOpt = None,
     set_: SetOpt = None,
 ) -> None:
-    """Write (RGB, label) pairs from simulator walks, for segmenter training."""
+    """Write (RGB, label) pairs and the walk's proprio log from simulator walks."""
     from .collect import collect_images
     from .io import make_run_dir, write_text
 
@@ -205,7 +213,8 @@ def collect_images_cmd(
                 def report(done: float, total: float, k: int = k, name: str = name) -> None:
                     prog.update(task, completed=k * seconds + done, item=name)
 
-                n = collect_images(sim, name, seconds, sub, s + k, report)
+                cols = cfg.perception.features.signals if features_only else None
+                n = collect_images(sim, name, seconds, sub, s + k, report, cols, every)
                 console.print(f"{name}: {n} frames → {sub}")
     finally:
         sim.close()

@@ -13,6 +13,7 @@ from pathlib import Path
 import numpy as np
 
 from .errors import DataError, UsageError
+from .features import observation_signals
 from .io import write_png, write_text
 from .types import JOINT_NAMES, LEGS, Command, Gait, Observation
 
@@ -33,8 +34,10 @@ LOG_COLUMNS = (
 Progress = Callable[[float, float], None]
 
 
-def observation_row(obs: Observation) -> list[str]:
-    """One log row (without labels) from an observation."""
+def observation_row(obs: Observation, columns: list[str] | None = None) -> list[str]:
+    """One log row (without labels) from an observation: every column, or only ``columns``."""
+    if columns is not None:
+        return [f"{obs.t:.4f}", *(f"{v:.5g}" for v in observation_signals(obs, columns))]
     vals = [f"{obs.t:.4f}"]
     for arr in (obs.joint_position, obs.joint_velocity, obs.joint_torque):
         vals += [f"{v:.5g}" for v in arr]
@@ -58,8 +61,12 @@ def collect_proprio(
     seed: int = 0,
     speed: float | None = None,
     progress: Progress | None = None,
+    columns: list[str] | None = None,
 ) -> Path:
-    """Walk straight on one terrain with one gait and write a labelled proprio log (CSV)."""
+    """Walk one terrain with one gait and write a labelled proprio log (CSV).
+
+    ``columns``: only these signals (e.g. the feature signals), for small logs; default every one.
+    """
     if seconds <= 0:
         raise UsageError("--seconds must be positive")
     if not hasattr(backend, "truth"):
@@ -69,17 +76,21 @@ def collect_proprio(
     t0 = obs.t
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
-    w.writerow([*LOG_COLUMNS, "terrain", "gait"])
+    w.writerow([*(LOG_COLUMNS if columns is None else ["t", *columns]), "terrain", "gait"])
     rows = 0
     while obs.t - t0 < WARMUP_S + seconds:
-        obs = backend.step(Command(v, _heading_hold(obs), gait))  # type: ignore[attr-defined]
+        # Weave gently (±0.8 m over 6 m) and vary the speed by ±10 %, the same on every terrain:
+        # the logs then cover the turns and speed changes that navigation makes.
+        y_ref = 0.8 * math.sin(2 * math.pi * obs.pose[0] / 6.0)
+        v_now = v * (1.0 + 0.1 * math.sin(2 * math.pi * (obs.t - t0) / 7.0))
+        obs = backend.step(Command(v_now, _heading_hold(obs, y_ref), gait))  # type: ignore[attr-defined]
         truth = backend.truth()  # type: ignore[attr-defined]
         if truth.failure:
             raise DataError(
                 f"collection on {terrain} with {gait.value} ended: the robot {truth.failure} at t={obs.t:.1f} s"
             )
         if obs.t - t0 >= WARMUP_S:
-            w.writerow([*observation_row(obs), terrain, gait.value])
+            w.writerow([*observation_row(obs, columns), terrain, gait.value])
             rows += 1
         if progress:
             progress(min(obs.t - t0, WARMUP_S + seconds), WARMUP_S + seconds)
@@ -95,6 +106,8 @@ def collect_images(
     out_dir: str | Path,
     seed: int = 0,
     progress: Progress | None = None,
+    columns: list[str] | None = None,
+    every_s: float = 0.0,
 ) -> int:
     """Walk a scenario along a weaving path and write every camera frame with its true label mask.
 
@@ -115,7 +128,7 @@ def collect_images(
     stamps = ["image,t"]
     log = io.StringIO()
     log_w = csv.writer(log, lineterminator="\n")
-    log_w.writerow([*LOG_COLUMNS, "terrain", "gait"])
+    log_w.writerow([*(LOG_COLUMNS if columns is None else ["t", *columns]), "terrain", "gait"])
     phase = rng.uniform(0, 2 * math.pi)
     gait = Gait.TROT
     try:
@@ -127,10 +140,11 @@ def collect_images(
             v = min(COLLECT_SPEED[gait], 0.35)
             obs = backend.step(Command(v, _heading_hold(obs, y_ref), gait))  # type: ignore[attr-defined]
             truth = backend.truth()  # type: ignore[attr-defined]
-            log_w.writerow([*observation_row(obs), truth.terrain, gait.value])
+            log_w.writerow([*observation_row(obs, columns), truth.terrain, gait.value])
             if truth.failure:
                 break
-            if obs.rgb is not None and obs.rgb_t != last_t and truth.labels is not None:
+            due = last_t is None or obs.rgb_t >= last_t + every_s - 1e-6
+            if obs.rgb is not None and obs.rgb_t != last_t and due and truth.labels is not None:
                 last_t = obs.rgb_t
                 name = f"{obs.rgb_t:09.3f}"
                 write_png(stage / "rgb" / f"{name}.png", obs.rgb)

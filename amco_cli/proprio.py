@@ -52,7 +52,7 @@ class EllipseModel:
     hop_s: float
     reference: tuple[Label, Gait]
     ref_mean: np.ndarray  # (F,)
-    ref_std: np.ndarray  # (F,)
+    scale: np.ndarray  # (F,) pooled standard deviation of each feature
     components: np.ndarray  # (2, F)
     explained_variance_ratio: np.ndarray  # (2,)
     confidence: float
@@ -83,13 +83,12 @@ class EllipseModel:
                 f"{reference[1].value}) to standardize against, found {int(ref_mask.sum())}"
             )
         ref_mean = x[ref_mask].mean(axis=0)
-        ref_std = x[ref_mask].std(axis=0)
-        # A feature that does not vary on the reference would divide by zero: fall back to its
-        # spread over all data, then to 1.
-        all_std = x.std(axis=0)
-        ref_std = np.where(ref_std > 1e-9 * np.maximum(all_std, 1.0), ref_std, all_std)
-        ref_std = np.where(ref_std > 0, ref_std, 1.0)
-        z = (x - ref_mean) / ref_std
+        # Scale: each feature's spread over all windows (pooled), not over the reference alone. A
+        # feature that barely varies while trotting straight on concrete (a hip's mean angle) would
+        # otherwise turn any turn or speed change into hundreds of standard deviations.
+        scale = x.std(axis=0)
+        scale = np.where(scale > 0, scale, 1.0)
+        z = (x - ref_mean) / scale
         pca = PCA(n_components=2, random_state=seed).fit(z)
         model = cls(
             signals=list(signals),
@@ -98,7 +97,7 @@ class EllipseModel:
             hop_s=float(hop_s),
             reference=reference,
             ref_mean=ref_mean,
-            ref_std=ref_std,
+            scale=scale,
             components=pca.components_.copy(),
             explained_variance_ratio=pca.explained_variance_ratio_.copy(),
             confidence=float(confidence),
@@ -132,8 +131,8 @@ class EllipseModel:
         return feature_names(self.signals, self.stats)
 
     def standardize(self, features: np.ndarray) -> np.ndarray:
-        """Features relative to the stable reference, in its standard deviations."""
-        return (np.asarray(features, dtype=float) - self.ref_mean) / self.ref_std
+        """Features relative to the stable reference's mean, in pooled standard deviations."""
+        return (np.asarray(features, dtype=float) - self.ref_mean) / self.scale
 
     def project(self, features: np.ndarray) -> np.ndarray:
         """(…, F) features → (…, 2) PCA points p; the reference's mean maps to the origin."""
@@ -201,7 +200,7 @@ class EllipseModel:
             "reference": {"terrain": self.reference[0].name.lower(), "gait": self.reference[1].value},
             "confidence": self.confidence,
             "ref_mean": [float(v) for v in self.ref_mean],
-            "ref_std": [float(v) for v in self.ref_std],
+            "scale": [float(v) for v in self.scale],
             "components": [[float(v) for v in row] for row in self.components],
             "explained_variance_ratio": [float(v) for v in self.explained_variance_ratio],
             "ellipses": ells,
@@ -234,14 +233,14 @@ class EllipseModel:
                 hop_s=float(data["hop_s"]),
                 reference=(parse_terrain(data["reference"]["terrain"]), Gait.parse(data["reference"]["gait"])),
                 ref_mean=_vector(data["ref_mean"], nf, "ref_mean"),
-                ref_std=_vector(data["ref_std"], nf, "ref_std"),
+                scale=_vector(data["scale"], nf, "scale"),
                 components=np.array(data["components"], dtype=float).reshape(2, nf),
                 explained_variance_ratio=_vector(data["explained_variance_ratio"], 2, "explained_variance_ratio"),
                 confidence=float(data["confidence"]),
                 source=str(data.get("source", "")),
             )
-            if np.any(model.ref_std <= 0):
-                raise ValueError("ref_std must be positive")
+            if np.any(model.scale <= 0):
+                raise ValueError("scale must be positive")
             if not 0.0 < model.confidence < 1.0:
                 raise ValueError("confidence must be in (0, 1)")
             for i, e in enumerate(data["ellipses"]):

@@ -45,7 +45,8 @@ def main() -> None:
     print(f"{'scenario':>10} | {'camera':>8} | real-time factor")
     for scenario, cam in (("flat", 0.0), ("flat", 10.0), ("scenario1", 10.0)):
         rtf = run(scenario, args.seconds, cam)
-        print(f"{scenario:>10} | {('%g Hz' % cam) if cam else 'off':>8} | {rtf:5.2f}×")
+        camera = f"{cam:g} Hz" if cam else "off"
+        print(f"{scenario:>10} | {camera:>8} | {rtf:5.2f}×")
 
 
 if __name__ == "__main__":

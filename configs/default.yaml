@@ -24,8 +24,8 @@ perception:
       - joint_torque.hr.kn
       - battery_current
     stats: [mean, std]       # statistics of each signal over a window
-    window_s: 0.5            # window length (s)
-    hop_s: 0.25              # step between windows when fitting (s)
+    window_s: 2.0            # window length (s): whole gait cycles (trot 2.5 Hz, amble 2, crawl 1 in the simulator)
+    hop_s: 0.5               # step between windows when fitting (s)
   costs:                     # ours: cost (0–255) of labels that are not terrain
     obstacle: 255.0
     water: 255.0

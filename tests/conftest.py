@@ -14,7 +14,7 @@ from amco_cli.config import load_config
 
 ROOT = Path(__file__).resolve().parent.parent
 SAMPLE_SCENES = ROOT / "datasets" / "sample_scenes"
-SAMPLE_PROPRIO = ROOT / "datasets" / "sample_proprio"
+SAMPLE_PROPRIO = ROOT / "datasets" / "sim_proprio"
 DEFAULT_ELLIPSES = ROOT / "models" / "ellipses" / "default.yaml"
 
 

@@ -17,6 +17,7 @@ from .conftest import DEFAULT_ELLIPSES, SAMPLE_PROPRIO, SAMPLE_SCENES, run_amco,
 RGB = SAMPLE_SCENES / "rgb"
 LABELS = SAMPLE_SCENES / "labels"
 PROPRIO = SAMPLE_SCENES / "proprio.csv"
+FRAMES = sorted(p.name for p in RGB.glob("*.png"))
 
 
 def one_line_error(proc, code: int, *needles: str) -> None:
@@ -43,12 +44,12 @@ def test_costmaps_on_the_sample_data_with_proprio(tmp_path):
     rows = list(csv.DictReader((out / "summary.csv").open()))
     assert [r["image"] for r in rows] == [f"{s}.png" for s in frames]
     assert all(r["status"] == "ok" for r in rows)
-    xi = {r["image"]: float(r["xi"]) for r in rows}
-    # frame 5 is dark and frame 6 motion-blurred: both less reliable than the clear frames
-    clear = min(v for k, v in xi.items() if k not in ("frame_005.png", "frame_006.png"))
-    assert xi["frame_005.png"] < 0.2 < clear and xi["frame_006.png"] < clear
+    assert all(0.0 <= float(r["xi"]) <= 1.0 for r in rows)
+    # the walk reaches sand (granular) and the gait follows the terrain ahead (eq. 2)
+    assert rows[0]["terrain_ahead"] == "stable" and rows[-1]["terrain_ahead"] == "granular"
+    assert {r["gait"] for r in rows} == {"amble", "crawl"}
     # the wet sand felt worse than sand typically does: positive history on granular cells
-    last = np.load(out / "maps" / "frame_007.npy")
+    last = np.load(out / "maps" / f"{frames[-1]}.npy")
     assert last[1].max() > 0
     assert load_config(out / "config.yaml") == load_config()
     meta = yaml.safe_load((out / "run.yaml").read_text())
@@ -71,7 +72,7 @@ def test_costmaps_without_proprio_says_what_history_and_proprio_are(tmp_path):
         "perception.grid_n=20",
     )
     assert proc.returncode == 0, proc.stderr
-    maps = np.load(out / "maps" / "frame_000.npy")
+    maps = np.load(out / "maps" / FRAMES[0].replace(".png", ".npy"))
     assert maps.shape == (4, 12, 16)
     assert not maps[1].any() and not maps[2].any()
     assert "C_h ≡ 0" in yaml.safe_load((out / "run.yaml").read_text())["notes"][0]
@@ -118,35 +119,33 @@ def _copy_scenes(tmp_path, n=3):
 
 def test_corrupt_image_fails_with_one_line_and_no_output(tmp_path):
     rgb, lab = _copy_scenes(tmp_path)
-    data = (rgb / "frame_001.png").read_bytes()
-    (rgb / "frame_001.png").write_bytes(data[: len(data) // 3])  # truncated
+    data = (rgb / FRAMES[1]).read_bytes()
+    (rgb / FRAMES[1]).write_bytes(data[: len(data) // 3])  # truncated
     out = tmp_path / "out"
     proc = run_amco("costmaps", "--images", str(rgb), "--labels", str(lab), "--out", str(out))
-    one_line_error(proc, 1, "frame_001.png", "cannot decode image")
+    one_line_error(proc, 1, FRAMES[1], "cannot decode image")
     assert not out.exists()
     assert not list(tmp_path.glob(".out*"))
 
 
 def test_skip_bad_records_the_frame_and_goes_on(tmp_path):
     rgb, lab = _copy_scenes(tmp_path)
-    (rgb / "frame_001.png").write_bytes(b"not a png")
+    (rgb / FRAMES[1]).write_bytes(b"not a png")
     out = tmp_path / "out"
     proc = run_amco("costmaps", "--images", str(rgb), "--labels", str(lab), "--out", str(out), "--skip-bad")
     assert proc.returncode == 0, proc.stderr
     rows = list(csv.DictReader((out / "summary.csv").open()))
     assert [r["status"][:5] for r in rows] == ["ok", "error", "ok"]
-    assert (out / "maps" / "frame_002.npy").exists() and not (out / "maps" / "frame_001.npy").exists()
+    stems = [f.removesuffix(".png") for f in FRAMES]
+    assert (out / "maps" / f"{stems[2]}.npy").exists() and not (out / "maps" / f"{stems[1]}.npy").exists()
 
 
 @pytest.mark.parametrize(
     "damage, needle",
     [
-        (lambda lab: cv2.imwrite(str(lab / "frame_000.png"), np.zeros((100, 100), np.uint8)), "label image is 100×100"),
-        (
-            lambda lab: cv2.imwrite(str(lab / "frame_000.png"), np.full((240, 320), 42, np.uint8)),
-            "unknown label ids [42]",
-        ),
-        (lambda lab: (lab / "frame_000.png").unlink(), "no label image named frame_000"),
+        (lambda lab: cv2.imwrite(str(lab / FRAMES[0]), np.zeros((100, 100), np.uint8)), "label image is 100×100"),
+        (lambda lab: cv2.imwrite(str(lab / FRAMES[0]), np.full((240, 320), 42, np.uint8)), "unknown label ids [42]"),
+        (lambda lab: (lab / FRAMES[0]).unlink(), f"no label image named {FRAMES[0][:-4]}"),
     ],
 )
 def test_bad_labels_fail_clearly(tmp_path, damage, needle):
@@ -168,14 +167,14 @@ def test_rugd_colour_labels_are_mapped(tmp_path):
     img[:120] = colors["sky"]
     img[120:, :160] = colors["concrete"]
     img[120:, 160:] = colors["rock"]
-    cv2.imwrite(str(lab / "frame_000.png"), cv2.cvtColor(img, cv2.COLOR_RGB2BGR))
+    cv2.imwrite(str(lab / FRAMES[0]), cv2.cvtColor(img, cv2.COLOR_RGB2BGR))
     out = tmp_path / "o"
     proc = run_amco("costmaps", "--images", str(rgb), "--labels", str(lab), "--out", str(out), "--no-panels")
     assert proc.returncode == 0, proc.stderr
-    c_g = np.load(out / "maps" / "frame_000.npy")[0]
+    c_g = np.load(out / "maps" / FRAMES[0].replace(".png", ".npy"))[0]
     assert c_g[-1, -1] > c_g[-1, 0]  # rocks cost more than concrete
     img[0, 0] = (1, 2, 3)
-    cv2.imwrite(str(lab / "frame_000.png"), cv2.cvtColor(img, cv2.COLOR_RGB2BGR))
+    cv2.imwrite(str(lab / FRAMES[0]), cv2.cvtColor(img, cv2.COLOR_RGB2BGR))
     proc = run_amco("costmaps", "--images", str(rgb), "--labels", str(lab), "--out", str(tmp_path / "o2"))
     one_line_error(proc, 1, "colours that are not RUGD classes")
 

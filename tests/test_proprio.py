@@ -112,8 +112,8 @@ def test_fit_standardizes_on_the_reference_and_ranks_gaits():
     m = _fit(w)
     ref = (w.terrain == int(Label.STABLE)) & (w.gait == "trot")
     z = m.standardize(w.features[ref])
-    assert z.mean(axis=0) == pytest.approx(np.zeros(4), abs=1e-9)
-    assert z.std(axis=0) == pytest.approx(np.ones(4))
+    assert z.mean(axis=0) == pytest.approx(np.zeros(4), abs=1e-9)  # centred on the reference
+    assert m.scale == pytest.approx(w.features.std(axis=0))  # scaled by the pooled spread
     assert np.linalg.norm(m.project(w.features[ref].mean(axis=0))) == pytest.approx(0.0, abs=1e-9)
     for terrain in (Label.GRANULAR, Label.POOR_FOOTHOLD, Label.HIGH_RESISTANCE):
         assert m.best_gait(terrain) == Gait.CRAWL  # the smallest spread

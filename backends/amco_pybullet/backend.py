@@ -114,8 +114,11 @@ class PybulletBackend:
         self.rng = np.random.default_rng([seed, 31337])
         self.world = World(cid, scenario, self.library, seed)
         sx, sy, syaw = scenario.start
-        self.robot = A1Robot(cid, start_pos=(sx, sy, 0.32), start_yaw=syaw)
-        self.robot.reset((sx, sy, 0.32), syaw)
+        hit = p.rayTest([sx, sy, 2.0], [sx, sy, -1.0], physicsClientId=cid)[0]
+        ground_z = float(hit[3][2]) if hit[0] >= 0 else 0.0  # rocks: start above the stones
+        start = (sx, sy, max(ground_z, 0.0) + 0.32)
+        self.robot = A1Robot(cid, start_pos=start, start_yaw=syaw)
+        self.robot.reset(start, syaw)
         self.controller = GaitController(self.dt)
         self.controller.reset()
         self.lut = self.world.label_lut(self.robot.body_id)

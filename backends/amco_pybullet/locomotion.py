@@ -44,7 +44,7 @@ def liftoff_offsets(lag: float) -> np.ndarray:
 GAIT_PARAMS: dict[str, dict[str, float]] = {
     "trot": {"freq": 2.5, "duty": 0.55, "lift": 0.07, "lag": 0.5},
     "amble": {"freq": 2.0, "duty": 0.65, "lift": 0.07, "lag": 0.3},
-    "crawl": {"freq": 1.2, "duty": 0.8, "lift": 0.07, "lag": 0.25},
+    "crawl": {"freq": 1.0, "duty": 0.8, "lift": 0.07, "lag": 0.25},
 }
 _LIFTOFF = {g: liftoff_offsets(v["lag"]) for g, v in GAIT_PARAMS.items()}
 _LIFTOFF_LISTS = {g: v.tolist() for g, v in _LIFTOFF.items()}
@@ -65,8 +65,9 @@ class GaitController:
     """Joint torques (Spot order) for a commanded forward speed ``v_cmd`` (m/s) and yaw rate ``omega_cmd`` (rad/s)."""
 
     # fastest speed each gait held within ±5 % with no fall on every probe ground, straight and turning
-    # (tools/probe_locomotion.py; flat alone: trot 1.0, amble 0.7, crawl 0.35 m/s)
-    V_MAX: ClassVar[dict[str, float]] = {"trot": 0.8, "amble": 0.6, "crawl": 0.3}
+    # (tools/probe_locomotion.py; flat alone: trot 1.0, amble 0.7, crawl 0.35 m/s). The crawl runs at
+    # 1.0 Hz (whole cycles in a 2 s feature window); at that rate 0.3 m/s fell once on rocks.
+    V_MAX: ClassVar[dict[str, float]] = {"trot": 0.8, "amble": 0.6, "crawl": 0.25}
 
     MASS = 12.458  # kg, the A1 URDF
     # joint gains: stance / swing

@@ -108,19 +108,22 @@ def _grid_obj(path: Path, hx: np.ndarray, hy: np.ndarray, z: np.ndarray, cx: flo
 
 
 def rock_heights(x: np.ndarray, y: np.ndarray, amplitude: float, scale: float, seed: int) -> np.ndarray:
-    """Static rock bumps: a seeded field of smooth stones (≥ 0, up to ``amplitude``)."""
+    """Static rock bumps on a regular grid (x, y from ``meshgrid(..., indexing="ij")``): Gaussian-
+    smoothed noise scaled to [0, amplitude], tapered to 0 over 0.2 m at the borders so that a rock
+    field meets the flat ground around it without a step."""
     rng = np.random.default_rng(seed)
-    x0, x1, y0, y1 = x.min(), x.max(), y.min(), y.max()
-    count = max(1, int((x1 - x0) * (y1 - y0) / (scale * scale) * 0.9))
-    cxs = rng.uniform(x0, x1, count)
-    cys = rng.uniform(y0, y1, count)
-    hs = rng.uniform(0.35, 1.0, count) * amplitude
-    rs = rng.uniform(0.5, 1.0, count) * scale
-    h = np.zeros_like(x)
-    for k in range(count):  # build time only
-        d2 = (x - cxs[k]) ** 2 + (y - cys[k]) ** 2
-        h = np.maximum(h, hs[k] * np.clip(1.0 - d2 / (rs[k] ** 2), 0.0, None) ** 0.5)
-    return h
+    nx, ny = x.shape
+    dx = float(x[1, 0] - x[0, 0]) if nx > 1 else 1.0
+    dy = float(y[0, 1] - y[0, 0]) if ny > 1 else 1.0
+    noise = rng.standard_normal((nx, ny))
+    kx = np.fft.fftfreq(nx, dx)[:, None]
+    ky = np.fft.fftfreq(ny, dy)[None, :]
+    sigma = scale / 3.0
+    field = np.real(np.fft.ifft2(np.fft.fft2(noise) * np.exp(-2 * (np.pi * sigma) ** 2 * (kx**2 + ky**2))))
+    field = (field - field.min()) / max(float(np.ptp(field)), 1e-12) * amplitude
+    ramp_x = np.clip(np.minimum(x - x.min(), x.max() - x) / 0.2, 0.0, 1.0)
+    ramp_y = np.clip(np.minimum(y - y.min(), y.max() - y) / 0.2, 0.0, 1.0)
+    return field * ramp_x * ramp_y
 
 
 class World:
@@ -192,8 +195,6 @@ class World:
                 hy = np.linspace(-sy / 2, sy / 2, max(2, int(round(sy / res)) + 1))
                 X, Y = np.meshgrid(hx + cx, hy + cy, indexing="ij")
                 z = rock_heights(X, Y, phys.bumps, phys.bump_scale, seed=self.seed * 1000 + k)
-                z[[0, -1], :] = 0.0
-                z[:, [0, -1]] = 0.0
                 col = p.createCollisionShape(
                     p.GEOM_HEIGHTFIELD,
                     meshScale=[hx[1] - hx[0], hy[1] - hy[0], 1.0],

@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Regenerate the sample data and the default ellipse model from the PyBullet simulator (seeded,
+# deterministic on one machine). About 2 minutes on 2 cores.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+# Labelled proprio logs: one material per AMCO terrain type × the three gaits, 30 s each.
+rm -rf datasets/sim_proprio
+amco collect --terrain concrete --terrain sand --terrain rocks --terrain grass \
+  --gait trot --gait crawl --gait amble --seconds 30 --seed 0 --features-only --out datasets/sim_proprio
+
+# The default gait–terrain ellipses (configs/default.yaml: perception.ellipses).
+amco fit-ellipses --data datasets/sim_proprio --out models/ellipses/default.yaml
+
+# A 30 s walk through scenario 1 (concrete, sand, wet sand, grass): a frame every 3 s with its
+# label mask, and the walk's proprio log.
+tmp=$(mktemp -d)
+amco collect-images --scenario scenario1 --seconds 30 --every 3 --seed 0 --features-only --out "$tmp/walk"
+rm -rf datasets/sample_scenes
+mv "$tmp/walk/scenario1" datasets/sample_scenes
+rm -rf "$tmp"
