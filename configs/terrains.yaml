@@ -10,7 +10,8 @@
 #   damping      contact damping (N·s/m), with stiffness
 #   drag         horizontal drag on each lower leg (N·s/m) while the foot is below drag_height
 #   drag_height  height of vegetation / depth of mud that drags the legs (m)
-#   bumps        amplitude (m) of static rock bumps on the surface; 0 = flat
+#   bumps        amplitude (m) of static bumps (a heightfield) on rigid ground; 0 = flat. Soft ground
+#                is always flat: Bullet's soft contacts let feet tunnel through heightfields
 #   bump_scale   typical size (m) of a bump
 #   jitter       relative per-seed jitter of friction, stiffness, damping and drag
 # look: base colour (RGB), pattern, contrast and tile size (m) of the tiled texture
@@ -30,15 +31,15 @@ materials:
     look: {color: [212, 190, 142], pattern: ripples, contrast: 0.12, tile_m: 1.2}
   dirt:
     label: granular
-    physics: {friction: 0.7, stiffness: 1500.0, damping: 200.0, drag: 0.0, drag_height: 0.0, bumps: 0.01, bump_scale: 0.3, jitter: 0.15}
+    physics: {friction: 0.7, stiffness: 1500.0, damping: 200.0, drag: 0.0, drag_height: 0.0, bumps: 0.0, bump_scale: 0.3, jitter: 0.15}
     look: {color: [118, 84, 56], pattern: mottled, contrast: 0.18, tile_m: 1.5}
   gravel:
     label: granular
-    physics: {friction: 0.6, stiffness: 2500.0, damping: 200.0, drag: 0.0, drag_height: 0.0, bumps: 0.012, bump_scale: 0.06, jitter: 0.15}
+    physics: {friction: 0.6, stiffness: null, damping: null, drag: 0.0, drag_height: 0.0, bumps: 0.015, bump_scale: 0.08, jitter: 0.15}
     look: {color: [140, 130, 118], pattern: pebbles, contrast: 0.35, tile_m: 0.6}
   mulch:
     label: granular
-    physics: {friction: 0.65, stiffness: 1200.0, damping: 180.0, drag: 1.0, drag_height: 0.04, bumps: 0.008, bump_scale: 0.15, jitter: 0.15}
+    physics: {friction: 0.65, stiffness: 1200.0, damping: 180.0, drag: 1.0, drag_height: 0.04, bumps: 0.0, bump_scale: 0.15, jitter: 0.15}
     look: {color: [104, 62, 36], pattern: chips, contrast: 0.35, tile_m: 0.8}
   mud:
     label: granular

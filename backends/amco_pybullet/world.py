@@ -189,7 +189,7 @@ class World:
             sx, sy = rx1 - rx0, ry1 - ry0
             cx, cy = (rx0 + rx1) / 2, (ry0 + ry1) / 2
             tile = self.library[region.look].look.tile_m
-            if phys.bumps > 0:
+            if phys.bumps > 0 and phys.stiffness is None:  # soft contacts tunnel through heightfields
                 res = 0.05
                 hx = np.linspace(-sx / 2, sx / 2, max(2, int(round(sx / res)) + 1))
                 hy = np.linspace(-sy / 2, sy / 2, max(2, int(round(sy / res)) + 1))

@@ -1,0 +1,123 @@
+"""The vectorized DWA planner against a straightforward per-sample Python loop of the same objective.
+
+    python benchmarks/bench_planner.py [--repeat 50]
+
+Both score the same (v, ω) samples on the same cost map and obstacles; the script checks that they
+choose the same action and prints the time of each and their ratio.
+"""
+
+from __future__ import annotations
+
+import os
+
+for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ[var] = "1"
+
+import argparse  # noqa: E402
+import math  # noqa: E402
+import time  # noqa: E402
+
+import numpy as np  # noqa: E402
+
+from amco_cli.camera import PinholeCamera  # noqa: E402
+from amco_cli.config import load_config  # noqa: E402
+from amco_cli.planner import OBS_HORIZON, ROBOT_RADIUS, DwaPlanner  # noqa: E402
+from amco_cli.types import Gait  # noqa: E402
+
+
+def loop_plan(planner: DwaPlanner, goal, v_now, w_now, gait, period, obstacles, cost_map, image_hw):
+    """One sample at a time, one rollout step at a time: the plain reading of eq. 7–9."""
+    c = planner.cfg
+    V, W = planner.window(v_now, w_now, gait, period)
+    cam = planner.camera.resized(image_hw[1], image_hw[0])
+    th = math.radians(cam.pitch_deg)
+    gh, gw = cost_map.shape
+    best, best_j = (0.0, 0.0), math.inf
+    steps = int(round(c.horizon_s / c.dt))
+    for v, w in zip(V, W, strict=True):
+        xs, ys = [], []
+        for k in range(1, steps + 1):
+            t = k * c.dt
+            if abs(w) < 1e-9:
+                xs.append(v * t)
+                ys.append(0.0)
+            else:
+                xs.append(v / w * math.sin(w * t))
+                ys.append(v / w * (1 - math.cos(w * t)))
+        clearance = math.inf
+        for x, y in zip(xs, ys, strict=True):
+            for ox, oy in obstacles:
+                clearance = min(clearance, math.hypot(x - ox, y - oy))
+        if clearance < ROBOT_RADIUS:
+            continue
+        total, count = 0.0, 0
+        for x, y in zip(xs, ys, strict=True):
+            dx, dy = x - cam.mount_forward, y
+            zc = dx * math.cos(th) + cam.mount_height * math.sin(th)
+            if zc <= 1e-6:
+                continue
+            u = cam.cx + cam.fx * (-dy) / zc
+            vv = cam.cy + cam.fy * (-dx * math.sin(th) + cam.mount_height * math.cos(th)) / zc
+            i, j = math.floor(vv / planner.n), math.floor(u / planner.n)
+            if 0 <= i < gh and 0 <= j < gw:
+                total += cost_map[i, j]
+                count += 1
+        sur = total / count if count else float(cost_map.mean())
+        goal_term = math.hypot(xs[-1] - goal[0], ys[-1] - goal[1])
+        obs_term = max(0.0, OBS_HORIZON - clearance)
+        J = c.beta_goal * goal_term + c.beta_obs * obs_term + c.beta_sur * sur
+        if J < best_j:
+            best, best_j = (float(v), float(w)), J
+    return best, best_j
+
+
+def timeit(fn, repeat: int) -> float:
+    fn()
+    t0 = time.perf_counter()
+    for _ in range(repeat):
+        fn()
+    return (time.perf_counter() - t0) / repeat
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--repeat", type=int, default=50)
+    args = ap.parse_args()
+    cfg = load_config()
+    planner = DwaPlanner(cfg.planner, PinholeCamera.from_config(cfg.perception.camera), cfg.perception.grid_n)
+    rng = np.random.default_rng(0)
+    cost = rng.uniform(0, 300, (6, 8))
+    ang = np.linspace(-math.pi, math.pi, 72, endpoint=False)
+    scenes = {
+        "sparse (one obstacle ahead)": np.where(np.abs(ang) < 0.5, 1.5 + 0.3 * np.cos(5 * ang), 6.0),
+        "cluttered (every beam hits)": 1.2 + 3.0 * rng.random(72),
+    }
+    k = cfg.planner.v_samples * cfg.planner.omega_samples
+    print(f"{k} samples × {int(cfg.planner.horizon_s / cfg.planner.dt)} rollout steps, one thread")
+    for name, ranges in scenes.items():
+        obstacles = np.stack([ranges * np.cos(ang), ranges * np.sin(ang)], axis=1)[ranges < 6.0]
+        args_ = ((6.0, 1.0), 0.4, 0.0, Gait.TROT, 1.0, obstacles, cost, (240, 320))
+        p = planner.plan(*args_)
+        (v, w), j = loop_plan(planner, *args_)
+        assert (p.v, p.omega) == pytest_approx((v, w)), ((p.v, p.omega), (v, w))
+        vec = timeit(lambda args_=args_: planner.plan(*args_), args.repeat)
+        loop = timeit(lambda args_=args_: loop_plan(planner, *args_), max(1, args.repeat // 10))
+        print(
+            f"{name}, {len(obstacles)} obstacle points: both choose (v, ω) = ({p.v:.3f}, {p.omega:.3f}), "
+            f"J = {p.cost:.4f} / {j:.4f}"
+        )
+        print(f"  vectorized {vec * 1e3:.2f} ms | per-sample loop {loop * 1e3:.1f} ms | {loop / vec:.0f}× faster")
+
+
+def pytest_approx(pair):
+    """Tuple compare within float noise."""
+
+    class _Near(tuple):
+        def __eq__(self, other):
+            return all(abs(a - b) < 1e-9 for a, b in zip(self, other, strict=True))
+
+    return _Near(pair)
+
+
+if __name__ == "__main__":
+    main()
