@@ -233,8 +233,7 @@ class PybulletBackend:
         roll, pitch = roll_pitch_of(st.base_quat)
         if st.base_pos[2] < FALL_HEIGHT or max(abs(roll), abs(pitch)) > math.radians(FALL_TILT_DEG):
             f["fallen"] = True
-        near = [o for o in self.world.obstacle_ids]
-        for ob in near:
+        for ob in self.world.obstacle_ids:
             if p.getContactPoints(bodyA=self.robot.body_id, bodyB=ob, physicsClientId=self.client):
                 f["collided"] = True
                 break

@@ -6,6 +6,7 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import yaml
 
 from amco_cli.errors import DataError, UsageError
@@ -155,8 +156,6 @@ class Lighting:
             return self.gain
         xs = [p[0] for p in self.profile]
         gs = [p[1] for p in self.profile]
-        import numpy as np
-
         return float(np.interp(x, xs, gs))
 
 
