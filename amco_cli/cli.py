@@ -221,6 +221,36 @@ def collect_images_cmd(
     write_text(run_dir / "config.yaml", cfg.to_yaml())
 
 
+@app.command("train-seg")
+def train_seg_cmd(
+    data: Annotated[
+        list[Path], typer.Option("--data", help="(RGB, label) folder: simulator or RUGD layout; repeatable.")
+    ],
+    out: Annotated[Path, typer.Option("--out", help="Folder for last.pt and best.pt.")],
+    epochs: Annotated[int, typer.Option("--epochs")] = 18,
+    seed: Annotated[int | None, typer.Option("--seed")] = None,
+    config: ConfigOpt = None,
+    set_: SetOpt = None,
+) -> None:
+    """Train the terrain segmenter (compact encoder–decoder CNN) on labelled image folders."""
+    from .segnet import train_segmenter
+
+    cfg = _config(config, set_)
+    with _progress() as prog:
+        task = prog.add_task("train-seg", total=None, item="")
+
+        def report(done: float, total: float) -> None:
+            prog.update(task, completed=done, total=total)
+
+        rep = train_segmenter(list(data), out, epochs, cfg.run.seed if seed is None else seed, progress=report)
+    table = Table(title=f"Held-out IoU (mIoU {rep.miou:.3f}, pixel accuracy {rep.pixel_accuracy:.3f})")
+    for name in rep.iou:
+        table.add_column(name, justify="right")
+    table.add_row(*["-" if v is None else f"{v:.3f}" for v in rep.iou.values()])
+    console.print(table)
+    console.print(f"wrote {out / 'last.pt'} and {out / 'best.pt'}")
+
+
 @app.command("train-blur", context_settings=PASS_THROUGH)
 def train_blur_cmd(ctx: typer.Context, config: ConfigOpt = None, set_: SetOpt = None) -> None:
     """Train the motion-blur regressor (ResNet) on folders of images."""

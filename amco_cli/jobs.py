@@ -167,13 +167,17 @@ def build_costmaps(
     """
     images_dir = Path(images_dir)
     images = list_images(images_dir)
-    if (labels_dir is None) == (segmenter is None):
-        raise UsageError("give exactly one of --labels DIR or --segmenter SPEC")
+    if labels_dir is not None and segmenter is not None:
+        raise UsageError("give one of --labels DIR or --segmenter SPEC, not both")
+    if labels_dir is None and segmenter is None:
+        segmenter = cfg.perception.segmenter  # the configured segmenter (default: the shipped checkpoint)
+    seg = None
     if segmenter is not None:
-        make_segmenter(segmenter)  # raises until trained segmenters exist
-    labels_dir = Path(labels_dir)  # type: ignore[arg-type]
-    if not labels_dir.is_dir():
-        raise UsageError(f"--labels {labels_dir}: not a directory")
+        seg = make_segmenter(str(resource(segmenter)) if segmenter.endswith(".pt") else segmenter)
+    else:
+        labels_dir = Path(labels_dir)  # type: ignore[arg-type]
+        if not labels_dir.is_dir():
+            raise UsageError(f"--labels {labels_dir}: not a directory")
     model_path = resource(ellipses or cfg.perception.ellipses)
     model = EllipseModel.load(model_path)
     log = None
@@ -198,7 +202,7 @@ def build_costmaps(
                 progress(k, len(images), image.name)
             t = times.get(image.stem, float(k))
             try:
-                rows.append(_one_frame(image, labels_dir, label_format, log, model, mapper, t, stage, panels))
+                rows.append(_one_frame(image, labels_dir, label_format, seg, log, model, mapper, t, stage, panels))
             except DataError as exc:
                 if not skip_bad:
                     raise
@@ -217,7 +221,8 @@ def build_costmaps(
         meta: dict = {
             "command": "costmaps",
             "images": str(images_dir),
-            "labels": str(labels_dir),
+            "labels": str(labels_dir) if seg is None else None,
+            "segmenter": segmenter,
             "ellipses": str(model_path),
             "proprio": str(proprio) if proprio else None,
             "maps": "maps/<image>.npy: float array (4, H//n, W//n) = C_g, C_h, C_p, C_c in cost units",
@@ -249,8 +254,9 @@ def build_costmaps(
 
 def _one_frame(
     image: Path,
-    labels_dir: Path,
+    labels_dir: Path | None,
     label_format: str,
+    seg: object,
     log: object,
     model: EllipseModel,
     mapper: CostMapper,
@@ -259,8 +265,12 @@ def _one_frame(
     panels: bool,
 ) -> dict[str, object]:
     rgb = read_rgb(image)
-    label_path = find_label_file(labels_dir, image)
-    labels = read_labels(label_path, label_format)
+    if seg is not None:
+        labels = seg(rgb)  # type: ignore[operator]
+        label_path = image
+    else:
+        label_path = find_label_file(labels_dir, image)  # type: ignore[arg-type]
+        labels = read_labels(label_path, label_format)
     if labels.shape != rgb.shape[:2]:
         raise DataError(
             f"{label_path}: label image is {labels.shape[1]}×{labels.shape[0]}, "

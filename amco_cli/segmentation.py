@@ -64,4 +64,8 @@ def make_segmenter(spec: str) -> Segmenter:
         raise UsageError("segmenter 'labels' reads label images: pass --labels DIR")
     if spec == "oracle":
         raise UsageError("the oracle segmenter reads a simulator's label mask; it works only with a simulator backend")
-    raise NotImplementedYet(f"segmenter checkpoint {spec!r}: trained segmenters", "issue 4, vision models")
+    if str(spec).endswith(".pt"):
+        from .segnet import load_segmenter  # torch loads only when a checkpoint is asked for
+
+        return load_segmenter(spec)
+    raise NotImplementedYet(f"segmenter {spec!r}: expected labels, oracle or a checkpoint path (*.pt)", "issue 4")

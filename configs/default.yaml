@@ -56,7 +56,7 @@ perception:
     mount_height: 0.5        # m above the ground
     mount_forward: 0.3       # m ahead of the body centre
     pitch_deg: 20.0          # downward pitch
-  segmenter: labels          # labels (read from --labels), a checkpoint path, or oracle (sim only)
+  segmenter: models/seg/default.pt   # a checkpoint (amco train-seg), or oracle (simulator only, for debugging)
 
 planner:                     # eq. 7–9
   v_max: 0.6                 # v_max (paper: 0.6 m/s)

@@ -205,8 +205,10 @@ def test_usage_errors_exit_2(tmp_path):
         2,
         "unknown config key 'perception.gama'",
     )
-    one_line_error(run_amco("costmaps", "--images", str(RGB)), 2, "exactly one of --labels DIR or --segmenter")
-    one_line_error(run_amco("costmaps", "--images", str(RGB), "--segmenter", "seg.pt"), 2, "not implemented yet")
+    one_line_error(
+        run_amco("costmaps", "--images", str(RGB), "--labels", str(LABELS), "--segmenter", "x.pt"), 2, "not both"
+    )
+    one_line_error(run_amco("costmaps", "--images", str(RGB), "--segmenter", "nope.pt"), 1, "nope.pt", "not found")
     one_line_error(run_amco("costmaps", "--images", str(tmp_path), "--labels", str(LABELS)), 2, "no images found")
 
 

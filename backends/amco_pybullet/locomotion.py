@@ -95,6 +95,17 @@ class GaitController:
     ATT_I_MAX = 0.25
     K_HEIGHT_I = 2.0
     HEIGHT_I_MAX = 0.05
+    # crawl: body shift towards the support polygon (weighted centroid of the stance feet)
+    K_SHIFT_X = 0.0
+    K_SHIFT = 0.5  # fraction of the centroid offset the trunk follows (crawl duty; none at amble / trot duty)
+    SHIFT_DUTY = (0.7, 0.8)  # duty over which the shift blends in
+    SHIFT_IN = 0.08  # fraction of the stance over which a foot's weight ramps in after touch-down
+    SHIFT_OUT = 0.3  # ... and out before lift-off
+    SHIFT_FLOOR = 0.02
+    SHIFT_TAU = 0.15
+    # soft ground: a foot that sank during its stance lifts higher by this fraction of its sinkage
+    K_SINK_LIFT = 1.0
+    SINK_LIFT_MAX = 0.06
     # filters and ramps
     VEL_FILTER_TAU = 0.05
     RATE_FILTER_TAU = 0.01
@@ -125,6 +136,11 @@ class GaitController:
         self.i_att = [0.0, 0.0]
         self.i_h = 0.0
         self.h_meas = BODY_HEIGHT
+        self.shift = [0.0, 0.0]
+        self.shift_v = [0.0, 0.0]
+        self.z_td = [None] * 4  # world height of each stance foot at its first contact
+        self.sink = [0.0] * 4  # how far each stance foot sank since then (m)
+        self.lift_extra = [0.0] * 4  # filtered rate of the shift (removed from the measured velocity)
         self.started = False
         self.q_des = np.zeros(12)
 
@@ -188,20 +204,22 @@ class GaitController:
         self.clock = clock = (self.clock + freq * dt) % 1.0
         offsets = _LIFTOFF_LISTS[gait]
 
-        # --- speed, lateral and yaw loops -> stride velocity
-        ev = self.v_ref - v_f[0]
+        # --- speed, lateral and yaw loops -> stride velocity (on the velocity less the crawl's body sway)
+        shv = self.shift_v
+        vfx, vfy = v_f[0] - shv[0], v_f[1] - shv[1]
+        ev = self.v_ref - vfx
         ew = self.w_ref - self.w_f
         if self.started or v_cmd != 0.0 or omega_cmd != 0.0:
             self.started = True
             self.i_v[0] = _clip(self.i_v[0] + self.K_SPEED_I * ev * dt, -self.SPEED_I_MAX, self.SPEED_I_MAX)
-            self.i_v[1] = _clip(self.i_v[1] - self.K_LAT_I * v_f[1] * dt, -self.SPEED_I_MAX, self.SPEED_I_MAX)
+            self.i_v[1] = _clip(self.i_v[1] - self.K_LAT_I * vfy * dt, -self.SPEED_I_MAX, self.SPEED_I_MAX)
             self.i_w = _clip(self.i_w + self.K_YAW_I * ew * dt, -self.YAW_I_MAX, self.YAW_I_MAX)
         vsx = self.v_ref + self.K_SPEED_P * ev + self.i_v[0]
         vsy = self.i_v[1]
         ws = self.w_ref + self.K_YAW_P * ew + self.i_w
         half = 0.5 * duty / freq
-        rx = half * vsx + self.K_RAIBERT * (v_f[0] - self.v_ref)  # Raibert foothold offsets
-        ry = (half + self.K_RAIBERT_Y) * v_f[1]
+        rx = half * vsx + self.K_RAIBERT * (vfx - self.v_ref)  # Raibert foothold offsets
+        ry = (half + self.K_RAIBERT_Y) * vfy
 
         # --- height hold: trunk above the planned-stance feet that touch the ground
         contact = state.foot_contact.tolist()
@@ -211,6 +229,12 @@ class GaitController:
             if contact[i] and not self.swing[i]:
                 n += 1
                 hs += foot_z[i]
+            if not self.swing[i]:
+                if self.z_td[i] is None:
+                    if contact[i]:
+                        self.z_td[i] = foot_z[i]
+                else:
+                    self.sink[i] = max(self.sink[i], self.z_td[i] - foot_z[i])
         if n:
             self.h_meas = float(state.base_pos[2]) - hs / n
             self.i_h = _clip(
@@ -234,6 +258,9 @@ class GaitController:
         legs = [None] * 4
         wsum = 0.0
         inv_ramp = 1.0 / self.FF_RAMP
+        inv_in, inv_out = 1.0 / self.SHIFT_IN, 1.0 / self.SHIFT_OUT
+        csum = cx = cy_ = 0.0
+        targets = [None] * 4
         for i in range(4):
             err = (clock - offsets[i] - phase[i] + 0.5) % 1.0 - 0.5
             ph = phase[i] + fdt * (1.0 + _clip(sync * err, -0.5, 0.5))
@@ -241,6 +268,9 @@ class GaitController:
             if ph >= 1.0:  # lift-off
                 ph -= 1.0
                 swing[i] = True
+                self.lift_extra[i] = min(self.K_SINK_LIFT * self.sink[i], self.SINK_LIFT_MAX)
+                self.z_td[i] = None
+                self.sink[i] = 0.0
                 swing_len[i] = 1.0 - duty
                 lift_xy[i] = [foot[0], foot[1]]
             phase[i] = ph
@@ -253,7 +283,7 @@ class GaitController:
                 lx0, ly0 = lift_xy[i]
                 fx = lx0 + (nx + rx - ws * half * ny - lx0) * sig
                 fy = ly0 + (ny + ry + ws * half * nx - ly0) * sig
-                dz = 0.5 * lift * (1.0 - cos(_TWO_PI * s))
+                dz = 0.5 * (lift + self.lift_extra[i]) * (1.0 - cos(_TWO_PI * s))
                 wgt = 0.0
             else:
                 fx0, fy0 = foot
@@ -264,9 +294,32 @@ class GaitController:
                 wgt = _clip(min(u, 1.0 - u) * inv_ramp, 0.1, 1.0)
             foot[0] = fx
             foot[1] = fy
+            targets[i] = (fx, fy, dz, wgt)
+            if not swing[i]:
+                u = (ph - swing_len[i]) / (1.0 - swing_len[i])
+                ws_i = _clip(min(u * inv_in, (1.0 - u) * inv_out, 1.0), self.SHIFT_FLOOR, 1.0)
+                ws_i = ws_i * ws_i * (3.0 - 2.0 * ws_i)
+                csum += ws_i
+                cx += ws_i * fx
+                cy_ += ws_i * fy
+        # --- crawl: trunk shift towards the weighted centroid of the stance feet (static stability)
+        k_sh = self.K_SHIFT * _clip((duty - self.SHIFT_DUTY[0]) / (self.SHIFT_DUTY[1] - self.SHIFT_DUTY[0]), 0.0, 1.0)
+        sh = self.shift
+        c_sh = dt / (self.SHIFT_TAU + dt)
+        if csum > 0.0:
+            dx = c_sh * (k_sh * self.K_SHIFT_X * cx / csum - sh[0])
+            dy = c_sh * (k_sh * cy_ / csum - sh[1])
+            sh[0] += dx
+            sh[1] += dy
+            shv[0] += a * (dx / dt - shv[0])
+            shv[1] += a * (dy / dt - shv[1])
+        shx, shy = sh
+        for i in range(4):
+            fx, fy, dz, wgt = targets[i]
+            nx, ny = _NOM[i]
             hxo, hyo, hzo, d = _HIP_LIST[i]
-            lx = fx - hxo
-            ly = fy - hyo
+            lx = fx - shx - hxo
+            ly = fy - shy - hyo
             lz = z0 + c_roll * ny - c_pitch * nx + dz - hzo
             r2 = ly * ly + lz * lz - d * d
             zp = -math.sqrt(r2 if r2 > 1e-6 else 1e-6)
