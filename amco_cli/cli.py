@@ -251,10 +251,46 @@ def train_seg_cmd(
     console.print(f"wrote {out / 'last.pt'} and {out / 'best.pt'}")
 
 
-@app.command("train-blur", context_settings=PASS_THROUGH)
-def train_blur_cmd(ctx: typer.Context, config: ConfigOpt = None, set_: SetOpt = None) -> None:
-    """Train the motion-blur regressor (ResNet) on folders of images."""
-    raise NotImplementedYet("amco train-blur", "issue 4, vision models")
+@app.command("train-blur")
+def train_blur_cmd(
+    images: Annotated[list[Path], typer.Option("--images", help="Image folder or file; repeatable.")],
+    out: Annotated[Path, typer.Option("--out", help="Folder for last.pt and best.pt.")],
+    arch: Annotated[str, typer.Option("--arch", help="resnet18 | resnet34 | resnet50 (the paper's).")] = "resnet50",
+    epochs: Annotated[int, typer.Option("--epochs")] = 20,
+    resume: Annotated[bool, typer.Option("--resume", help="Continue from OUT/last.pt.")] = False,
+    width: Annotated[float, typer.Option("--width", help="Channel width multiplier (0.25: CPU-sized).")] = 1.0,
+    input_size: Annotated[int, typer.Option("--input-size", help="Network input (px, square).")] = 128,
+    samples: Annotated[int, typer.Option("--samples-per-epoch", help="Corrupted crops per epoch.")] = 2048,
+    seed: Annotated[int | None, typer.Option("--seed")] = None,
+    config: ConfigOpt = None,
+    set_: SetOpt = None,
+) -> None:
+    """Train the motion-blur regressor: images corrupted by random linear motion blur, labelled in %."""
+    from .blurnet import EpochStats, train_blur
+
+    cfg = _config(config, set_)
+    with _progress() as prog:
+        task = prog.add_task("train-blur", total=epochs, item="")
+
+        def report(st: EpochStats) -> None:
+            prog.update(task, completed=st.epoch, item=f"val MAE {st.val_mae:.1f}, ρ {st.val_spearman:.3f}")
+
+        rep = train_blur(
+            list(images),
+            out,
+            arch,
+            epochs,
+            resume,
+            cfg.run.seed if seed is None else seed,
+            input_size,
+            width,
+            progress=report,
+        )
+    console.print(
+        f"validation MAE {rep.val_mae:.2f} points, Spearman ρ {rep.val_spearman:.3f} "
+        f"(best epoch {rep.best_epoch}: MAE {rep.best_val_mae:.2f}, ρ {rep.best_val_spearman:.3f})"
+    )
+    console.print(f"wrote {out / 'last.pt'} and {out / 'best.pt'}")
 
 
 @app.command("navigate", context_settings=PASS_THROUGH)

@@ -21,6 +21,7 @@ from .io import list_images, make_run_dir, read_rgb, write_npy, write_text
 from .paths import resource
 from .plots import plot_costmap_panel, plot_ellipses
 from .proprio import EllipseModel, collect_windows, log_files
+from .reliability import estimator_from_config
 from .segmentation import find_label_file, make_segmenter, read_labels
 from .terrain import TERRAIN_TYPES, Label, colorize, parse_terrain
 from .types import GAITS, Gait
@@ -186,7 +187,8 @@ def build_costmaps(
         log = read_log(proprio, model.signals, labelled=False)
         times = image_times(images_dir, images)
     m = cfg.method
-    mapper = CostMapper(cfg.perception, model, None, m.use_reliability, m.use_history, m.use_proprio_map)
+    rel = estimator_from_config(cfg.perception.reliability)
+    mapper = CostMapper(cfg.perception, model, rel, m.use_reliability, m.use_history, m.use_proprio_map)
 
     run_dir = make_run_dir(cfg.run.root, "costmaps", cfg.run.name, out)
     stage = run_dir.parent / f".{run_dir.name}.partial"
@@ -223,6 +225,7 @@ def build_costmaps(
             "images": str(images_dir),
             "labels": str(labels_dir) if seg is None else None,
             "segmenter": segmenter,
+            "blur_net": cfg.perception.reliability.blur_net,
             "ellipses": str(model_path),
             "proprio": str(proprio) if proprio else None,
             "maps": "maps/<image>.npy: float array (4, H//n, W//n) = C_g, C_h, C_p, C_c in cost units",

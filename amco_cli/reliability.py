@@ -168,3 +168,14 @@ class ReliabilityEstimator:
         o = None if self.blur_model is None else float(np.clip(self.blur_model(rgb), 0.0, 100.0))
         xi = reliability(r_mean, r_luma, hb.sharpness, o, self.lambdas)
         return ReliabilityResult(xi, r_mean, r_luma, hb.sharpness, o, hb)
+
+
+def estimator_from_config(cfg: object) -> ReliabilityEstimator:
+    """The estimator of ``perception.reliability``, with the blur network when one is configured."""
+    blur = None
+    if getattr(cfg, "blur_net", None):
+        from .blurnet import load_blur_model  # torch loads only when a network is configured
+        from .paths import resource
+
+        blur = load_blur_model(resource(cfg.blur_net))  # type: ignore[attr-defined]
+    return ReliabilityEstimator(cfg.rho, cfg.lambdas, cfg.haar_threshold, cfg.haar_min_zero, blur)  # type: ignore[attr-defined]

@@ -35,7 +35,7 @@ perception:
     lambdas: [0.0008, 0.001, 0.0025, 0.003]    # λ1–λ4 (paper)
     haar_threshold: 35.0     # Tong et al. 2004 edge threshold
     haar_min_zero: 0.05      # Tong et al. 2004 MinZero
-    blur_net: null           # checkpoint of the blur regressor (O); null: O = r_hwt
+    blur_net: models/blur/default.pt   # blur regressor (amco train-blur) giving O; null: O = r_hwt
   history:                   # eq. 3
     alpha: 4.5               # α (paper: 4.5)
     window_s: 10.0           # ours: the sum runs over the last window_s seconds ...

@@ -212,9 +212,7 @@ def test_usage_errors_exit_2(tmp_path):
     one_line_error(run_amco("costmaps", "--images", str(tmp_path), "--labels", str(LABELS)), 2, "no images found")
 
 
-@pytest.mark.parametrize(
-    "args", [["train-blur", "--images", "x"], ["navigate", "--backend", "pybullet"], ["eval", "scenarios", "--quick"]]
-)
+@pytest.mark.parametrize("args", [["navigate", "--backend", "pybullet"], ["eval", "scenarios", "--quick"]])
 def test_commands_not_built_yet_say_so(args):
     one_line_error(run_amco(*args), 2, "not implemented yet")
 
@@ -251,3 +249,28 @@ def test_backends_are_listed_and_loaded_through_entry_points():
         load_backend("nope")
     with pytest.raises(NotImplementedYet, match="spot backend is not implemented yet"):
         load_backend("spot")
+
+
+def test_train_blur_cli_tiny_run(tmp_path):
+    out = tmp_path / "blur"
+    proc = run_amco(
+        "train-blur",
+        "--images",
+        str(RGB),
+        "--out",
+        str(out),
+        "--arch",
+        "resnet18",
+        "--width",
+        "0.25",
+        "--epochs",
+        "1",
+        "--input-size",
+        "32",
+        "--samples-per-epoch",
+        "64",
+    )
+    assert proc.returncode == 0, proc.stderr
+    assert "Spearman" in proc.stdout and (out / "last.pt").is_file() and (out / "best.pt").is_file()
+    proc = run_amco("train-blur", "--images", str(RGB), "--out", str(out), "--epochs", "1")
+    assert proc.returncode == 2 and "Traceback" not in proc.stderr  # would overwrite last.pt without --resume
