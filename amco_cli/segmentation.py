@@ -8,7 +8,7 @@ from typing import Literal, Protocol
 
 import numpy as np
 
-from .errors import DataError, NotImplementedYet, UsageError
+from .errors import DataError, UsageError
 from .io import IMAGE_SUFFIXES, read_raw
 from .terrain import NUM_LABELS, RUGD_CLASSES, RUGD_INDEX_TO_LABEL, rugd_colors_to_labels
 
@@ -58,14 +58,39 @@ def find_label_file(labels_dir: Path, image: Path) -> Path:
     raise DataError(f"{image}: no label image named {image.stem}.* in {labels_dir}")
 
 
-def make_segmenter(spec: str) -> Segmenter:
-    """A segmenter from a config spec; trained checkpoints arrive with the vision-models issue."""
+class OracleSegmenter:
+    """The simulator's true label mask of the last frame — for debugging and ablations only.
+
+    Never a default: every output of a run that uses it must say ``oracle`` (``self.oracle``).
+    """
+
+    oracle = True
+
+    def __init__(self, backend: object) -> None:
+        if not hasattr(backend, "truth"):
+            raise UsageError("the oracle segmenter needs a simulator backend (one with truth())")
+        self.backend = backend
+
+    def __call__(self, rgb: np.ndarray) -> np.ndarray:
+        """The true labels of the frame the backend rendered last."""
+        labels = self.backend.truth().labels  # type: ignore[attr-defined]
+        if labels is None or labels.shape != rgb.shape[:2]:
+            raise DataError("oracle segmenter: the simulator has no label mask for this frame")
+        return labels
+
+
+def make_segmenter(spec: str, backend: object | None = None) -> Segmenter:
+    """A segmenter from a config spec: a checkpoint path (*.pt), or ``oracle`` with a simulator."""
     if spec == "labels":
         raise UsageError("segmenter 'labels' reads label images: pass --labels DIR")
     if spec == "oracle":
-        raise UsageError("the oracle segmenter reads a simulator's label mask; it works only with a simulator backend")
+        if backend is None:
+            raise UsageError(
+                "the oracle segmenter reads a simulator's label mask; it works only with a simulator backend"
+            )
+        return OracleSegmenter(backend)
     if str(spec).endswith(".pt"):
         from .segnet import load_segmenter  # torch loads only when a checkpoint is asked for
 
         return load_segmenter(spec)
-    raise NotImplementedYet(f"segmenter {spec!r}: expected labels, oracle or a checkpoint path (*.pt)", "issue 4")
+    raise UsageError(f"segmenter {spec!r}: expected a checkpoint path (*.pt) or oracle")

@@ -81,13 +81,29 @@ def bench_blur(args: argparse.Namespace) -> list[Row]:
     return rows
 
 
+def bench_seg(args: argparse.Namespace) -> list[Row]:
+    """Terrain segmenter (§III-D): one 320×240 frame → AMCO label per pixel, per thread count."""
+    from amco_cli.segnet import load_segmenter
+
+    model = load_segmenter(resource(args.seg_model))
+    rgb = frame(1)
+    rows = []
+    for n in THREADS:
+        torch.set_num_threads(n)
+        cv2.setNumThreads(n)
+        med, best = time_ms(lambda: model(rgb), args.repeat)
+        rows.append(Row("segmenter, 320×240 frame", n, med, best))
+    return rows
+
+
 def add_options(ap: argparse.ArgumentParser) -> None:
     """Options of all sections (each section reads only its own)."""
     ap.add_argument("--blur-model", default="models/blur/default.pt", help="blur checkpoint to time")
+    ap.add_argument("--seg-model", default="models/seg/default.pt", help="segmenter checkpoint to time")
 
 
 #: Section name → benchmark; run in this order.
-SECTIONS: dict[str, Callable[[argparse.Namespace], list[Row]]] = {"blur": bench_blur}
+SECTIONS: dict[str, Callable[[argparse.Namespace], list[Row]]] = {"blur": bench_blur, "seg": bench_seg}
 
 
 def print_table(title: str, rows: list[Row]) -> None:

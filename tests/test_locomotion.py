@@ -140,3 +140,31 @@ def test_unknown_gait_rejected(world):
     robot = A1Robot(world)
     with pytest.raises(ValueError):
         GaitController().torques(0.0, robot.read_state(), 0.1, 0.0, "gallop")
+
+
+def test_crawl_crosses_concrete_to_mud_boundary():
+    """The crawl used to tip over where rigid ground meets soft mud (seed 0, x ≈ 2.35 m, t ≈ 12 s)."""
+    from amco_pybullet.backend import PybulletBackend
+
+    from amco_cli.collect import _heading_hold
+    from amco_cli.config import load_config
+    from amco_cli.types import Command, Gait
+
+    scenario = {
+        "name": "boundary",
+        "bounds": [-3, 20, -5, 5],
+        "base": "concrete",
+        "start": [0, 0, 0],
+        "goal": [10, 0],
+        "stuck_s": 8,
+        "patches": [{"material": "mud", "rect": [2, 20, -5, 5], "physics": {"drag": 0.0}}],
+    }
+    b = PybulletBackend(load_config(overrides=["backend.pybullet.camera_hz=0"]))
+    try:
+        o = b.reset(scenario, 0)
+        while o.t < 16.0:
+            o = b.step(Command(0.2, _heading_hold(o), Gait.CRAWL))
+            assert b.truth().failure is None, (o.t, o.pose)
+        assert o.pose[0] > 2.6
+    finally:
+        b.close()

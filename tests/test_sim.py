@@ -146,3 +146,15 @@ def test_motion_blur_follows_body_rotation():
     k = line_kernel(9.0, 0.0)
     assert k.shape == (9, 9) and k.sum() == pytest.approx(1.0) and np.count_nonzero(k[4]) == 9
     assert math.isclose(float(k[:, 4].sum()), 1 / 9, rel_tol=1e-5)
+
+
+def test_oracle_segmenter_reads_the_true_mask_and_says_so(sim):
+    from amco_cli.errors import UsageError
+    from amco_cli.segmentation import make_segmenter
+
+    obs = sim.reset("two_patch", 0)
+    seg = make_segmenter("oracle", sim)
+    assert seg.oracle is True
+    assert np.array_equal(seg(obs.rgb), sim.truth().labels)
+    with pytest.raises(UsageError, match="only with a simulator backend"):
+        make_segmenter("oracle")

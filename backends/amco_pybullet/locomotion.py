@@ -15,6 +15,12 @@ Structure (vectorised over the four legs, order fl, fr, hl, hr):
   differential stride (so that the speed matches the command on soft or draggy ground), a slow integral removes
   lateral drift, a roll/pitch-rate term (IMU) shortens or lengthens the stance legs, and an integrator holds the trunk
   height above the stance feet.  Targets in the trunk frame make stiff stance legs level the trunk by themselves.
+* Crawl body shift.  At crawl duty the trunk follows (low-passed, a fraction of) the centroid of the stance feet,
+  each weighted by a smooth function of its stance progress that vanishes at lift-off and touch-down, so the trunk
+  sways towards the support triangle before a leg lifts (static stability on soft ground).  The sway's rate is
+  removed from the measured velocity that the speed, lateral and Raibert loops use.
+* Soft ground.  A foot that sank during its stance (world height at first contact minus its lowest height) swings
+  that much higher on its next step, so that it comes out of its hole.
 * Joints.  Analytic leg IK, joint PD, plus a gravity feed-forward on the stance legs (τ = Jᵀ f, the weight shared
   over the stance legs, ramped in after touch-down and out before lift-off).
 
@@ -66,8 +72,9 @@ class GaitController:
 
     # fastest speed each gait held within ±5 % with no fall on every probe ground, straight and turning
     # (tools/probe_locomotion.py; flat alone: trot 1.0, amble 0.7, crawl 0.35 m/s). The crawl runs at
-    # 1.0 Hz (whole cycles in a 2 s feature window); at that rate 0.3 m/s fell once on rocks.
-    V_MAX: ClassVar[dict[str, float]] = {"trot": 0.8, "amble": 0.6, "crawl": 0.25}
+    # 1.0 Hz (whole cycles in a 2 s feature window); at that rate 0.3 m/s fell once on rocks, and 0.25 fell
+    # entering the wet sand of scenario1 (6 of 6 seeds) while 0.2 crossed it.
+    V_MAX: ClassVar[dict[str, float]] = {"trot": 0.8, "amble": 0.6, "crawl": 0.2}
 
     MASS = 12.458  # kg, the A1 URDF
     # joint gains: stance / swing
@@ -96,13 +103,14 @@ class GaitController:
     K_HEIGHT_I = 2.0
     HEIGHT_I_MAX = 0.05
     # crawl: body shift towards the support polygon (weighted centroid of the stance feet)
-    K_SHIFT_X = 0.0
+    K_SHIFT_X = 0.0  # fore-aft share: the fore-aft centroid moves at twice the step rate; following it tips over
     K_SHIFT = 0.5  # fraction of the centroid offset the trunk follows (crawl duty; none at amble / trot duty)
     SHIFT_DUTY = (0.7, 0.8)  # duty over which the shift blends in
     SHIFT_IN = 0.08  # fraction of the stance over which a foot's weight ramps in after touch-down
     SHIFT_OUT = 0.3  # ... and out before lift-off
     SHIFT_FLOOR = 0.02
     SHIFT_TAU = 0.15
+    CRAWL_DROP = 0.0  # the crawl may carry the trunk this much lower (m); 0.03 did not help in wet sand
     # soft ground: a foot that sank during its stance lifts higher by this fraction of its sinkage
     K_SINK_LIFT = 1.0
     SINK_LIFT_MAX = 0.06
@@ -137,10 +145,10 @@ class GaitController:
         self.i_h = 0.0
         self.h_meas = BODY_HEIGHT
         self.shift = [0.0, 0.0]
-        self.shift_v = [0.0, 0.0]
+        self.shift_v = [0.0, 0.0]  # filtered rate of the shift (removed from the measured velocity)
         self.z_td = [None] * 4  # world height of each stance foot at its first contact
         self.sink = [0.0] * 4  # how far each stance foot sank since then (m)
-        self.lift_extra = [0.0] * 4  # filtered rate of the shift (removed from the measured velocity)
+        self.lift_extra = [0.0] * 4  # extra swing height of each leg (m)
         self.started = False
         self.q_des = np.zeros(12)
 
@@ -201,6 +209,8 @@ class GaitController:
         self.duty += _clip(prm["duty"] - self.duty, -self.DUTY_RATE * dt, self.DUTY_RATE * dt)
         self.lift += _clip(prm["lift"] - self.lift, -self.LIFT_RATE * dt, self.LIFT_RATE * dt)
         freq, duty = self.freq, self.duty
+        crawl_w = _clip((duty - self.SHIFT_DUTY[0]) / (self.SHIFT_DUTY[1] - self.SHIFT_DUTY[0]), 0.0, 1.0)
+        h_ref = BODY_HEIGHT - self.CRAWL_DROP * crawl_w
         self.clock = clock = (self.clock + freq * dt) % 1.0
         offsets = _LIFTOFF_LISTS[gait]
 
@@ -238,7 +248,7 @@ class GaitController:
         if n:
             self.h_meas = float(state.base_pos[2]) - hs / n
             self.i_h = _clip(
-                self.i_h + self.K_HEIGHT_I * (BODY_HEIGHT - self.h_meas) * dt, -self.HEIGHT_I_MAX, self.HEIGHT_I_MAX
+                self.i_h + self.K_HEIGHT_I * (h_ref - self.h_meas) * dt, -self.HEIGHT_I_MAX, self.HEIGHT_I_MAX
             )
         # attitude feedback -> stance leg lengths
         if self.K_ATT_I:
@@ -246,7 +256,7 @@ class GaitController:
             self.i_att[1] = _clip(self.i_att[1] + self.K_ATT_I * pitch * dt, -self.ATT_I_MAX, self.ATT_I_MAX)
         c_roll = self.K_ATT_P * roll + self.i_att[0] + self.K_ATT_D * rate_f[0]
         c_pitch = self.K_ATT_P * pitch + self.i_att[1] + self.K_ATT_D * rate_f[1]
-        z0 = -(BODY_HEIGHT + self.i_h)
+        z0 = -(h_ref + self.i_h)
         lift = self.lift
 
         # --- per leg: phase, foot target, IK
@@ -303,7 +313,7 @@ class GaitController:
                 cx += ws_i * fx
                 cy_ += ws_i * fy
         # --- crawl: trunk shift towards the weighted centroid of the stance feet (static stability)
-        k_sh = self.K_SHIFT * _clip((duty - self.SHIFT_DUTY[0]) / (self.SHIFT_DUTY[1] - self.SHIFT_DUTY[0]), 0.0, 1.0)
+        k_sh = self.K_SHIFT * crawl_w
         sh = self.shift
         c_sh = dt / (self.SHIFT_TAU + dt)
         if csum > 0.0:
