@@ -31,6 +31,10 @@ ConfigOpt = Annotated[Path | None, typer.Option("--config", help="YAML file over
 SetOpt = Annotated[
     list[str] | None, typer.Option("--set", help="Override one key, e.g. --set perception.grid_n=20 (repeatable).")
 ]
+SimBackendOpt = Annotated[str, typer.Option("--backend", help="A simulator backend.")]
+FeaturesOnlyOpt = Annotated[
+    bool, typer.Option("--features-only", help="Log only the configured feature signals (small files).")
+]
 PASS_THROUGH = {"allow_extra_args": True, "ignore_unknown_options": True}
 
 
@@ -144,12 +148,10 @@ def collect_cmd(
     gait: Annotated[list[str], typer.Option("--gait", help="trot | crawl | amble; repeatable.")],
     seconds: Annotated[float, typer.Option("--seconds", help="Logged seconds per (terrain, gait).")] = 30.0,
     out: Annotated[Path, typer.Option("--out", help="Folder for the CSV logs.")] = Path("runs/collect"),
-    backend: Annotated[str, typer.Option("--backend", help="A simulator backend.")] = "pybullet",
+    backend: SimBackendOpt = "pybullet",
     seed: Annotated[list[int] | None, typer.Option("--seed", help="Seed(s); repeatable.")] = None,
     speed: Annotated[float | None, typer.Option("--speed", help="Forward speed (default: per gait).")] = None,
-    features_only: Annotated[
-        bool, typer.Option("--features-only", help="Log only the configured feature signals (small files).")
-    ] = False,
+    features_only: FeaturesOnlyOpt = False,
     config: ConfigOpt = None,
     set_: SetOpt = None,
 ) -> None:
@@ -187,12 +189,10 @@ def collect_images_cmd(
     scenario: Annotated[list[str], typer.Option("--scenario", help="Scenario name or YAML; repeatable.")],
     seconds: Annotated[float, typer.Option("--seconds", help="Simulated seconds per scenario.")] = 30.0,
     out: Annotated[Path | None, typer.Option("--out", help="Run directory (new or empty).")] = None,
-    backend: Annotated[str, typer.Option("--backend", help="A simulator backend.")] = "pybullet",
+    backend: SimBackendOpt = "pybullet",
     seed: Annotated[int | None, typer.Option("--seed")] = None,
     every: Annotated[float, typer.Option("--every", help="Keep a frame at most every this many seconds.")] = 0.0,
-    features_only: Annotated[
-        bool, typer.Option("--features-only", help="Log only the configured feature signals (small files).")
-    ] = False,
+    features_only: FeaturesOnlyOpt = False,
     config: ConfigOpt = None,
     set_: SetOpt = None,
 ) -> None:
