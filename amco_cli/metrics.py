@@ -1,0 +1,67 @@
+"""The four metrics of the paper's §V-C, computed from an episode record."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass
+class Episode:
+    """What a run recorded, at the observation rate."""
+
+    t: np.ndarray  # (N,) s
+    xy: np.ndarray  # (N, 2) m, odometry frame
+    imu_accel: np.ndarray | None  # (N, 3) specific force, body frame; None without an IMU
+    hip: np.ndarray  # (N, 4) hip joint positions (rad), the joints the vibration cost watches
+    start: tuple[float, float]
+    goal: tuple[float, float]
+    success: bool
+    failure: str | None = None
+
+
+def path_length(xy: np.ndarray) -> float:
+    """Length of a polyline (m)."""
+    return float(np.hypot(*np.diff(np.asarray(xy, dtype=float), axis=0).T).sum()) if len(xy) > 1 else 0.0
+
+
+def normalized_trajectory_length(ep: Episode) -> float:
+    """Path length / straight-line distance from start to goal (all trials, successful or not)."""
+    d = math.hypot(ep.goal[0] - ep.start[0], ep.goal[1] - ep.start[1])
+    return path_length(ep.xy) / d if d > 0 else math.nan
+
+
+def imu_energy_density(accel: np.ndarray | None) -> float:
+    """E_total = Σ_n a_x² + Σ_n a_y² + Σ_n a_z² over the trajectory (Try et al.).
+
+    The IMU measures specific force, which holds gravity; its mean over the episode is removed per
+    axis first, so that what is summed is the vibration and not 9.81² per sample. NaN without IMU.
+    """
+    if accel is None or len(accel) == 0:
+        return math.nan
+    a = np.asarray(accel, dtype=float)
+    a = a - a.mean(axis=0)
+    return float((a * a).sum())
+
+
+def vibration_cost(hip: np.ndarray, ref_min: np.ndarray, ref_max: np.ndarray) -> float:
+    """Σ over time and hip joints of how far each position leaves its [min, max] range on the reference."""
+    h = np.asarray(hip, dtype=float)
+    below = np.clip(np.asarray(ref_min) - h, 0.0, None)
+    above = np.clip(h - np.asarray(ref_max), 0.0, None)
+    return float((below + above).sum())
+
+
+def episode_metrics(ep: Episode, ref_min: np.ndarray, ref_max: np.ndarray) -> dict[str, object]:
+    """metrics.json of one episode."""
+    return {
+        "success": bool(ep.success),
+        "failure": ep.failure,
+        "normalized_trajectory_length": normalized_trajectory_length(ep),
+        "imu_energy_density": imu_energy_density(ep.imu_accel),
+        "vibration_cost": vibration_cost(ep.hip, ref_min, ref_max),
+        "duration_s": float(ep.t[-1] - ep.t[0]) if len(ep.t) > 1 else 0.0,
+        "path_length_m": path_length(ep.xy),
+    }

@@ -1,0 +1,53 @@
+"""The §V-C metrics against values computed by hand."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from amco_cli.metrics import Episode, episode_metrics, imu_energy_density, normalized_trajectory_length, vibration_cost
+
+
+def test_normalized_trajectory_length_by_hand():
+    xy = np.array([[0.0, 0.0], [3.0, 4.0], [6.0, 0.0]])  # two 5 m legs to a goal 6 m away
+    ep = Episode(np.arange(3.0), xy, None, np.zeros((3, 4)), (0.0, 0.0), (6.0, 0.0), True)
+    assert normalized_trajectory_length(ep) == pytest.approx(10.0 / 6.0)
+
+
+def test_imu_energy_density_removes_gravity_then_sums_squares():
+    a = np.array([[1.0, 0.0, 9.81], [-1.0, 0.0, 9.81], [0.0, 2.0, 11.81], [0.0, -2.0, 7.81]])
+    # minus the per-axis mean (0, 0, 9.81): x² 1 + 1, y² 4 + 4, z² 4 + 4
+    assert imu_energy_density(a) == pytest.approx(18.0)
+    assert math.isnan(imu_energy_density(None))
+
+
+def test_vibration_cost_counts_only_excursions_outside_the_reference_range():
+    hip = np.array([[0.0, 0.1, -0.3, 0.2], [0.5, 0.0, 0.0, 0.0]])
+    lo, hi = np.full(4, -0.1), np.full(4, 0.1)
+    # row 1: 0 + 0 + 0.2 + 0.1; row 2: 0.4 + 0 + 0 + 0
+    assert vibration_cost(hip, lo, hi) == pytest.approx(0.7)
+
+
+def test_episode_metrics_has_the_fields_of_metrics_json():
+    ep = Episode(
+        np.array([0.0, 1.0]),
+        np.array([[0.0, 0.0], [1.0, 0.0]]),
+        np.zeros((2, 3)),
+        np.zeros((2, 4)),
+        (0.0, 0.0),
+        (2.0, 0.0),
+        False,
+        "stuck",
+    )
+    m = episode_metrics(ep, np.full(4, -1.0), np.full(4, 1.0))
+    assert m == {
+        "success": False,
+        "failure": "stuck",
+        "normalized_trajectory_length": 0.5,
+        "imu_energy_density": 0.0,
+        "vibration_cost": 0.0,
+        "duration_s": 1.0,
+        "path_length_m": 1.0,
+    }
