@@ -24,7 +24,7 @@ from .proprio import EllipseModel, collect_windows, log_files
 from .reliability import estimator_from_config
 from .segmentation import find_label_file, make_segmenter, read_labels
 from .terrain import TERRAIN_TYPES, Label, colorize, parse_terrain
-from .types import GAITS, Gait
+from .types import GAITS, LEGS, Gait
 
 Progress = Callable[[int, int, str], None]
 
@@ -44,6 +44,7 @@ def fit_ellipses(data: list[str | Path], out: str | Path, cfg: Config) -> Ellips
         windows, f.signals, f.stats, f.window_s, f.hop_s, reference, cfg.perception.ellipse_confidence, cfg.run.seed
     )
     model.source = ", ".join(str(p) for p in paths)
+    model.hip_reference = hip_reference(paths, reference)
     out = Path(out)
     p = model.project(windows.features)
     points = {}
@@ -55,6 +56,26 @@ def fit_ellipses(data: list[str | Path], out: str | Path, cfg: Config) -> Ellips
     model.save(out)
     plot_ellipses(model, out.with_suffix(".png"), points)
     return model
+
+
+HIP_SIGNALS = [f"joint_position.{leg}.hx" for leg in LEGS]
+
+
+def hip_reference(paths: list[Path], reference: tuple[Label, Gait]) -> dict[str, list] | None:
+    """[min, max] of each hip joint over the reference samples of the logs (None if they lack hips)."""
+    lo, hi = np.full(len(HIP_SIGNALS), np.inf), np.full(len(HIP_SIGNALS), -np.inf)
+    for p in paths:
+        try:
+            log = read_log(p, HIP_SIGNALS, labelled=True)
+        except DataError:
+            return None
+        sel = (log.terrain == int(reference[0])) & (log.gait == reference[1].value)
+        if sel.any():
+            lo = np.minimum(lo, log.values[sel].min(axis=0))
+            hi = np.maximum(hi, log.values[sel].max(axis=0))
+    if not np.isfinite(lo).all():
+        return None
+    return {"signals": HIP_SIGNALS, "min": lo.tolist(), "max": hi.tolist()}
 
 
 def area_table(model: EllipseModel) -> list[list[str]]:

@@ -58,6 +58,8 @@ class EllipseModel:
     confidence: float
     ellipses: dict[tuple[Label, Gait], Ellipse] = field(default_factory=dict)
     source: str = ""
+    #: Range of the hip joints on the reference (signals, min, max), for the vibration cost (§V-C).
+    hip_reference: dict[str, list] | None = None
 
     # ---- fitting -----------------------------------------------------------------------------
     @classmethod
@@ -204,6 +206,7 @@ class EllipseModel:
             "components": [[float(v) for v in row] for row in self.components],
             "explained_variance_ratio": [float(v) for v in self.explained_variance_ratio],
             "ellipses": ells,
+            "hip_reference": self.hip_reference,
         }
 
     def save(self, path: str | Path) -> None:
@@ -238,6 +241,7 @@ class EllipseModel:
                 explained_variance_ratio=_vector(data["explained_variance_ratio"], 2, "explained_variance_ratio"),
                 confidence=float(data["confidence"]),
                 source=str(data.get("source", "")),
+                hip_reference=_hip_reference(data.get("hip_reference")),
             )
             if np.any(model.scale <= 0):
                 raise ValueError("scale must be positive")
@@ -258,6 +262,19 @@ class EllipseModel:
             raise DataError(f"{path}: malformed ellipse model ({exc})") from None
         model.check_complete(str(path))
         return model
+
+
+def _hip_reference(data: object) -> dict[str, list] | None:
+    if data is None:
+        return None
+    if not isinstance(data, dict) or not {"signals", "min", "max"} <= set(data):
+        raise ValueError("hip_reference needs signals, min and max")
+    n = len(data["signals"])
+    return {
+        "signals": [str(x) for x in data["signals"]],
+        "min": _vector(data["min"], n, "hip_reference.min").tolist(),
+        "max": _vector(data["max"], n, "hip_reference.max").tolist(),
+    }
 
 
 def _vector(values: object, n: int, name: str) -> np.ndarray:

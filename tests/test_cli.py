@@ -226,6 +226,9 @@ def test_fit_ellipses_writes_model_figure_and_table(tmp_path):
     from amco_cli.proprio import EllipseModel
 
     fitted, shipped = EllipseModel.load(out), EllipseModel.load(DEFAULT_ELLIPSES)
+    ref = fitted.hip_reference  # the hips' range trotting on concrete, for the vibration cost
+    assert ref["signals"] == [f"joint_position.{leg}.hx" for leg in ("fl", "fr", "hl", "hr")]
+    assert all(lo < hi for lo, hi in zip(ref["min"], ref["max"], strict=True))
     for key in shipped.ellipses:  # the shipped model is what this command makes of the sample logs
         assert fitted.area(*key) == pytest.approx(shipped.area(*key), rel=1e-6)
 

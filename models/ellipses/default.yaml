@@ -262,3 +262,19 @@ ellipses:
   n: 57
   s_mean: 4.911323622075703
   area: 0.27954615093359303
+hip_reference:
+  signals:
+  - joint_position.fl.hx
+  - joint_position.fr.hx
+  - joint_position.hl.hx
+  - joint_position.hr.hx
+  min:
+  - -0.093204
+  - 0.014633
+  - 0.00025499
+  - -0.056285
+  max:
+  - 0.0071415
+  - 0.08822
+  - 0.061003
+  - 0.025931
