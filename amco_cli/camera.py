@@ -81,3 +81,16 @@ class PinholeCamera:
             poly = np.round(np.stack([u, v], axis=1) * 16).astype(np.int32)  # 4 fractional bits
             cv2.fillConvexPoly(mask, poly, 1, lineType=cv2.LINE_8, shift=4)
         return mask.astype(bool)
+
+
+def pixels_to_ground(cam: PinholeCamera, u: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Inverse of ``project_ground``: where pixel rays meet flat ground (robot frame), and which do."""
+    th = math.radians(cam.pitch_deg)
+    xc = (np.asarray(u, dtype=float) - cam.cx) / cam.fx
+    yc = (np.asarray(v, dtype=float) - cam.cy) / cam.fy
+    rx = -yc * math.sin(th) + math.cos(th)
+    ry = -xc
+    rz = -yc * math.cos(th) - math.sin(th)
+    hits = rz < -1e-6
+    lam = np.where(hits, cam.mount_height / np.where(hits, -rz, 1.0), 0.0)
+    return cam.mount_forward + lam * rx, lam * ry, hits
