@@ -83,9 +83,9 @@ class Navigator:
         c, sn = math.cos(yaw), math.sin(yaw)
         goal_r = (c * dx + sn * dy, -sn * dx + c * dy)
         gait = self.maps.gait if self.maps is not None else Gait.TROT
-        obstacles = obstacle_points(
-            obs.ranges, obs.range_angles, float(np.max(obs.ranges)) if obs.ranges is not None else 0.0
-        )
+        # beams at the sensor's maximum hit nothing; without that number every finite range is an obstacle
+        range_max = float(obs.extra.get("range_max", math.inf))  # type: ignore[arg-type]
+        obstacles = obstacle_points(obs.ranges, obs.range_angles, range_max)
         plan = self.planner.plan(
             goal_r,
             self.command.v,

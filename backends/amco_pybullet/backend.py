@@ -226,6 +226,7 @@ class PybulletBackend:
             imu_gyro=gyro,
             ranges=ranges,
             range_angles=self.lidar.angles.copy(),
+            extra={"range_max": self.lidar.max_range},
         )
 
     def _check_failures(self, st: RobotState) -> None:
