@@ -305,6 +305,33 @@ def eval_scenarios_cmd(ctx: typer.Context, config: ConfigOpt = None, set_: SetOp
     raise NotImplementedYet("amco eval scenarios", "issue 6, evaluation")
 
 
+@app.command("spot-emulator")
+def spot_emulator_cmd(
+    port: Annotated[int, typer.Option("--port", help="Port on 127.0.0.1 (0: a free one).")] = 0,
+    cert_dir: Annotated[
+        Path | None, typer.Option("--cert-dir", help="Where the test CA and robot certificate go (default: temp).")
+    ] = None,
+    username: Annotated[
+        str | None, typer.Option("--username", envvar="BOSDYN_CLIENT_USERNAME", help="Accepted user name.")
+    ] = None,
+    password: Annotated[
+        str | None,
+        typer.Option("--password", envvar="BOSDYN_CLIENT_PASSWORD", help="Accepted password.", show_default=False),
+    ] = None,
+    scenario: Annotated[str, typer.Option("--scenario", help="Scenario of the simulated body.")] = "flat",
+    seed: Annotated[int, typer.Option("--seed")] = 0,
+    config: ConfigOpt = None,
+    set_: SetOpt = None,
+) -> None:
+    """A Spot robot on 127.0.0.1: the real Spot gRPC API (TLS, test CA) with the PyBullet simulator as its body."""
+    from amco_spot.emulator import serve
+
+    cfg = _config(config, set_)
+    if not username or not password:
+        raise UsageError("spot-emulator needs --username/--password or BOSDYN_CLIENT_USERNAME/BOSDYN_CLIENT_PASSWORD")
+    serve(cfg, port=port, cert_dir=cert_dir, username=username, password=password, scenario=scenario, seed=seed)
+
+
 def main() -> None:
     """Console entry point: user errors print one line and exit 1 (data) or 2 (usage)."""
     try:

@@ -27,3 +27,13 @@ class NotImplementedYet(UsageError):
     def __init__(self, what: str, issue: str | None = None) -> None:
         where = f" (tracked in {issue})" if issue else ""
         super().__init__(f"{what} is not implemented yet{where}")
+
+
+class RobotError(AmcoError):
+    """The robot or its link failed (lost connection, lease taken, E-stop, untrusted certificate); exit code 3."""
+
+    exit_code = 3
+
+
+class EndOfLog(Exception):
+    """A backend whose data ends (a replayed log) raises this from ``step``; the episode ends there."""

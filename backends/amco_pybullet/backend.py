@@ -87,6 +87,11 @@ class PybulletBackend:
         self.scenario: Scenario | None = None
 
     # ---- episode -----------------------------------------------------------------------------
+    @property
+    def period_s(self) -> float:
+        """Simulated time one ``step`` covers (the navigator's control period)."""
+        return self.substeps * self.dt
+
     def reset(self, scenario: str | Scenario | dict = "flat", seed: int = 0) -> Observation:
         """Build the scenario with this seed, stand the robot at its start, return the first observation.
 
