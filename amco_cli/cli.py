@@ -293,10 +293,79 @@ def train_blur_cmd(
     console.print(f"wrote {out / 'last.pt'} and {out / 'best.pt'}")
 
 
-@app.command("navigate", context_settings=PASS_THROUGH)
-def navigate_cmd(ctx: typer.Context, config: ConfigOpt = None, set_: SetOpt = None) -> None:
-    """Drive a robot with the AMCO planner on a backend (pybullet, spot, replay)."""
-    raise NotImplementedYet("amco navigate", "issue 5, navigation")
+def _parse_goal(text: str) -> list[float]:
+    try:
+        x, y = (float(v) for v in text.split(","))
+    except ValueError:
+        raise UsageError(f"--goal {text!r}: expected X,Y in metres, e.g. --goal 10,0") from None
+    return [x, y]
+
+
+@app.command("navigate")
+def navigate_cmd(
+    backend: Annotated[str, typer.Option("--backend", help="pybullet | spot | replay (amco backends).")] = "pybullet",
+    scenario: Annotated[
+        str | None, typer.Option("--scenario", help="Scenario (simulator: what is built; others: goal and map).")
+    ] = None,
+    method: Annotated[str, typer.Option("--method", help="A preset of configs/methods/ or a YAML file.")] = "amco",
+    seed: Annotated[int | None, typer.Option("--seed", help="Episode seed (default: run.seed).")] = None,
+    goal: Annotated[str | None, typer.Option("--goal", help="X,Y in metres, odometry frame.")] = None,
+    out: Annotated[Path | None, typer.Option("--out", help="Run directory (new or empty).")] = None,
+    frames: Annotated[bool, typer.Option("--frames", help="Also write the cost-map panels of every frame.")] = False,
+    record: Annotated[Path | None, typer.Option("--record", help="Record the run as a ROS 2 bag (FILE.mcap).")] = None,
+    rate: Annotated[float | None, typer.Option("--rate", help="Replay pace (1: real time; 0: fastest).")] = None,
+    time_limit: Annotated[float | None, typer.Option("--time-limit", help="Seconds (default: the scenario's).")] = None,
+    config: ConfigOpt = None,
+    set_: SetOpt = None,
+) -> None:
+    """Drive a robot toward a goal with one method (AMCO by default) on a backend; writes a run directory."""
+    import math
+    import time
+
+    from rich.live import Live
+    from rich.text import Text
+
+    from .config import method_config_path
+    from .navigate import navigate
+
+    overrides = list(set_ or [])
+    if seed is not None:
+        overrides.append(f"run.seed={seed}")
+    if rate is not None:
+        overrides.append(f"backend.replay.rate={rate}")
+    if goal is not None:
+        overrides.append(f"scenario.goal={_parse_goal(goal)}")
+    cfg = load_config([method_config_path(method)] + ([config] if config else []), overrides)
+    if scenario is None and backend == "pybullet":
+        scenario = cfg.scenario.name
+    if record is not None and record.suffix != ".mcap":
+        raise UsageError(f"--record {record}: expected a .mcap file (a ROS 2 bag)")
+    live = Live(Text(""), console=err_console, transient=True, auto_refresh=False)
+    last = [0.0]
+
+    def status(obs, decision) -> None:
+        now = time.monotonic()
+        if now - last[0] < 0.2:
+            return
+        last[0] = now
+        c = decision.command
+        xi = "—" if math.isnan(decision.xi) else f"{decision.xi:.2f}"
+        live.update(Text(f"t {obs.t:6.1f} s  to goal {decision.distance_to_goal:5.2f} m  gait {c.gait.value:5s}  "
+                         f"ξ {xi}  v {c.v:4.2f} m/s  ω {c.omega:+5.2f} rad/s"), refresh=True)
+
+    with live:
+        run = navigate(cfg, backend, scenario, out=out, frames=frames, record=record, on_step=status,
+                       time_limit_s=time_limit)
+    r, m = run.result, run.result.metrics
+    outcome = "[green]reached the goal[/green]" if r.success else f"[red]failed: {r.failure}[/red]"
+    console.print(
+        f"{cfg.method.name} on {scenario or backend}: {outcome} in {m['duration_s']:.1f} s "
+        f"(path {m['path_length_m']:.2f} m, normalized {m['normalized_trajectory_length']:.2f}, "
+        f"{m['final_distance_m']:.2f} m from the goal; wall {r.wall_s:.1f} s)"
+    )
+    console.print(f"wrote {run.run_dir}")
+    if r.exception is not None:  # outputs are written; now say what stopped the run (exit 3, 130, ...)
+        raise r.exception
 
 
 @eval_app.command("scenarios", context_settings=PASS_THROUGH)

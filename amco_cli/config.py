@@ -117,6 +117,7 @@ class PerceptionConfig:
     gait_patch: GaitPatchConfig
     camera: CameraConfig
     segmenter: str
+    image_timeout_s: float
 
 
 @dataclass
@@ -145,6 +146,10 @@ class MethodConfig:
     use_reliability: bool
     use_history: bool
     use_proprio_map: bool
+    surface: bool
+    gait: str
+    rfc_data: list[str]
+    rfc_trees: int
 
 
 @dataclass
@@ -200,6 +205,26 @@ class ScenarioConfig:
 
 
 @dataclass
+class EpisodeConfig:
+    """When an episode ends, and the watchdog."""
+
+    goal_tolerance_m: float
+    time_limit_s: float | None
+    stale_observation_s: float
+
+
+def method_config_path(name: str) -> Path:
+    """configs/methods/NAME.yaml, or NAME itself when it is a YAML file."""
+    if name.endswith((".yaml", ".yml")):
+        return Path(name)
+    path = project_root() / "configs" / "methods" / f"{name}.yaml"
+    if not path.is_file():
+        known = sorted(p.stem for p in (project_root() / "configs" / "methods").glob("*.yaml"))
+        raise UsageError(f"unknown method {name!r} (known: {', '.join(known)}; or a YAML file)")
+    return path
+
+
+@dataclass
 class RunConfig:
     """Where outputs go and the seed."""
 
@@ -217,6 +242,7 @@ class Config:
     method: MethodConfig
     backend: BackendConfig
     scenario: ScenarioConfig
+    episode: EpisodeConfig
     run: RunConfig
 
     def to_dict(self) -> dict[str, Any]:
@@ -371,6 +397,11 @@ def _build(cls: type, data: dict[str, Any], prefix: str) -> Any:
     return cls(**kwargs)
 
 
+#: How a method picks its gait: from the cost map's patch (eq. 2), the PCA point (ProNav), a random
+#: forest (RFC), or one fixed gait.
+METHOD_GAITS = ("map", "pca", "rfc", "trot", "crawl", "amble")
+
+
 def _check(cfg: Config) -> None:
     """Range checks that types alone do not express."""
     p = cfg.perception
@@ -395,6 +426,13 @@ def _check(cfg: Config) -> None:
     need(pl.v_max > 0 and pl.omega_max > 0, "planner", "v_max, omega_max > 0")
     need(0 < pl.v_max_crawl <= pl.v_max, "planner.v_max_crawl", "0 < v_max_crawl <= v_max")
     need(pl.v_samples >= 2 and pl.omega_samples >= 2, "planner", "v_samples, omega_samples >= 2")
+    need(cfg.method.gait in METHOD_GAITS, "method.gait", "one of " + ", ".join(METHOD_GAITS))
+    need(cfg.method.rfc_trees >= 1, "method.rfc_trees", "an integer >= 1")
+    e = cfg.episode
+    need(e.goal_tolerance_m > 0, "episode.goal_tolerance_m", "a distance > 0")
+    need(e.time_limit_s is None or e.time_limit_s > 0, "episode.time_limit_s", "null or seconds > 0")
+    need(e.stale_observation_s > 0, "episode.stale_observation_s", "seconds > 0")
+    need(p.image_timeout_s > 0, "perception.image_timeout_s", "seconds > 0")
     if cfg.scenario.goal is not None:
         need(len(cfg.scenario.goal) == 2, "scenario.goal", "[x, y] in metres")
     for i, s in enumerate(p.features.signals):
@@ -404,12 +442,15 @@ def _check(cfg: Config) -> None:
             raise UsageError(f"config key 'perception.features.signals[{i}]': {exc}") from None
 
 
-def load_config(path: str | Path | None = None, overrides: typing.Iterable[str] = ()) -> Config:
-    """Defaults, then ``path`` (a YAML file of the same shape), then ``--set`` overrides."""
+def load_config(
+    path: str | Path | typing.Sequence[str | Path] | None = None, overrides: typing.Iterable[str] = ()
+) -> Config:
+    """Defaults, then ``path`` (YAML files of the same shape, in order), then ``--set`` overrides."""
     default_path = default_config_path()
     data = _read_yaml(default_path)
-    if path is not None:
-        _merge(data, _read_yaml(Path(path)), str(path))
+    paths = [] if path is None else [path] if isinstance(path, str | Path) else list(path)
+    for one in paths:
+        _merge(data, _read_yaml(Path(one)), str(one))
     for text in overrides:
         parts, value = parse_override(text)
         _merge(data, _nest(parts, value), f"--set {text}")

@@ -302,10 +302,22 @@ class CostMapper:
             return
         self.history.add(t, int(terrain), self.felt_cost(s), float(self.typical_cost[terrain]))
 
+    def blind(self, image_shape: tuple[int, int], s: float | None) -> CostMapResult:
+        """No usable image (none, or too old): ξ = 0, C_g = C_h = 0, proprioception carries the map."""
+        n = self.cfg.grid_n
+        shape = (image_shape[0] // n, image_shape[1] // n)
+        zero = np.zeros(shape)
+        c_p = proprioception_map(shape, s, self.scales.U, self.scales.delta, self.scales.s_mod)
+        if not self.use_proprio_map:
+            c_p = zero
+        rel = ReliabilityResult(0.0, 0.0, 0.0, 0.0, None, None)
+        return CostMapResult(zero, zero, c_p, couple(zero, zero, c_p, 0.0), 0.0, self.gait, None, rel, s)
+
     def __call__(self, rgb: np.ndarray | None, labels: np.ndarray, s: float | None, t: float) -> CostMapResult:
         """Maps of one frame (labels: H×W AMCO label ids; s: present ‖p‖₂ or None)."""
         n = self.cfg.grid_n
-        rel = self.reliability(rgb)
+        # without reliability ξ ≡ 1, and the detector (and the blur network) need not run at all
+        rel = self.reliability(rgb) if self.use_reliability else ReliabilityResult(1.0, 0.0, 0.0, 0.0, None, None)
         xi = rel.xi if self.use_reliability else 1.0
         counts = cell_label_counts(labels, n)
         c_g = general_knowledge_map(labels, self.areas, n, self.scales.gamma, counts=counts)

@@ -1,6 +1,8 @@
-"""The AMCO loop, backend-agnostic: observation → segmentation, reliability, the three maps,
-coupling → planner → Command(v, ω, gait). The felt history is kept here; the terrain the robot
-stands on comes from its own remembered segmentations (TerrainMemory), never from a simulator."""
+"""The navigation loop's decision, backend-agnostic: observation → segmentation, reliability, the
+three maps, coupling → planner → Command(v, ω, gait). Every method of §V-B is this one loop; the
+method config says which perception feeds the planner and how the gait is picked. The felt history
+is kept here; the terrain the robot stands on comes from its own remembered segmentations
+(TerrainMemory), never from a simulator."""
 
 from __future__ import annotations
 
@@ -14,11 +16,13 @@ from .camera import PinholeCamera
 from .config import Config
 from .costmaps import CostMapper, CostMapResult
 from .features import observation_signals, window_stats
+from .gaits import ForestGait, PcaGait
 from .memory import TerrainMemory
+from .paths import resource
 from .planner import DwaPlanner, obstacle_points
 from .proprio import EllipseModel
-from .reliability import ReliabilityEstimator
-from .segmentation import Segmenter
+from .reliability import ReliabilityEstimator, estimator_from_config
+from .segmentation import Segmenter, make_segmenter
 from .types import Command, Gait, Observation
 
 
@@ -27,26 +31,36 @@ class Decision:
     """One step of the navigator: the command and what it was decided from."""
 
     command: Command
-    xi: float
+    xi: float  # NaN for methods that do not look
     s: float | None
     maps: CostMapResult | None
     distance_to_goal: float
+    new_frame: bool = False  # a camera frame was segmented and mapped in this step
+    labels: np.ndarray | None = None  # that frame's segmentation
+
+
+def uses_vision(cfg: Config) -> bool:
+    """Whether the method looks at images at all (cost map in the planner, or gait from the map)."""
+    return cfg.method.surface or cfg.method.gait == "map"
 
 
 class Navigator:
-    """AMCO (and its ablations, through ``cfg.method``) driving toward a goal in the odometry frame."""
+    """One method of §V-B (``cfg.method``) driving toward a goal in the odometry frame."""
 
     def __init__(
         self,
         cfg: Config,
         model: EllipseModel,
-        segmenter: Segmenter,
-        reliability: ReliabilityEstimator,
+        segmenter: Segmenter | None,
+        reliability: ReliabilityEstimator | None,
         step_period: float,
     ) -> None:
         m = cfg.method
         self.cfg = cfg
         self.model = model
+        self.vision = uses_vision(cfg)
+        if self.vision and segmenter is None:
+            raise ValueError(f"method {m.name} looks at images and needs a segmenter")
         self.segmenter = segmenter
         self.mapper = CostMapper(
             cfg.perception, model, reliability, m.use_reliability, m.use_history, m.use_proprio_map
@@ -60,42 +74,89 @@ class Navigator:
         self.maps: CostMapResult | None = None
         self.last_frame_t: float | None = None
         self.command = Command.stop()
+        self.gait = Gait.TROT if m.gait in ("map", "pca", "rfc") else Gait(m.gait)
+        self.gait_policy: PcaGait | ForestGait | None = None
+        if m.gait == "pca":
+            self.gait_policy = PcaGait(model)
+        elif m.gait == "rfc":
+            self.gait_policy = ForestGait(model, [resource(p) for p in m.rfc_data], m.rfc_trees, cfg.run.seed)
+        self._next_gait_t = model.window_s  # the first decision waits for a full window
 
-    def feel(self, obs: Observation) -> float | None:
-        """s = ‖p‖ of the last window of proprioception, once a full window has been seen."""
+    @classmethod
+    def from_config(cls, cfg: Config, step_period: float, backend: object | None = None) -> Navigator:
+        """Load what the method needs (ellipses; segmenter and blur net only if it looks)."""
+        model = EllipseModel.load(resource(cfg.perception.ellipses))
+        seg = rel = None
+        if uses_vision(cfg):
+            spec = cfg.perception.segmenter
+            seg = make_segmenter(spec if spec == "oracle" else str(resource(spec)), backend)
+            if cfg.method.use_reliability:
+                rel = estimator_from_config(cfg.perception.reliability)
+        return cls(cfg, model, seg, rel, step_period)
+
+    def feel(self, obs: Observation) -> np.ndarray | None:
+        """Window features of the last window_s of proprioception, once a full window has been seen."""
         self.signals.append(observation_signals(obs, self.model.signals))
         if len(self.signals) < self.signals.maxlen:
             return None
-        return float(self.model.s(window_stats(np.stack(self.signals, axis=1), self.model.stats)))
+        return window_stats(np.stack(self.signals, axis=1), self.model.stats)
+
+    def _look(self, obs: Observation, s: float | None) -> tuple[bool, np.ndarray | None]:
+        """Segment and map a new camera frame; with no usable frame, ξ = 0 (proprioception carries the map)."""
+        fresh = (
+            obs.rgb is not None
+            and obs.rgb_t is not None
+            and obs.t - obs.rgb_t <= self.cfg.perception.image_timeout_s
+        )
+        if fresh and obs.rgb_t != self.last_frame_t:
+            self.last_frame_t = obs.rgb_t
+            labels = self.segmenter(obs.rgb)  # type: ignore[misc]
+            self.memory.update(labels, obs.pose, self.camera)
+            self.maps = self.mapper(obs.rgb, labels, s, obs.t)
+            return True, labels
+        if not fresh:
+            shape = (self.camera.height, self.camera.width) if obs.rgb is None else obs.rgb.shape[:2]
+            self.maps = self.mapper.blind(shape, s)  # type: ignore[arg-type]
+        return False, None
+
+    def _choose_gait(self, t: float, features: np.ndarray | None) -> Gait:
+        m = self.cfg.method
+        if m.gait == "map":
+            return self.maps.gait if self.maps is not None else self.gait
+        if self.gait_policy is None or features is None or t < self._next_gait_t:
+            return self.gait
+        gait = self.gait_policy(features, self.gait)
+        # decide once per hop; after a switch, wait for a window that holds only the new gait
+        self._next_gait_t = t + (self.model.window_s if gait != self.gait else self.model.hop_s)
+        return gait
 
     def act(self, obs: Observation, goal: tuple[float, float]) -> Decision:
         """The command for this observation (goal in the odometry frame)."""
-        s = self.feel(obs)
+        features = self.feel(obs)
+        s = None if features is None else float(self.model.s(features))
         x, y, yaw = obs.pose
-        under = self.memory.at(x, y)
-        self.mapper.record_feel(obs.t, under, s)
-        if obs.rgb is not None and obs.rgb_t != self.last_frame_t:
-            self.last_frame_t = obs.rgb_t
-            labels = self.segmenter(obs.rgb)
-            self.memory.update(labels, obs.pose, self.camera)
-            self.maps = self.mapper(obs.rgb, labels, s, obs.t)
+        new_frame, labels = False, None
+        if self.vision:
+            self.mapper.record_feel(obs.t, self.memory.at(x, y), s)
+            new_frame, labels = self._look(obs, s)
+        self.gait = self._choose_gait(obs.t, features)
         dx, dy = goal[0] - x, goal[1] - y
         c, sn = math.cos(yaw), math.sin(yaw)
         goal_r = (c * dx + sn * dy, -sn * dx + c * dy)
-        gait = self.maps.gait if self.maps is not None else Gait.TROT
         # beams at the sensor's maximum hit nothing; without that number every finite range is an obstacle
         range_max = float(obs.extra.get("range_max", math.inf))  # type: ignore[arg-type]
         obstacles = obstacle_points(obs.ranges, obs.range_angles, range_max)
+        surface = self.maps.c_c if (self.cfg.method.surface and self.maps is not None) else None
         plan = self.planner.plan(
             goal_r,
             self.command.v,
             self.command.omega,
-            gait,
+            self.gait,
             self.period,
             obstacles,
-            None if self.maps is None else self.maps.c_c,
+            surface,
             (self.camera.height, self.camera.width) if obs.rgb is None else obs.rgb.shape[:2],
         )
-        self.command = Command(plan.v, plan.omega, gait)
-        xi = self.maps.xi if self.maps is not None else 0.0
-        return Decision(self.command, xi, s, self.maps, math.hypot(dx, dy))
+        self.command = Command(plan.v, plan.omega, self.gait)
+        xi = self.maps.xi if (self.vision and self.maps is not None) else math.nan
+        return Decision(self.command, xi, s, self.maps, math.hypot(dx, dy), new_frame, labels)

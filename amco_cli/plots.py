@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from pathlib import Path
 
 import matplotlib
@@ -10,6 +11,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.lines import Line2D
+from matplotlib.patches import Circle, Rectangle
 from matplotlib.patches import Ellipse as EllipsePatch
 
 from .costmaps import COST_MAX, CostMapResult
@@ -103,4 +106,100 @@ def plot_costmap_panel(
     _grid(axes[5], result.c_c, "C_c coupled", "jet", 0, max(COST_MAX, float(result.c_c.max())))
     ahead = result.terrain_ahead.name.lower() if result.terrain_ahead is not None else "none"
     fig.suptitle(f"{title}    ξ = {result.xi:.2f}    g* = {result.gait.value}    terrain ahead: {ahead}", fontsize=11)
+    _save(fig, path, dpi=80)
+
+
+@dataclass
+class Track:
+    """One path to draw: positions, the gait walked at each, and a legend label."""
+
+    xy: np.ndarray  # (N, 2)
+    gaits: list[str]
+    label: str = ""
+    failed: bool = False
+
+
+def _draw_ground(ax: plt.Axes, scenario: object) -> None:
+    """Terrain patches (coloured by the label their look shows), obstacles, start and goal, top-down."""
+    from .terrain import LABEL_COLORS, MATERIALS
+
+    def color(material: str) -> tuple[float, float, float]:
+        label = MATERIALS.get(material)
+        rgb = LABEL_COLORS[int(label)] if label is not None else (200, 200, 200)
+        return tuple(c / 255 for c in rgb)  # type: ignore[return-value]
+
+    x0, x1, y0, y1 = scenario.bounds  # type: ignore[attr-defined]
+    ax.add_patch(Rectangle((x0, y0), x1 - x0, y1 - y0, color=color(scenario.base), alpha=0.35, lw=0))  # type: ignore[attr-defined]
+    for p in scenario.patches:  # type: ignore[attr-defined]
+        px0, px1, py0, py1 = p.rect
+        hidden = bool(p.physics) or (p.look is not None and p.look != p.material)
+        ax.add_patch(Rectangle((px0, py0), px1 - px0, py1 - py0, color=color(p.look or p.material), alpha=0.45,
+                               lw=0, hatch="//" if hidden else None))
+        name = p.name or p.material
+        ax.text((px0 + px1) / 2, py1 - 0.15, name + (" (hidden physics)" if hidden else ""), ha="center",
+                va="top", fontsize=6, alpha=0.8)
+    for o in scenario.obstacles:  # type: ignore[attr-defined]
+        ax.add_patch(Circle((o.x, o.y), o.radius, color="saddlebrown" if o.kind == "tree" else "dimgray", alpha=0.9))
+    sx, sy, _ = scenario.start  # type: ignore[attr-defined]
+    ax.plot([sx], [sy], "ko", ms=5)
+    if scenario.goal is not None:  # type: ignore[attr-defined]
+        ax.plot([scenario.goal[0]], [scenario.goal[1]], "k*", ms=12)  # type: ignore[attr-defined]
+    ax.set_xlim(x0, x1)
+    ax.set_ylim(y0, y1)
+
+
+def _draw_track(ax: plt.Axes, track: Track, linewidth: float = 2.0, style: str = "-") -> None:
+    xy = np.asarray(track.xy, dtype=float)
+    if len(xy) < 2:
+        return
+    gaits = list(track.gaits)
+    start = 0
+    for i in range(1, len(xy) + 1):  # one polyline per run of the same gait (a few per episode)
+        if i == len(xy) or gaits[i] != gaits[start]:
+            seg = xy[start : min(i + 1, len(xy))]
+            g = Gait.parse(gaits[start]) if gaits[start] else Gait.TROT
+            ax.plot(seg[:, 0], seg[:, 1], style, color=GAIT_COLORS[g], lw=linewidth, solid_capstyle="round")
+            start = i
+    if track.failed:
+        ax.plot([xy[-1, 0]], [xy[-1, 1]], "rx", ms=9, mew=2)
+
+
+def _gait_legend(ax: plt.Axes) -> None:
+    handles = [Line2D([], [], color=GAIT_COLORS[g], lw=2, label=g.value) for g in GAITS]
+    handles.append(Line2D([], [], color="r", marker="x", ls="", label="failed"))
+    ax.legend(handles=handles, loc="upper left", fontsize=7)
+
+
+def plot_trajectory(scenario: object | None, track: Track, path: str | Path, title: str) -> None:
+    """Top-down terrain patches and obstacles with the path coloured by gait (like the paper's Fig. 1)."""
+    fig, ax = plt.subplots(figsize=(10, 4.5))
+    if scenario is not None:
+        _draw_ground(ax, scenario)
+    _draw_track(ax, track)
+    if scenario is None:
+        ax.autoscale()
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.set_title(title, fontsize=10)
+    _gait_legend(ax)
+    _save(fig, path, dpi=100)
+
+
+def plot_method_tracks(scenario: object | None, tracks: dict[str, list[Track]], path: str | Path, title: str) -> None:
+    """One panel per method, every trial's path over the same ground (like the paper's Fig. 6)."""
+    names = list(tracks)
+    fig, axes = plt.subplots(len(names), 1, figsize=(10, 3.0 * len(names)), squeeze=False)
+    for ax, name in zip(axes[:, 0], names, strict=True):
+        if scenario is not None:
+            _draw_ground(ax, scenario)
+        for tr in tracks[name]:
+            _draw_track(ax, tr, linewidth=1.2)
+        if scenario is None:
+            ax.autoscale()
+        ax.set_aspect("equal")
+        ok = sum(not t.failed for t in tracks[name])
+        ax.set_title(f"{name}: {ok}/{len(tracks[name])} reached the goal", fontsize=9)
+        _gait_legend(ax)
+    fig.suptitle(title)
     _save(fig, path, dpi=80)

@@ -57,6 +57,7 @@ perception:
     mount_forward: 0.3       # m ahead of the body centre
     pitch_deg: 20.0          # downward pitch
   segmenter: models/seg/default.pt   # a checkpoint (amco train-seg), or oracle (simulator only, for debugging)
+  image_timeout_s: 0.5       # ours: a frame older than this is no image: ξ = 0 and proprioception carries the map
 
 planner:                     # eq. 7–9
   v_max: 0.6                 # v_max (paper: 0.6 m/s)
@@ -77,6 +78,10 @@ method:                      # paper §V-B; presets in configs/methods/
   use_reliability: true      # false: ξ ≡ 1 (amco-no-reliability)
   use_history: true          # false: C_h ≡ 0 (amco-no-history)
   use_proprio_map: true
+  surface: true              # the planner's sur term reads the cost map (false: no vision in the planner)
+  gait: map                  # map (eq. 2) | pca (ProNav) | rfc (random forest) | trot | crawl | amble
+  rfc_data: [datasets/sim_proprio]   # labelled proprio logs the rfc method trains on
+  rfc_trees: 100
 
 backend:
   name: pybullet             # pybullet | spot | replay (entry-point group amco.backends)
@@ -103,6 +108,11 @@ backend:
 scenario:
   name: scenario1
   goal: null                 # [x, y] in the odometry frame; null: the scenario's own goal
+
+episode:
+  goal_tolerance_m: 0.5      # reached when the body centre is this close to the goal
+  time_limit_s: null         # null: the scenario's own time_limit_s (120 s without a scenario)
+  stale_observation_s: 0.5   # watchdog: no new observation for this long (wall clock) → zero velocity
 
 run:
   root: runs                 # run directories: <root>/<command>/<timestamp>_<name>
