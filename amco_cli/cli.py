@@ -364,7 +364,10 @@ def navigate_cmd(
         f"{m['final_distance_m']:.2f} m from the goal; wall {r.wall_s:.1f} s)"
     )
     console.print(f"wrote {run.run_dir}")
-    if r.exception is not None:  # outputs are written; now say what stopped the run (exit 3, 130, ...)
+    if isinstance(r.exception, KeyboardInterrupt):  # click would turn it into a bare "Aborted!"
+        err_console.print("amco: interrupted: the robot was stopped and the outputs written")
+        raise typer.Exit(130)
+    if r.exception is not None:  # outputs are written; now say what stopped the run (exit 3 for the robot)
         raise r.exception
 
 

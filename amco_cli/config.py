@@ -179,11 +179,32 @@ class SpotConfig:
 
 
 @dataclass
+class ReplayTopicsConfig:
+    """Topic names the replay backend reads (and ``--record`` writes); null: the bag has no such stream."""
+
+    image: str | None
+    joint_states: str
+    battery: str | None
+    odometry: str
+    feet: str | None
+    imu: str | None
+    cmd_vel: str | None
+
+
+@dataclass
 class ReplayConfig:
-    """The ROS-bag replay backend."""
+    """The ROS-bag replay backend (docs/replay.md)."""
 
     path: str | None
     rate: float
+    step_hz: float
+    tolerance_s: float
+    image_tolerance_s: float | None
+    stamps: Literal["header", "log"]
+    start_s: float
+    end_s: float | None
+    battery_current_scale: float
+    topics: ReplayTopicsConfig
 
 
 @dataclass

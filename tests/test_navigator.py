@@ -1,40 +1,74 @@
-"""The AMCO navigator closes the loop in the simulator: it reaches the goal of easy scenarios."""
+"""The navigation loop in the simulator: AMCO reaches the goals of easy scenarios, and every method
+of §V-B drives scenario 1 for 10 s through the same loop."""
 
 from __future__ import annotations
 
+import math
+
+import numpy as np
 import pytest
 
 from amco_cli import load_backend
 from amco_cli.config import load_config
+from amco_cli.episode import run_episode
 from amco_cli.navigator import Navigator
-from amco_cli.paths import resource
-from amco_cli.proprio import EllipseModel
-from amco_cli.reliability import estimator_from_config
-from amco_cli.segmentation import make_segmenter
+from amco_cli.types import Gait, Observation
+
+from .conftest import ROOT
+
+METHODS = ["amco", "amco-no-reliability", "amco-no-history", "ganav", "pronav", "rfc", "inbuilt"]
+
+
+def _episode(method: str, scenario: str, time_limit: float | None = None):
+    cfg = load_config([ROOT / "configs" / "methods" / f"{method}.yaml"])
+    sim = load_backend("pybullet", cfg)
+    try:
+        nav = Navigator.from_config(cfg, sim.period_s, sim)
+        return run_episode(sim, nav, nav.model, cfg.episode, scenario=scenario, seed=0, time_limit_s=time_limit)
+    finally:
+        sim.close()
 
 
 @pytest.mark.parametrize("scenario", ["flat", "two_patch"])
 def test_amco_reaches_the_goal(scenario):
-    cfg = load_config()
-    sim = load_backend("pybullet", cfg)
-    try:
-        obs = sim.reset(scenario, 0)
-        goal = sim.scenario.goal
-        nav = Navigator(
-            cfg,
-            EllipseModel.load(resource(cfg.perception.ellipses)),
-            make_segmenter(str(resource(cfg.perception.segmenter))),
-            estimator_from_config(cfg.perception.reliability),
-            1 / cfg.backend.pybullet.step_hz,
-        )
-        decision = None
-        while obs.t < 40.0:
-            decision = nav.act(obs, goal)
-            obs = sim.step(decision.command)
-            assert sim.truth().failure is None
-            if decision.distance_to_goal < 0.5:
-                break
-        assert decision is not None and decision.distance_to_goal < 0.5, obs.pose
-        assert 0.0 <= decision.xi <= 1.0 and decision.maps is not None
-    finally:
-        sim.close()
+    r = _episode("amco", scenario, 40.0)
+    assert r.success and r.failure is None, (r.failure, r.metrics)
+    assert r.metrics["final_distance_m"] < 0.5
+    assert all(0.0 <= f.xi <= 1.0 for f in r.frames) and len(r.frames) > 50
+    assert r.metrics["normalized_trajectory_length"] < 1.1
+
+
+@pytest.mark.parametrize("method", METHODS)
+def test_every_method_drives_scenario1_for_10_s(method):
+    r = _episode(method, "scenario1", 10.0)
+    assert r.error is None, r.error
+    assert r.failure in (None, "timeout")
+    assert r.steps[-1].t == pytest.approx(10.0, abs=0.05)
+    assert r.metrics["path_length_m"] > 1.0  # it moved toward the goal at (16, 0)
+    looks = method not in ("pronav", "rfc", "inbuilt")
+    assert bool(r.frames) == looks  # only the methods that look map camera frames
+    xi = [f.xi for f in r.frames]
+    if method in ("amco-no-reliability", "ganav"):
+        assert xi and all(v == 1.0 for v in xi)
+    elif looks:
+        assert all(0.0 <= v <= 1.0 for v in xi) and min(xi) < 1.0
+    gaits = {s.gait for s in r.steps}
+    if method in ("ganav", "inbuilt"):
+        assert gaits == {"trot"}
+    for key in ("imu_energy_density", "vibration_cost", "normalized_trajectory_length"):
+        assert math.isfinite(r.metrics[key])
+
+
+def test_no_fresh_image_gives_xi_zero_and_the_proprio_map(cfg):
+    """A frame older than perception.image_timeout_s is no image: ξ = 0, C_c = C_p (issue 8's gap rule)."""
+    nav = Navigator.from_config(cfg, 0.02)
+    z = np.zeros(12)
+    rgb = np.full((240, 320, 3), 128, dtype=np.uint8)
+    obs = Observation(1.0, z, z, z, np.ones(4, dtype=bool), 5.0, 48.0, (0.0, 0.0, 0.0), rgb=rgb, rgb_t=0.2)
+    d = nav.act(obs, (5.0, 0.0))
+    assert not d.new_frame and d.xi == 0.0
+    assert d.maps is not None and np.array_equal(d.maps.c_c, d.maps.c_p) and not d.maps.c_g.any()
+    fresh = Observation(1.02, z, z, z, np.ones(4, dtype=bool), 5.0, 48.0, (0.0, 0.0, 0.0), rgb=rgb, rgb_t=1.0)
+    d2 = nav.act(fresh, (5.0, 0.0))
+    assert d2.new_frame and d2.labels is not None and d2.labels.shape == (240, 320)
+    assert d2.command.gait in tuple(Gait)

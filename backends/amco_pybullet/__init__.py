@@ -10,10 +10,10 @@ STATUS = "available"
 
 
 def _import_pybullet_quietly() -> None:
-    """PyBullet prints its build time to C's stdout on import; keep the CLI's output clean.
+    """PyBullet prints its build time on import (to C's stderr in this build); keep the CLI's output clean.
 
-    C's stdout is made unbuffered and pointed at /dev/null while pybullet loads, so the message
-    cannot linger in a buffer that a later fork (OpenCV's import forks) or the exit would flush.
+    C's stdout is made unbuffered, and both stdout and stderr point at /dev/null while pybullet loads,
+    so the message cannot linger in a buffer that a later fork or the exit would flush.
     """
     if "pybullet" in sys.modules:
         return
@@ -25,16 +25,19 @@ def _import_pybullet_quietly() -> None:
         libc.setvbuf(c_stdout, None, 2, 0)  # _IONBF
     except ValueError:  # not glibc: fall back to flushing
         c_stdout = None
-    saved = os.dup(1)
+    sys.stderr.flush()
+    saved = {fd: os.dup(fd) for fd in (1, 2)}
     try:
         with open(os.devnull, "w") as null:
-            os.dup2(null.fileno(), 1)
+            for fd in saved:
+                os.dup2(null.fileno(), fd)
             import pybullet  # noqa: F401
 
             libc.fflush(None)
     finally:
-        os.dup2(saved, 1)
-        os.close(saved)
+        for fd, copy in saved.items():
+            os.dup2(copy, fd)
+            os.close(copy)
 
 
 _import_pybullet_quietly()

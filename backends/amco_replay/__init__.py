@@ -2,11 +2,17 @@
 
 from __future__ import annotations
 
-from amco_cli.errors import NotImplementedYet
-
-STATUS = "not implemented yet (issue 8)"
+STATUS = "available"
 
 
 def create(config: object) -> object:
-    """The replay backend; not built yet."""
-    raise NotImplementedYet("the replay backend", "issue 8")
+    """The replay backend for a configuration (the bag: ``backend.replay.path``; docs/replay.md)."""
+    try:
+        import rosbags.rosbag2  # noqa: F401
+    except ImportError:
+        from amco_cli.errors import UsageError
+
+        raise UsageError('the replay backend needs rosbags: pip install "amco[replay]"') from None
+    from .backend import ReplayBackend
+
+    return ReplayBackend(config)  # type: ignore[arg-type]

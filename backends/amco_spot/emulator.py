@@ -1,0 +1,701 @@
+"""A Spot on 127.0.0.1: the real Spot gRPC API over TLS, with the PyBullet simulator as its body.
+
+``SpotEmulator`` serves the services a Spot client uses (auth, directory, robot-id, time-sync,
+lease, power, estop, robot-state, robot-command, image; ``services.py``) with a generated test CA
+and a certificate for the ``*.spot.robot`` authorities. Its robot is ``load_backend("pybullet")``
+stepped in real time on a thread (20 ms of physics per step): velocity commands with a locomotion
+hint drive the simulated gaits until their end time; RobotState and images come from the simulated
+joints, feet, battery, pose and camera. It behaves like a robot where a client can tell: the token
+is checked on every call, commands need the current lease, time-sync and powered motors, an
+E-stop cuts the motors, a command past its end time stops the body, a lease holder that goes quiet
+loses it. ``serve`` is what ``amco spot-emulator`` runs.
+
+Fault hooks for tests: ``freeze_state`` (RobotState stops advancing), ``press_estop`` (a hardware
+E-stop), ``received`` (every mobility command the robot accepted, in robot time). A second real
+client can take the lease or register an E-stop endpoint, as on a robot.
+"""
+
+from __future__ import annotations
+
+import copy
+import math
+import secrets
+import shutil
+import signal
+import sys
+import tempfile
+import threading
+import time
+from collections import deque
+from concurrent import futures
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from amco_cli.config import Config
+from amco_cli.types import Command, Gait
+
+from .certs import TestPki, load_or_make_test_pki, make_test_pki
+
+#: Name of the emulator's camera in the image service (the simulator's forward RGB camera).
+IMAGE_SOURCE = "front_rgb"
+ROBOT_SERIAL = "AMCO-EMU-0001"
+#: Transitions a robot does not do instantly (seconds).
+POWER_ON_S = 0.3
+STAND_S = 0.3
+SIT_S = 0.3
+#: A lease holder that neither retains nor uses its lease this long has lost its link: the robot stops.
+LEASE_STALE_S = 5.0
+#: Velocity commands must end within this much of now (robot time), as on a robot.
+MAX_COMMAND_DURATION_S = 30.0
+BATTERY_WH = 564.0  # Spot's battery capacity
+#: Where the vision frame sits in odom (a robot's vision and odom frames drift apart; here a fixed offset).
+VISION_T_ODOM = (1.5, -0.75, 0.3)  # x, y, yaw
+
+_HINT_GAITS: dict[str, Gait] = {
+    "HINT_AUTO": Gait.TROT,
+    "HINT_TROT": Gait.TROT,
+    "HINT_SPEED_SELECT_TROT": Gait.TROT,
+    "HINT_AUTO_TROT": Gait.TROT,
+    "HINT_JOG": Gait.TROT,
+    "HINT_CRAWL": Gait.CRAWL,
+    "HINT_SPEED_SELECT_CRAWL": Gait.CRAWL,
+    "HINT_AMBLE": Gait.AMBLE,
+    "HINT_SPEED_SELECT_AMBLE": Gait.AMBLE,
+    "HINT_AUTO_AMBLE": Gait.AMBLE,
+}
+
+
+def gait_of_hint(hint_name: str) -> Gait | None:
+    """The simulated gait a locomotion hint asks for (None: a hint the body cannot do, e.g. HINT_HOP)."""
+    if hint_name in ("HINT_UNKNOWN", ""):
+        return Gait.TROT
+    return _HINT_GAITS.get(hint_name)
+
+
+@dataclass(frozen=True)
+class ReceivedCommand:
+    """A mobility command the robot accepted (robot clock; velocities already limited)."""
+
+    t: float
+    kind: str  # velocity | stand | sit | stop | freeze | safe_power_off
+    vx: float = 0.0
+    vy: float = 0.0
+    vrot: float = 0.0
+    hint: str = ""
+    end_time: float | None = None
+    client: str = ""
+
+
+@dataclass
+class ActiveCommand:
+    """The robot command being executed (a newer one overrides it)."""
+
+    id: int
+    kind: str
+    issued: float
+    end_time: float | None = None
+    vx: float = 0.0
+    vy: float = 0.0
+    vrot: float = 0.0
+    gait: Gait = Gait.TROT
+    body: str = "synchro"  # synchro | full_body
+
+
+@dataclass
+class BodySnapshot:
+    """One reading of the simulated body, stamped in robot time."""
+
+    t: float
+    q: np.ndarray
+    dq: np.ndarray
+    tau: np.ndarray
+    contact: np.ndarray
+    current: float
+    voltage: float
+    pos: np.ndarray  # (3,) odom
+    quat: np.ndarray  # (4,) x, y, z, w
+    lin_vel: np.ndarray  # (3,) odom
+    ang_vel: np.ndarray  # (3,) odom
+
+
+@dataclass
+class Frame:
+    """The latest camera frame, with encodings made on request and kept."""
+
+    t: float  # robot time it was taken
+    rgb: np.ndarray
+    encoded: dict[tuple, bytes] = field(default_factory=dict)
+
+
+@dataclass
+class EstopSlot:
+    """One endpoint of the E-stop configuration and what it last asserted."""
+
+    role: str
+    name: str = ""
+    unique_id: str = ""
+    timeout_s: float = 10.0
+    cut_power_timeout_s: float | None = None
+    level: int = 1  # ESTOP_LEVEL_CUT until it checks in
+    last_ok: float | None = None
+    challenge: int | None = None
+
+
+class SpotEmulator:
+    """A Spot robot on ``host:port`` whose body is the PyBullet simulator; ``start()``, then ``stop()``."""
+
+    def __init__(
+        self,
+        cfg: Config,
+        *,
+        username: str,
+        password: str,
+        port: int = 0,
+        cert_dir: str | Path | None = None,
+        scenario: str = "flat",
+        seed: int = 0,
+        host: str = "127.0.0.1",
+        clock_skew_s: float = 2.5,
+        max_workers: int = 8,
+    ) -> None:
+        if not username or not password:
+            raise ValueError("the emulator needs a username and a password to accept")
+        self.cfg = copy.deepcopy(cfg)
+        # Spot has no lidar: one beam keeps the simulator's ray casts out of the emulator's CPU budget.
+        self.cfg.backend.pybullet.lidar_beams = 1
+        self.username = username
+        self._password = password
+        self.host = host
+        self.requested_port = int(port)
+        self.port: int | None = None
+        self._cert_dir_arg = Path(cert_dir) if cert_dir is not None else None
+        self._tmp_dir: Path | None = None
+        self.pki: TestPki | None = None
+        self.scenario = scenario
+        self.seed = seed
+        self.clock_skew_s = float(clock_skew_s)
+        self.max_workers = max_workers
+        self.camera_enabled = self.cfg.backend.pybullet.camera_hz > 0
+
+        self._lock = threading.RLock()
+        self._stop = threading.Event()
+        self._thread: threading.Thread | None = None
+        self._server = None
+        self.sim = None
+        self.error: BaseException | None = None
+        # auth
+        self._tokens: dict[str, str] = {}
+        # time-sync: clock identifier → (rtt ns, skew ns) samples
+        self._clocks: dict[str, deque] = {}
+        # lease (resource "body")
+        self.lease_epoch = secrets.token_hex(8)
+        self.lease_seq = 0
+        self.lease_owner: tuple[str, str] | None = None  # (client_name, user_name)
+        self.lease_last_use = 0.0
+        self.lease_stale = False
+        # estop
+        self.estop_config_id = 1
+        self.estop_slots: list[EstopSlot] = []
+        self.hardware_estop = False
+        # power and mobility
+        self.motors = "off"  # off | powering_on | on
+        self._motors_on_at = 0.0
+        self._motors_off_at: float | None = None
+        self._power_commands: dict[int, str] = {}
+        self.standing = False
+        self._transition_until = 0.0
+        self._next_id = 1
+        self.active: ActiveCommand | None = None
+        self._received: list[ReceivedCommand] = []
+        self.executing = Command.stop()
+        # body
+        self.snapshot: BodySnapshot | None = None
+        self.frame: Frame | None = None
+        self._frame_sim_t: float | None = None
+        self.rpc_counts: dict[str, int] = {}
+        self._frozen: BodySnapshot | None = None
+        self._frozen_state = None  # the RobotState proto served while frozen
+        self.energy_j = 0.0
+        self.steps = 0
+        self.overruns = 0
+        self._t_started = 0.0
+
+    # ---- lifecycle ---------------------------------------------------------------------------
+    @property
+    def address(self) -> str:
+        """``host:port`` the emulator listens on."""
+        return f"{self.host}:{self.port}"
+
+    @property
+    def ca_cert(self) -> Path:
+        """The CA certificate a client must trust (``backend.spot.ca_cert``)."""
+        assert self.pki is not None, "start() first"
+        return self.pki.ca_cert
+
+    def robot_now(self) -> float:
+        """The robot's clock (seconds since the epoch); it runs ``clock_skew_s`` ahead of this machine's."""
+        return time.time() + self.clock_skew_s
+
+    def start(self) -> SpotEmulator:
+        """Build the simulated body, make the certificates, start the body thread and the gRPC server."""
+        import grpc
+
+        from amco_cli.backends import load_backend
+
+        from .services import AuthInterceptor, add_services
+
+        if self._cert_dir_arg is not None:
+            self.pki = load_or_make_test_pki(self._cert_dir_arg)
+        else:
+            self._tmp_dir = Path(tempfile.mkdtemp(prefix="amco-spot-emulator-"))
+            self.pki = make_test_pki(self._tmp_dir)
+        self.sim = load_backend("pybullet", self.cfg)
+        obs = self.sim.reset(self.scenario, self.seed)
+        self._store(obs)
+        self.lease_last_use = self.robot_now()
+        self._server = grpc.server(
+            futures.ThreadPoolExecutor(max_workers=self.max_workers, thread_name_prefix="spot-emu-rpc"),
+            interceptors=[AuthInterceptor(self)],
+            options=[("grpc.so_reuseport", 0)],
+        )
+        add_services(self, self._server)
+        creds = grpc.ssl_server_credentials([self.pki.server_credentials()])
+        self.port = self._server.add_secure_port(f"{self.host}:{self.requested_port}", creds)
+        if not self.port:
+            self._cleanup_files()
+            raise OSError(f"cannot listen on {self.host}:{self.requested_port}")
+        self._thread = threading.Thread(target=self._run, name="spot-emu-body", daemon=True)
+        self._t_started = time.monotonic()
+        self._thread.start()
+        self._server.start()
+        return self
+
+    def stop(self) -> None:
+        """Stop serving, stop the body thread, close the simulator and remove temporary certificates."""
+        self._stop.set()
+        if self._server is not None:
+            self._server.stop(grace=0.5).wait(2.0)
+            self._server = None
+        if self._thread is not None:
+            self._thread.join(5.0)
+            self._thread = None
+        if self.sim is not None:
+            self.sim.close()
+            self.sim = None
+        self._cleanup_files()
+
+    def _cleanup_files(self) -> None:
+        if self._tmp_dir is not None:
+            shutil.rmtree(self._tmp_dir, ignore_errors=True)
+            self._tmp_dir = None
+
+    def __enter__(self) -> SpotEmulator:
+        return self.start()
+
+    def __exit__(self, *exc: object) -> None:
+        self.stop()
+
+    @property
+    def real_time_factor(self) -> float:
+        """Simulated seconds per wall second since start (1.0 when the body keeps real time)."""
+        wall = time.monotonic() - self._t_started
+        period = self.sim.period_s if self.sim is not None else 0.02
+        return self.steps * period / wall if wall > 0 else 0.0
+
+    # ---- fault hooks (tests) -----------------------------------------------------------------
+    def freeze_state(self, frozen: bool = True) -> None:
+        """Serve the same RobotState (same acquisition time) until unfrozen, as a stalled state service would."""
+        with self._lock:
+            self._frozen = self.snapshot if frozen else None
+            self._frozen_state = None
+
+    def press_estop(self, pressed: bool = True) -> None:
+        """Press (or release) the robot's hardware E-stop: motors are cut at once."""
+        with self._lock:
+            self.hardware_estop = pressed
+            self._apply_safety(self.robot_now())
+
+    def received(self) -> list[ReceivedCommand]:
+        """Every mobility command accepted so far, oldest first."""
+        with self._lock:
+            return list(self._received)
+
+    def status(self) -> dict[str, object]:
+        """What the robot is doing now (for tests and the emulator's own log)."""
+        with self._lock:
+            snap = self.snapshot
+            return {
+                "motors": self.motors,
+                "standing": self.standing,
+                "lease_owner": self.lease_owner,
+                "estop_level": self.estop_level(),
+                "executing": self.executing,
+                "pose": None if snap is None else (float(snap.pos[0]), float(snap.pos[1])),
+                "speed": None if snap is None else float(np.hypot(snap.lin_vel[0], snap.lin_vel[1])),
+            }
+
+    # ---- auth ----------------------------------------------------------------------------------
+    def login(self, username: str, password: str) -> str | None:
+        """A new token for valid credentials, else None."""
+        ok = secrets.compare_digest(username.encode(), self.username.encode()) and secrets.compare_digest(
+            password.encode(), self._password.encode()
+        )
+        if not ok:
+            return None
+        token = secrets.token_urlsafe(32)
+        with self._lock:
+            self._tokens[token] = username
+        return token
+
+    def refresh(self, token: str) -> str | None:
+        """A new token for a valid one (the old one stays valid, as a robot's does until it expires)."""
+        with self._lock:
+            user = self._tokens.get(token)
+            if user is None:
+                return None
+            new = secrets.token_urlsafe(32)
+            self._tokens[new] = user
+            return new
+
+    def user_of(self, token: str) -> str | None:
+        """The user a token was issued to, or None for a token this robot never issued."""
+        with self._lock:
+            return self._tokens.get(token)
+
+    # ---- time-sync -----------------------------------------------------------------------------
+    def new_clock(self) -> str:
+        cid = f"{ROBOT_SERIAL}-{secrets.token_hex(6)}"
+        with self._lock:
+            while len(self._clocks) > 64:
+                self._clocks.pop(next(iter(self._clocks)))
+            self._clocks[cid] = deque(maxlen=25)
+        return cid
+
+    def clock_samples(self, cid: str) -> deque | None:
+        with self._lock:
+            return self._clocks.get(cid)
+
+    # ---- lease -----------------------------------------------------------------------------------
+    def lease_proto(self):
+        from bosdyn.api import lease_pb2
+
+        if self.lease_seq == 0:
+            return None
+        return lease_pb2.Lease(resource="body", epoch=self.lease_epoch, sequence=[self.lease_seq])
+
+    def new_lease(self, client_name: str, user: str) -> None:
+        """Issue a newer lease of the body to ``client_name`` (acquire or take)."""
+        self.lease_seq += 1
+        self.lease_owner = (client_name, user)
+        self.lease_last_use = self.robot_now()
+        self.lease_stale = False
+
+    def lease_available(self) -> bool:
+        return self.lease_owner is None or self.lease_stale
+
+    def use_lease(self, lease, now: float):
+        """LeaseUseResult of a request that carries ``lease`` (and keeps a valid holder's lease alive)."""
+        from bosdyn.api import lease_pb2
+
+        result = lease_pb2.LeaseUseResult()
+        result.attempted_lease.CopyFrom(lease)
+        active = self.lease_proto()
+        if active is not None:
+            result.previous_lease.CopyFrom(active)
+            result.latest_known_lease.CopyFrom(active)
+        if self.lease_owner is not None:
+            result.owner.client_name, result.owner.user_name = self.lease_owner
+        if not lease.resource or not lease.sequence:
+            result.status = result.STATUS_INVALID_LEASE
+            return result
+        if lease.resource != "body":
+            result.status = result.STATUS_UNMANAGED
+            return result
+        if active is None or lease.epoch != self.lease_epoch:
+            result.status = result.STATUS_WRONG_EPOCH
+            return result
+        if lease.sequence[0] < self.lease_seq:
+            result.status = result.STATUS_OLDER
+            return result
+        if lease.sequence[0] > self.lease_seq:  # a lease this robot never issued
+            result.status = result.STATUS_INVALID_LEASE
+            return result
+        if self.lease_owner is None or self.lease_stale:
+            result.status = result.STATUS_REVOKED
+            return result
+        self.lease_last_use = now
+        result.status = result.STATUS_OK
+        return result
+
+    def return_lease(self, lease) -> bool:
+        if self.lease_owner is None or lease.epoch != self.lease_epoch or not lease.sequence:
+            return False
+        if lease.sequence[0] != self.lease_seq:
+            return False
+        self.lease_owner = None
+        self._stop_motion()
+        return True
+
+    # ---- estop -----------------------------------------------------------------------------------
+    def estop_level(self) -> int:
+        """The system stop level: the most severe of the hardware E-stop and every configured endpoint."""
+        from bosdyn.api import estop_pb2
+
+        now = self.robot_now()
+        levels = [estop_pb2.ESTOP_LEVEL_CUT] if self.hardware_estop else []
+        for s in self.estop_slots:
+            levels.append(self.slot_level(s, now))
+        return min(levels) if levels else estop_pb2.ESTOP_LEVEL_NONE
+
+    @staticmethod
+    def slot_level(slot: EstopSlot, now: float) -> int:
+        from bosdyn.api import estop_pb2
+
+        if not slot.unique_id or slot.last_ok is None:
+            return estop_pb2.ESTOP_LEVEL_CUT
+        if now - slot.last_ok > slot.timeout_s:
+            return estop_pb2.ESTOP_LEVEL_CUT
+        return slot.level
+
+    def estop_details(self) -> str:
+        from bosdyn.api import estop_pb2
+
+        now = self.robot_now()
+        parts = []
+        if self.hardware_estop:
+            parts.append("hardware E-stop pressed")
+        for s in self.estop_slots:
+            lvl = self.slot_level(s, now)
+            if lvl != estop_pb2.ESTOP_LEVEL_NONE:
+                why = (
+                    "not registered"
+                    if not s.unique_id
+                    else ("timed out" if s.last_ok is None or now - s.last_ok > s.timeout_s else "stopped")
+                )
+                parts.append(f"endpoint {s.name or s.role!r} {why}")
+        return "; ".join(parts)
+
+    # ---- power and mobility (called with the lock held) ---------------------------------------
+    def issue_id(self) -> int:
+        i = self._next_id
+        self._next_id += 1
+        return i
+
+    def power_on(self, now: float) -> tuple[str, int]:
+        from bosdyn.api import estop_pb2
+
+        pid = self.issue_id()
+        if self.estop_level() != estop_pb2.ESTOP_LEVEL_NONE:
+            self._power_commands[pid] = "estopped"
+            return "estopped", pid
+        if self.motors == "on":
+            self._power_commands[pid] = "on"
+            return "success", pid
+        if self.motors == "off":
+            self.motors = "powering_on"
+            self._motors_on_at = now + POWER_ON_S
+        self._power_commands[pid] = "on"
+        return "in_progress", pid
+
+    def power_feedback(self, pid: int) -> str:
+        from bosdyn.api import estop_pb2
+
+        want = self._power_commands.get(pid)
+        if want is None:
+            return "unknown"
+        if want == "estopped" or (want == "on" and self.estop_level() != estop_pb2.ESTOP_LEVEL_NONE):
+            return "estopped"
+        if want == "on":
+            return "success" if self.motors == "on" else "in_progress"
+        return "success" if self.motors == "off" else "in_progress"
+
+    def power_off(self) -> int:
+        pid = self.issue_id()
+        self._cut_motors()
+        self._power_commands[pid] = "off"
+        return pid
+
+    def _cut_motors(self) -> None:
+        self.motors = "off"
+        self.standing = False
+        self._motors_off_at = None
+        self._stop_motion()
+
+    def _stop_motion(self) -> None:
+        if self.active is not None and self.active.kind == "velocity":
+            self.active.end_time = min(self.active.end_time or 0.0, self.robot_now())
+
+    def record(self, cmd: ActiveCommand, client: str, hint: str = "") -> None:
+        self.active = cmd
+        self._received.append(
+            ReceivedCommand(cmd.issued, cmd.kind, cmd.vx, cmd.vy, cmd.vrot, hint, cmd.end_time, client)
+        )
+        if len(self._received) > 100_000:
+            del self._received[:50_000]
+        if cmd.kind in ("stand", "velocity"):
+            if not self.standing:
+                self._transition_until = cmd.issued + STAND_S
+            self.standing = True
+        elif cmd.kind == "sit":
+            if self.standing:
+                self._transition_until = cmd.issued + SIT_S
+            self.standing = False
+        elif cmd.kind == "safe_power_off":
+            self.standing = False
+            self._transition_until = cmd.issued + SIT_S
+            self._motors_off_at = cmd.issued + SIT_S
+
+    def transition_done(self, now: float) -> bool:
+        return now >= self._transition_until
+
+    def _apply_safety(self, now: float) -> None:
+        """Motors follow the E-stop and power transitions; a lost lease holder stops the body."""
+        from bosdyn.api import estop_pb2
+
+        level = self.estop_level()
+        if level != estop_pb2.ESTOP_LEVEL_NONE and self.motors != "off":
+            self._cut_motors()
+        if self.motors == "powering_on" and now >= self._motors_on_at:
+            self.motors = "on"
+        if self._motors_off_at is not None and now >= self._motors_off_at:
+            self._cut_motors()
+        if self.lease_owner is not None and not self.lease_stale and now - self.lease_last_use > LEASE_STALE_S:
+            self.lease_stale = True  # comms loss: the robot stops and the lease may be acquired by others
+            self._stop_motion()
+
+    def _body_command(self, now: float) -> Command:
+        a = self.active
+        gait = a.gait if a is not None else Gait.TROT
+        if (
+            self.motors == "on"
+            and self.standing
+            and a is not None
+            and a.kind == "velocity"
+            and a.end_time is not None
+            and now <= a.end_time
+        ):
+            return Command(a.vx, a.vrot, gait)
+        return Command.stop(gait)
+
+    # ---- body thread -------------------------------------------------------------------------
+    def _run(self) -> None:
+        period = self.sim.period_s
+        next_t = time.monotonic()
+        try:
+            while not self._stop.is_set():
+                now = self.robot_now()
+                with self._lock:
+                    self._apply_safety(now)
+                    cmd = self._body_command(now)
+                    self.executing = cmd
+                obs = self.sim.step(cmd)
+                self._store(obs)
+                self.steps += 1
+                next_t += period
+                delay = next_t - time.monotonic()
+                if delay > 0:
+                    self._stop.wait(delay)
+                elif delay < -0.25:  # too far behind: drop the debt rather than run fast
+                    self.overruns += 1
+                    next_t = time.monotonic()
+        except BaseException as exc:  # the body died: the robot stops answering
+            self.error = exc
+            print(f"spot-emulator: simulated body failed: {type(exc).__name__}: {exc}", file=sys.stderr, flush=True)
+
+    def _store(self, obs) -> None:
+        now = self.robot_now()
+        sim = self.sim
+        pos = quat = lin = ang = None
+        robot = getattr(sim, "robot", None)
+        if robot is not None:
+            try:
+                import pybullet as p
+
+                pos, quat = p.getBasePositionAndOrientation(robot.body_id, physicsClientId=sim.client)
+                lin, ang = p.getBaseVelocity(robot.body_id, physicsClientId=sim.client)
+            except Exception:  # a body without pybullet internals: planar pose only
+                pos = None
+        if pos is None:
+            x, y, yaw = obs.pose
+            pos, quat = (x, y, 0.3), (0.0, 0.0, math.sin(yaw / 2), math.cos(yaw / 2))
+            lin, ang = (0.0, 0.0, 0.0), (0.0, 0.0, 0.0)
+        snap = BodySnapshot(
+            t=now,
+            q=np.asarray(obs.joint_position, float),
+            dq=np.asarray(obs.joint_velocity, float),
+            tau=np.asarray(obs.joint_torque, float),
+            contact=np.asarray(obs.foot_contact, bool),
+            current=float(obs.battery_current),
+            voltage=float(obs.battery_voltage),
+            pos=np.asarray(pos, float),
+            quat=np.asarray(quat, float),
+            lin_vel=np.asarray(lin, float),
+            ang_vel=np.asarray(ang, float),
+        )
+        with self._lock:
+            if self.snapshot is not None:
+                self.energy_j += max(snap.current * snap.voltage, 0.0) * (snap.t - self.snapshot.t)
+            self.snapshot = snap
+            if obs.rgb is not None and (self.frame is None or obs.rgb_t != self._frame_sim_t):
+                self._frame_sim_t = obs.rgb_t
+                self.frame = Frame(now, obs.rgb)
+
+    def battery_percent(self) -> float:
+        return max(0.0, 100.0 * (1.0 - self.energy_j / (BATTERY_WH * 3600.0)))
+
+    def state_snapshot(self) -> BodySnapshot | None:
+        with self._lock:
+            return self._frozen if self._frozen is not None else self.snapshot
+
+
+def serve(
+    cfg: Config,
+    *,
+    port: int = 0,
+    cert_dir: Path | None = None,
+    username: str,
+    password: str,
+    scenario: str = "flat",
+    seed: int = 0,
+) -> None:
+    """Run the emulator until Ctrl-C or SIGTERM: print its address and CA path first, then serve."""
+    stop = threading.Event()
+
+    def _on_signal(signum, frame):
+        stop.set()
+
+    previous = {}
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        try:
+            previous[sig] = signal.signal(sig, _on_signal)
+        except ValueError:  # not the main thread: the caller stops us
+            pass
+    emu = SpotEmulator(
+        cfg, username=username, password=password, port=port, cert_dir=cert_dir, scenario=scenario, seed=seed
+    )
+    try:
+        emu.start()
+        print(f"address: {emu.address}", flush=True)
+        print(f"ca_cert: {emu.ca_cert}", flush=True)
+        source = IMAGE_SOURCE if emu.camera_enabled else "null"
+        print(
+            "connect: amco navigate --backend spot "
+            f"--set backend.spot.hostname={emu.host} --set backend.spot.port={emu.port} "
+            f"--set backend.spot.ca_cert={emu.ca_cert} --set backend.spot.image_source={source}",
+            flush=True,
+        )
+        while not stop.wait(0.25):
+            if emu.error is not None:
+                break
+    finally:
+        rtf = emu.real_time_factor if emu.sim is not None else 0.0
+        emu.stop()
+        for sig, handler in previous.items():
+            signal.signal(sig, handler)
+        print(f"spot-emulator: stopped ({emu.steps} body steps, real-time factor {rtf:.2f})", flush=True)
+    if emu.error is not None:
+        from amco_cli.errors import RobotError
+
+        raise RobotError(f"spot-emulator: the simulated body failed ({type(emu.error).__name__}: {emu.error})")

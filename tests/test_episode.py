@@ -1,0 +1,104 @@
+"""The episode runner's termination and safety rules, on a scripted backend whose readings we control.
+
+The navigator is the real one (inbuilt method: no networks), so what is checked is the loop itself:
+the watchdog's zero velocity on a stale observation, and that every way of ending keeps the record.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+
+import numpy as np
+import pytest
+
+from amco_cli.config import load_config
+from amco_cli.episode import run_episode
+from amco_cli.errors import EndOfLog, RobotError
+from amco_cli.navigator import Navigator
+from amco_cli.types import Command, Observation
+
+from .conftest import ROOT
+
+
+def _obs(t: float, x: float) -> Observation:
+    z = np.zeros(12)
+    return Observation(t, z, z, z, np.ones(4, dtype=bool), 5.0, 48.0, (x, 0.0, 0.0))
+
+
+class Scripted:
+    """Moves 1 cm per step; from ``freeze_after`` steps on, returns the same reading (a stale link)."""
+
+    period_s = 0.02
+
+    def __init__(self, freeze_after: int | None = None, end_after: int | None = None, fail: BaseException | None = None):
+        self.freeze_after, self.end_after, self.fail = freeze_after, end_after, fail
+        self.commands: list[Command] = []
+        self.n = 0
+
+    def reset(self, scenario, seed):
+        self.n = 0
+        return _obs(0.0, 0.0)
+
+    def step(self, command: Command) -> Observation:
+        self.commands.append(command)
+        self.n += 1
+        if self.end_after is not None and self.n >= self.end_after:
+            if self.fail is not None:
+                raise self.fail
+            raise EndOfLog()
+        if self.freeze_after is not None and self.n > self.freeze_after:
+            time.sleep(0.002)  # a robot link paces its readings; a frozen one keeps answering the same
+        k = self.n if self.freeze_after is None else min(self.n, self.freeze_after)
+        return _obs(k * self.period_s, 0.01 * k)
+
+
+@pytest.fixture()
+def inbuilt():
+    cfg = load_config([ROOT / "configs/methods/inbuilt.yaml"], ["episode.stale_observation_s=0.05"])
+    nav = Navigator.from_config(cfg, 0.02)
+    return cfg, nav
+
+
+def test_goal_reached_ends_with_success(inbuilt):
+    cfg, nav = inbuilt
+    r = run_episode(Scripted(), nav, nav.model, cfg.episode, scenario=None, seed=0, goal=(0.3, 0.0))
+    # 1 cm per step: within 0.5 m of (0.3, 0) from the first step
+    assert r.success and r.failure is None and len(r.steps) == 1
+    assert r.metrics["success"] is True
+
+
+def test_time_limit(inbuilt):
+    cfg, nav = inbuilt
+    r = run_episode(Scripted(), nav, nav.model, cfg.episode, scenario=None, seed=0, goal=(50.0, 0.0), time_limit_s=1.0)
+    assert not r.success and r.failure == "timeout"
+    assert r.steps[-1].t == pytest.approx(1.0, abs=0.021)
+    assert r.metrics["path_length_m"] == pytest.approx(0.5, abs=0.011)  # 50 steps of 1 cm
+
+
+def test_watchdog_zero_velocity_then_log_end(inbuilt):
+    cfg, nav = inbuilt
+    backend = Scripted(freeze_after=40, end_after=200)
+    r = run_episode(backend, nav, nav.model, cfg.episode, scenario=None, seed=0, goal=(50.0, 0.0))
+    assert r.failure == "log_end"
+    moving = [c for c in backend.commands[:40] if c.v > 0]
+    assert moving, "the navigator drove while readings were fresh"
+    # stale_observation_s = 50 ms of wall time: the last commands sent on the frozen reading are zero
+    assert backend.commands[-1].v == 0.0 and backend.commands[-1].omega == 0.0
+    assert r.stale_stops == 1
+    assert len(r.steps) == 41  # only fresh readings are recorded
+
+
+@pytest.mark.parametrize(
+    ("fail", "failure"),
+    [(RobotError("lease taken by another client"), "robot_error"), (KeyboardInterrupt(), "interrupted"),
+     (ValueError("boom"), "error")],
+)
+def test_every_way_of_ending_keeps_the_record(inbuilt, fail, failure):
+    cfg, nav = inbuilt
+    backend = Scripted(end_after=30, fail=fail)
+    r = run_episode(backend, nav, nav.model, cfg.episode, scenario=None, seed=0, goal=(50.0, 0.0))
+    assert r.failure == failure and r.exception is fail
+    assert len(r.steps) == 30 and not math.isnan(r.metrics["path_length_m"])
+    if failure != "robot_error":  # a simulator/robot that still answers is told to stand still
+        assert backend.commands[-1] == Command.stop(backend.commands[-2].gait)

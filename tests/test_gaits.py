@@ -1,0 +1,46 @@
+"""Gait choices of the proprioception-only methods (ProNav's PCA point, RFC's random forest)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from amco_cli.gaits import ForestGait, PcaGait
+from amco_cli.proprio import EllipseModel, collect_windows, log_files
+from amco_cli.terrain import TERRAIN_TYPES
+from amco_cli.types import Gait
+
+from .conftest import DEFAULT_ELLIPSES, SAMPLE_PROPRIO
+
+
+def _features_at(model: EllipseModel, p: np.ndarray) -> np.ndarray:
+    """A feature vector whose PCA point is p (the components are orthonormal rows)."""
+    return model.ref_mean + model.scale * (model.components.T @ p)
+
+
+def test_pca_gait_names_the_terrain_whose_ellipse_holds_the_point():
+    model = EllipseModel.load(DEFAULT_ELLIPSES)
+    pca = PcaGait(model)
+    for (terrain, gait), e in model.ellipses.items():
+        f = _features_at(model, e.mean)
+        assert np.allclose(model.project(f), e.mean)
+        assert pca.terrain(f, gait) == terrain
+        assert pca(f, gait) == model.best_gait(terrain)
+
+
+def test_forest_reads_terrain_from_windows_it_never_saw(tmp_path):
+    """Train on the first 70 % of every log, test on the windows of the last 30 %."""
+    model = EllipseModel.load(DEFAULT_ELLIPSES)
+    train, test = [], []
+    for log in log_files([SAMPLE_PROPRIO]):
+        lines = log.read_text().splitlines()
+        cut = 1 + int(0.7 * (len(lines) - 1))
+        (tmp_path / f"train_{log.name}").write_text("\n".join(lines[:cut]) + "\n")
+        (tmp_path / f"test_{log.name}").write_text("\n".join([lines[0], *lines[cut:]]) + "\n")
+        train.append(tmp_path / f"train_{log.name}")
+        test.append(tmp_path / f"test_{log.name}")
+    forest = ForestGait(model, train, trees=50, seed=0)
+    w = collect_windows(test, model.signals, model.stats, model.window_s, model.hop_s)
+    keep = np.isin(w.terrain, [int(t) for t in TERRAIN_TYPES])
+    pred = [int(forest.terrain(f, Gait(g))) for f, g in zip(w.features[keep], w.gait[keep], strict=True)]
+    acc = float(np.mean(np.asarray(pred) == w.terrain[keep]))
+    assert keep.sum() > 50 and acc > 0.8, acc
