@@ -1,9 +1,12 @@
-"""The vectorized DWA planner against a straightforward per-sample Python loop of the same objective.
+"""The vectorized DWA planner against a straightforward per-sample Python loop of the same objective,
+and the loop rate of the whole navigator (perception → maps → planner) without and with the networks.
 
-    python benchmarks/bench_planner.py [--repeat 50]
+    python benchmarks/bench_planner.py [--repeat 50] [--no-navigator]
 
-Both score the same (v, ω) samples on the same cost map and obstacles; the script checks that they
-choose the same action and prints the time of each and their ratio.
+Both planners score the same (v, ω) samples on the same cost map and obstacles; the script checks
+that they choose the same action and prints the time of each and their ratio. The navigator part
+records 4 s of scenario 1 from the simulator once (50 Hz observations, 10 Hz frames) and feeds the
+same readings to each navigator, timing only ``Navigator.act``.
 """
 
 from __future__ import annotations
@@ -22,7 +25,7 @@ import numpy as np  # noqa: E402
 from amco_cli.camera import PinholeCamera  # noqa: E402
 from amco_cli.config import load_config  # noqa: E402
 from amco_cli.planner import OBS_HORIZON, ROBOT_RADIUS, DwaPlanner  # noqa: E402
-from amco_cli.types import Gait  # noqa: E402
+from amco_cli.types import Command, Gait  # noqa: E402
 
 
 def loop_plan(planner: DwaPlanner, goal, v_now, w_now, gait, period, obstacles, cost_map, image_hw):
@@ -82,6 +85,7 @@ def timeit(fn, repeat: int) -> float:
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--repeat", type=int, default=50)
+    ap.add_argument("--no-navigator", action="store_true", help="Only the planner comparison.")
     args = ap.parse_args()
     cfg = load_config()
     planner = DwaPlanner(cfg.planner, PinholeCamera.from_config(cfg.perception.camera), cfg.perception.grid_n)
@@ -107,6 +111,58 @@ def main() -> None:
             f"J = {p.cost:.4f} / {j:.4f}"
         )
         print(f"  vectorized {vec * 1e3:.2f} ms | per-sample loop {loop * 1e3:.1f} ms | {loop / vec:.0f}× faster")
+    if not args.no_navigator:
+        bench_navigator()
+
+
+class LabelsOf:
+    """A segmenter that returns the simulator's label mask of a recorded frame: perception without networks."""
+
+    def __init__(self, table: dict[int, np.ndarray]) -> None:
+        self.table = table
+
+    def __call__(self, rgb: np.ndarray) -> np.ndarray:
+        return self.table[id(rgb)]
+
+
+def bench_navigator() -> None:
+    from amco_cli import load_backend
+    from amco_cli.navigator import Navigator
+    from amco_cli.paths import resource
+    from amco_cli.proprio import EllipseModel
+    from amco_cli.reliability import ReliabilityEstimator, estimator_from_config
+    from amco_cli.segmentation import make_segmenter
+
+    cfg = load_config()
+    sim = load_backend("pybullet", cfg)
+    obs = sim.reset("scenario1", 0)
+    readings, labels = [], {}
+    command = Command(0.4, 0.05, Gait.TROT)
+    while obs.t < 4.0:
+        readings.append(obs)
+        if obs.rgb is not None and id(obs.rgb) not in labels:
+            labels[id(obs.rgb)] = sim.truth().labels.copy()
+        obs = sim.step(command)
+    sim.close()
+    frames = len({r.rgb_t for r in readings})
+    model = EllipseModel.load(resource(cfg.perception.ellipses))
+    r = cfg.perception.reliability
+    plain = ReliabilityEstimator(r.rho, r.lambdas, r.haar_threshold, r.haar_min_zero)
+    variants = {
+        "inbuilt (ranges only)": (load_config([resource("configs/methods/inbuilt.yaml")]), None, None),
+        "amco, no networks (label masks, Haar ξ)": (cfg, LabelsOf(labels), plain),
+        "amco, segmenter + blur network": (
+            cfg, make_segmenter(str(resource(cfg.perception.segmenter))), estimator_from_config(r)),
+    }
+    print(f"navigator on {len(readings)} recorded observations ({frames} camera frames), one thread")
+    for name, (c, seg, rel) in variants.items():
+        nav = Navigator(c, model, seg, rel, 1 / cfg.backend.pybullet.step_hz)
+        t0 = time.perf_counter()
+        for o in readings:
+            nav.act(o, (16.0, 0.0))
+        dt = time.perf_counter() - t0
+        print(f"  {name}: {dt / len(readings) * 1e3:.2f} ms per step on average, {len(readings) / dt:.0f} steps/s "
+              f"({dt / 4.0:.2f} s of compute per simulated 4 s)")
 
 
 def pytest_approx(pair):

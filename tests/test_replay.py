@@ -130,9 +130,12 @@ def write_bag(
     names: list[str] | None = None,
     skip: tuple[str, ...] = (),
     image_latency: float = 0.03,
-    extra_connections: tuple[tuple[str, str, str], ...] = (),
+    extra_connections: tuple[tuple[str, str, str, dict], ...] = (),
 ) -> Path:
-    """A bag of one flavour: ros1 (.bag), sqlite3 / mcap (ROS 2 bag directories) or mcap-file (one .mcap)."""
+    """A bag of one flavour: ros1 (.bag), sqlite3 / mcap (ROS 2 bag directories) or mcap-file (one .mcap).
+
+    ``extra_connections`` (ROS 2 only): (topic, type, .msg text, fields) of a custom type with one message.
+    """
     ros1 = flavour == "ros1"
     m = Msgs(ros1)
     topics = ROS1_TOPICS if ros1 else ROS2_TOPICS
@@ -165,8 +168,6 @@ def write_bag(
         path = tmp / "walk.bag"
         with Writer1(path) as w:
             conns = {k: w.add_connection(topics[k], types[k], typestore=m.store) for k in types if k not in skip}
-            for topic, msgtype, _ in extra_connections:
-                w.add_connection(topic, msgtype, typestore=m.store)
             for ns, key, msg in msgs:
                 w.write(conns[key], ns, m.serialize(msg, types[key]))
         return path
@@ -174,11 +175,10 @@ def write_bag(
     path = tmp / f"walk_{flavour}"
     with Writer2(path, version=9, storage_plugin=plugin) as w:
         conns = {k: w.add_connection(topics[k], types[k], typestore=m.store) for k in types if k not in skip}
-        for topic, msgtype, text in extra_connections:
+        for topic, msgtype, text, fields in extra_connections:  # a custom type, with one message
             m.store.register(get_types_from_msg(text, msgtype))
             conn = w.add_connection(topic, msgtype, typestore=m.store)
-            conns[topic] = conn
-            w.write(conn, BASE_NS, m.serialize(m.T[msgtype](), msgtype))
+            w.write(conn, BASE_NS, m.serialize(m.T[msgtype](**fields), msgtype))
         for ns, key, msg in msgs:
             w.write(conns[key], ns, m.serialize(msg, types[key]))
     if flavour == "mcap-file":
@@ -441,7 +441,7 @@ def test_a_bag_without_definitions_uses_the_shipped_spot_msgs(tmp_path):
 
 
 def test_a_bag_without_definitions_and_no_registered_type_names_the_topic(tmp_path):
-    acme = ("/acme/power", "acme_msgs/msg/Power", "float64 watts\n")
+    acme = ("/acme/power", "acme_msgs/msg/Power", "float64 watts\n", {"watts": 80.0})
     path = write_bag(tmp_path, "sqlite3", duration=0.1, extra_connections=(acme,))
     _strip_definitions(path)
     with pytest.raises(DataError) as exc:
