@@ -12,7 +12,7 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 from rich.table import Table
 
 from .config import Config, load_config
-from .errors import AmcoError, NotImplementedYet, UsageError
+from .errors import AmcoError, UsageError
 
 app = typer.Typer(
     name="amco",
@@ -371,10 +371,92 @@ def navigate_cmd(
         raise r.exception
 
 
-@eval_app.command("scenarios", context_settings=PASS_THROUGH)
-def eval_scenarios_cmd(ctx: typer.Context, config: ConfigOpt = None, set_: SetOpt = None) -> None:
-    """Compare the methods over scenarios × trials in simulation (paper Table II)."""
-    raise NotImplementedYet("amco eval scenarios", "issue 6, evaluation")
+@eval_app.command("scenarios")
+def eval_scenarios_cmd(
+    methods: Annotated[
+        str | None, typer.Option("--methods", help="Comma-separated presets of configs/methods/ (default: all 7).")
+    ] = None,
+    scenarios: Annotated[
+        str | None, typer.Option("--scenarios", help="Comma-separated scenarios (default: scenario1-4).")
+    ] = None,
+    trials: Annotated[
+        int | None, typer.Option("--trials", help="Trials per method and scenario; trial i: seed i.")
+    ] = None,
+    quick: Annotated[bool, typer.Option("--quick", help="Smoke test: 2 trials, 30 s episodes (eval.quick_*).")] = False,
+    workers: Annotated[int | None, typer.Option("--workers", help="Parallel episodes (default: all cores).")] = None,
+    executor: Annotated[str, typer.Option("--executor", help="process | ray (| inline, for debugging).")] = "process",
+    address: Annotated[str | None, typer.Option("--address", help="Ray cluster address (with --executor ray).")] = None,
+    out: Annotated[Path | None, typer.Option("--out", help="Eval directory (new or empty).")] = None,
+    resume: Annotated[
+        Path | None, typer.Option("--resume", help="Continue the eval in DIR: skip episodes already recorded.")
+    ] = None,
+    config: ConfigOpt = None,
+    set_: SetOpt = None,
+) -> None:
+    """Compare the methods over scenarios × trials in simulation (paper Table II, Fig. 6)."""
+    from .evaluate import EvalInterrupted, check_plan, make_plan, resume_plan, run_eval
+    from .report import failures_text, fmt_stat, fmt_success, label
+
+    if resume is not None and out is not None:
+        raise UsageError("--resume DIR continues an eval in DIR; --out starts a new one: give one of them")
+    if workers is not None and workers < 1:
+        raise UsageError(f"--workers {workers}: expected at least 1")
+    if address is not None and executor != "ray":
+        raise UsageError("--address is the address of a Ray cluster: use it with --executor ray")
+    if resume is not None:
+        if set_ or config is not None or quick:
+            raise UsageError("--resume: the configuration of an eval is fixed when it starts "
+                             "(no --set, --config or --quick); start a new eval to change it")
+        plan = resume_plan(resume, methods, scenarios, trials)
+    else:
+        plan = make_plan(methods, scenarios, trials, quick=quick, overrides=list(set_ or []),
+                         config_files=[config] if config else [])
+    check_plan(plan)
+    prog = _progress()
+    task = prog.add_task("episodes", total=len(plan.episodes()), item="")
+    first = [True]
+
+    def report(done: int, total: int, rec: dict | None) -> None:
+        if first[0]:  # episodes done before this run count as done, not as speed (the ETA)
+            first[0] = False
+            prog.reset(task, total=total, completed=done)
+            prog.start()
+        if rec is None:
+            return
+        outcome = "goal" if rec.get("success") else (rec.get("failure") or "?")
+        if rec.get("error"):
+            prog.console.print(f"[red]{rec['method']} / {rec['scenario']} / seed {rec['seed']} raised:[/red] "
+                               f"{str(rec['error']).splitlines()[0]}", highlight=False)
+        prog.update(task, completed=done, total=total,
+                    item=f"{rec['method']} · {rec['scenario']} · seed {rec['seed']}: {outcome}")
+
+    prog.speed_estimate_period = 24 * 3600.0  # episodes take minutes: average over the whole run
+    try:
+        run = run_eval(plan, out=out, resume=resume, executor=executor, workers=workers, address=address,
+                       progress=report)
+    except EvalInterrupted as exc:
+        prog.stop()
+        r = exc.run
+        err_console.print(f"amco: interrupted: {r.ran} episodes recorded in {r.out / 'episodes.jsonl'}; "
+                          f"continue with amco eval scenarios --resume {r.out}")
+        raise typer.Exit(130) from None
+    finally:
+        prog.stop()
+    for sc in dict.fromkeys(r.scenario for r in run.rows):
+        table = Table(title=f"{sc} (success over all trials; costs over successful trials, mean ± 95 % CI)")
+        for col in ("method", "success", "norm. traj. length", "IMU energy density", "vibration cost", "failures"):
+            table.add_column(col, justify="left" if col in ("method", "failures") else "right")
+        for r in (r for r in run.rows if r.scenario == sc):
+            table.add_row(label(r.method), fmt_success(r), fmt_stat(r.ntl), fmt_stat(r.imu), fmt_stat(r.vib),
+                          failures_text(r) + (f"; {r.errors} raised" if r.errors else ""))
+        console.print(table)
+    msg = f"{run.ran} episodes in {run.wall_s:.0f} s"
+    if run.skipped:
+        msg += f" ({run.skipped} already recorded)"
+    if run.errors:
+        msg += f"; [red]{run.errors} raised[/red] (recorded in episodes.jsonl and report.md)"
+    console.print(msg)
+    console.print(f"wrote {run.out} (report.md, results.csv, episodes.jsonl, figures/)")
 
 
 @app.command("spot-emulator")

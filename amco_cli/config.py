@@ -170,12 +170,21 @@ class PybulletConfig:
 
 @dataclass
 class SpotConfig:
-    """The Boston Dynamics Spot backend (credentials come from the environment only)."""
+    """The Boston Dynamics Spot backend (credentials come from the environment only; docs/spot.md)."""
 
     hostname: str
+    port: int | None
     ca_cert: str | None
     image_source: str | None
+    external_camera: str | int | None
+    period_s: float
     command_timeout_s: float
+    rpc_timeout_s: float
+    connect_timeout_s: float
+    stale_s: float
+    v_max: float
+    omega_max: float
+    power_off_on_close: bool
 
 
 @dataclass
@@ -255,6 +264,19 @@ class RunConfig:
 
 
 @dataclass
+class EvalConfig:
+    """`amco eval scenarios`: what runs by default, --quick, and what each episode's record keeps."""
+
+    methods: list[str]
+    scenarios: list[str]
+    trials: int
+    quick_trials: int
+    quick_time_limit_s: float
+    track_every: int
+    confidence: float
+
+
+@dataclass
 class Config:
     """The whole resolved configuration."""
 
@@ -265,6 +287,7 @@ class Config:
     scenario: ScenarioConfig
     episode: EpisodeConfig
     run: RunConfig
+    eval: EvalConfig
 
     def to_dict(self) -> dict[str, Any]:
         """Plain data, as written to a run directory."""

@@ -136,8 +136,8 @@ def _draw_ground(ax: plt.Axes, scenario: object) -> None:
         ax.add_patch(Rectangle((px0, py0), px1 - px0, py1 - py0, color=color(p.look or p.material), alpha=0.45,
                                lw=0, hatch="//" if hidden else None))
         name = p.name or p.material
-        ax.text((px0 + px1) / 2, py1 - 0.15, name + (" (hidden physics)" if hidden else ""), ha="center",
-                va="top", fontsize=6, alpha=0.8)
+        ax.text((px0 + px1) / 2, (py0 + py1) / 2, name + ("\n(hidden physics)" if hidden else ""), ha="center",
+                va="center", fontsize=6, alpha=0.8)
     for o in scenario.obstacles:  # type: ignore[attr-defined]
         ax.add_patch(Circle((o.x, o.y), o.radius, color="saddlebrown" if o.kind == "tree" else "dimgray", alpha=0.9))
     sx, sy, _ = scenario.start  # type: ignore[attr-defined]

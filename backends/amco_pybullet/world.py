@@ -17,6 +17,8 @@ from amco_cli.terrain import Label
 from .scenario import Material, Physics, Scenario, with_overrides
 from .textures import make_texture
 
+#: How far a soft ground box reaches under its neighbours (m): more than any foot sinks.
+SEAM_OVERLAP = 0.15
 BOX_DEPTH = 0.5  # soft ground is a thick box: on a heightfield soft contacts let feet tunnel through
 OBSTACLE_COLORS = {
     "tree": (0.36, 0.25, 0.14, 1.0),
@@ -214,8 +216,12 @@ class World:
                 self.body_label[vbody] = int(region.label)
                 self.ground_ids.add(vbody)
             else:
+                # A foot sunk into soft ground would catch the vertical face of the next box at a seam
+                # (a trip no real sand has): soft boxes reach SEAM_OVERLAP under their neighbours, so
+                # near a seam the nearest face of both boxes is the top one.
+                m = SEAM_OVERLAP if phys.stiffness is not None else 0.0
                 col = p.createCollisionShape(
-                    p.GEOM_BOX, halfExtents=[sx / 2, sy / 2, BOX_DEPTH / 2], physicsClientId=cid
+                    p.GEOM_BOX, halfExtents=[sx / 2 + m, sy / 2 + m, BOX_DEPTH / 2], physicsClientId=cid
                 )
                 obj = self.tmp / f"ground{k}.obj"
                 _quad_obj(obj, sx, sy, cx, cy, tile)
