@@ -57,6 +57,7 @@ class DwaPlanner:
         self.cfg = cfg
         self.camera = camera
         self.n = grid_n
+        self._cams: dict[tuple[int, int], PinholeCamera] = {}
 
     def v_max(self, gait: Gait) -> float:
         """Speed limit of a gait (crawl is slower)."""
@@ -82,7 +83,9 @@ class DwaPlanner:
         Points outside the image (too close, behind, beyond the sides) are not counted; a rollout
         with no point in view gets the mean of the map.
         """
-        cam = self.camera.resized(image_hw[1], image_hw[0])
+        cam = self._cams.get(image_hw)
+        if cam is None:
+            cam = self._cams[image_hw] = self.camera.resized(image_hw[1], image_hw[0])
         u, v, front = cam.project_ground(x, y)
         gh, gw = cost_map.shape
         i = np.floor(v / self.n).astype(int)
@@ -108,8 +111,9 @@ class DwaPlanner:
         gx, gy = goal
         goal_term = np.hypot(x[:, -1] - gx, y[:, -1] - gy)  # m from the rollout's end to the goal
         if len(obstacles):
-            d = np.hypot(x[..., None] - obstacles[:, 0], y[..., None] - obstacles[:, 1])  # (K, T, M)
-            clearance = d.min(axis=(1, 2))
+            dx = x[..., None] - obstacles[:, 0]  # (K, T, M)
+            dy = y[..., None] - obstacles[:, 1]
+            clearance = np.sqrt((dx * dx + dy * dy).min(axis=(1, 2)))
         else:
             clearance = np.full(len(V), np.inf)
         collide = clearance < ROBOT_RADIUS
