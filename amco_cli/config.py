@@ -256,11 +256,12 @@ def method_config_path(name: str) -> Path:
 
 @dataclass
 class RunConfig:
-    """Where outputs go and the seed."""
+    """Where outputs go, the seed, and the networks' threads."""
 
     root: str
     name: str
     seed: int
+    threads: int
 
 
 @dataclass
@@ -471,6 +472,7 @@ def _check(cfg: Config) -> None:
     need(0 < pl.v_max_crawl <= pl.v_max, "planner.v_max_crawl", "0 < v_max_crawl <= v_max")
     need(pl.v_samples >= 2 and pl.omega_samples >= 2, "planner", "v_samples, omega_samples >= 2")
     need(cfg.method.gait in METHOD_GAITS, "method.gait", "one of " + ", ".join(METHOD_GAITS))
+    need(cfg.run.threads >= 0, "run.threads", "0 (torch's default) or a number of threads >= 1")
     need(cfg.method.rfc_trees >= 1, "method.rfc_trees", "an integer >= 1")
     e = cfg.episode
     need(e.goal_tolerance_m > 0, "episode.goal_tolerance_m", "a distance > 0")

@@ -81,6 +81,7 @@ class Navigator:
         elif m.gait == "rfc":
             self.gait_policy = ForestGait(model, [resource(p) for p in m.rfc_data], m.rfc_trees, cfg.run.seed)
         self._next_gait_t = model.window_s  # the first decision waits for a full window
+        self._last_t: float | None = None
 
     @classmethod
     def from_config(cls, cfg: Config, step_period: float, backend: object | None = None) -> Navigator:
@@ -88,6 +89,10 @@ class Navigator:
         model = EllipseModel.load(resource(cfg.perception.ellipses))
         seg = rel = None
         if uses_vision(cfg):
+            if cfg.run.threads > 0:
+                import torch
+
+                torch.set_num_threads(cfg.run.threads)
             spec = cfg.perception.segmenter
             seg = make_segmenter(spec if spec == "oracle" else str(resource(spec)), backend)
             if cfg.method.use_reliability:
@@ -132,6 +137,11 @@ class Navigator:
 
     def act(self, obs: Observation, goal: tuple[float, float]) -> Decision:
         """The command for this observation (goal in the odometry frame)."""
+        # the dynamic window spans the real time since the last reading (a slow loop still accelerates)
+        period = self.period
+        if self._last_t is not None and obs.t > self._last_t:
+            period = min(max(obs.t - self._last_t, self.period), 5 * self.period)
+        self._last_t = obs.t
         features = self.feel(obs)
         s = None if features is None else float(self.model.s(features))
         x, y, yaw = obs.pose
@@ -152,7 +162,7 @@ class Navigator:
             self.command.v,
             self.command.omega,
             self.gait,
-            self.period,
+            period,
             obstacles,
             surface,
             (self.camera.height, self.camera.width) if obs.rgb is None else obs.rgb.shape[:2],

@@ -96,11 +96,22 @@ backend:
     lidar_range_m: 6.0
     sink_depth_m: 0.07       # feet this deep below the surface for 1 s: sunk
     terrains: configs/terrains.yaml   # terrain library (materials: physics + look)
-  spot:
-    hostname: ""             # credentials: BOSDYN_CLIENT_USERNAME / BOSDYN_CLIENT_PASSWORD only
-    ca_cert: null
-    image_source: null
-    command_timeout_s: 0.6   # end time of every velocity command, so a lost link stops the robot
+  spot:                      # Boston Dynamics Spot through bosdyn-client (docs/spot.md)
+    hostname: ""             # the robot's address (e.g. 192.168.80.3); credentials: BOSDYN_CLIENT_USERNAME /
+                             # BOSDYN_CLIENT_PASSWORD environment variables only, never here
+    port: null               # gRPC port; null: 443, a robot's (amco spot-emulator prints its own)
+    ca_cert: null            # CA the robot's certificate is verified against; null: the robot CA shipped with
+                             # bosdyn-client. There is no unverified fallback.
+    image_source: null       # ImageClient source for the RGB image (e.g. hand_color_image; the emulator: front_rgb)
+    external_camera: null    # or an OpenCV camera instead: device index (0), URL or video file; null: none
+    period_s: 0.1            # control period: one velocity command and one RobotState per step
+    command_timeout_s: 0.6   # end time of every velocity command (robot time), so a lost link stops the robot
+    rpc_timeout_s: 1.0       # every call in step(); no answer within this: the link is lost (RobotError)
+    connect_timeout_s: 15.0  # connect, authenticate, time-sync, power on, stand
+    stale_s: 0.5             # RobotState not newer for this long: the backend sends zero velocity
+    v_max: 0.6               # velocity limits (m/s, rad/s) sent in the mobility params; commands are clipped too
+    omega_max: 0.5
+    power_off_on_close: true # close(): stop, sit and power the motors off (false: stop and sit)
   replay:                    # recorded ROS bags (docs/replay.md); presets in configs/replay/
     path: null               # the bag: ROS 1 .bag, ROS 2 bag directory (sqlite3 or mcap), or one .db3 / .mcap file
     rate: 0.0                # 0: as fast as possible; 1.0: real time (wall clock paced at rate × log time)
@@ -135,3 +146,14 @@ run:
   root: runs                 # run directories: <root>/<command>/<timestamp>_<name>
   name: ""
   seed: 0
+  threads: 1                 # torch threads of the networks while navigating (0: torch's default); 1 keeps
+                             # the loop steady when the simulator or an emulator shares the cores
+
+eval:                        # amco eval scenarios (docs/eval.md)
+  methods: [amco, amco-no-reliability, amco-no-history, ganav, pronav, rfc, inbuilt]
+  scenarios: [scenario1, scenario2, scenario3, scenario4]
+  trials: 10                 # trial i runs seed i, the same seeds for every method
+  quick_trials: 2            # --quick: this many trials ...
+  quick_time_limit_s: 30.0   # ... and this episode time limit (s)
+  track_every: 5             # episodes.jsonl keeps every 5th control step of the path (for the figures)
+  confidence: 0.95           # level of the confidence intervals in results.csv and report.md

@@ -212,11 +212,6 @@ def test_usage_errors_exit_2(tmp_path):
     one_line_error(run_amco("costmaps", "--images", str(tmp_path), "--labels", str(LABELS)), 2, "no images found")
 
 
-@pytest.mark.parametrize("args", [["navigate", "--backend", "pybullet"], ["eval", "scenarios", "--quick"]])
-def test_commands_not_built_yet_say_so(args):
-    one_line_error(run_amco(*args), 2, "not implemented yet")
-
-
 def test_fit_ellipses_writes_model_figure_and_table(tmp_path):
     out = tmp_path / "e.yaml"
     proc = run_amco("fit-ellipses", "--data", str(SAMPLE_PROPRIO), "--out", str(out))
@@ -245,13 +240,14 @@ def test_backends_are_listed_and_loaded_through_entry_points():
     assert proc.returncode == 0
     for name in ("pybullet", "spot", "replay"):
         assert name in proc.stdout
+    assert "not implemented" not in proc.stdout
     from amco_cli import load_backend
-    from amco_cli.errors import NotImplementedYet, UsageError
+    from amco_cli.errors import UsageError
 
     with pytest.raises(UsageError, match="unknown backend 'nope'"):
         load_backend("nope")
-    with pytest.raises(NotImplementedYet, match="spot backend is not implemented yet"):
-        load_backend("spot")
+    for name in ("spot", "replay"):  # created without touching a robot or a file; both have a control period
+        assert load_backend(name).period_s > 0
 
 
 def test_train_blur_cli_tiny_run(tmp_path):

@@ -31,7 +31,9 @@ class Scripted:
 
     period_s = 0.02
 
-    def __init__(self, freeze_after: int | None = None, end_after: int | None = None, fail: BaseException | None = None):
+    def __init__(
+        self, freeze_after: int | None = None, end_after: int | None = None, fail: BaseException | None = None
+    ):
         self.freeze_after, self.end_after, self.fail = freeze_after, end_after, fail
         self.commands: list[Command] = []
         self.n = 0

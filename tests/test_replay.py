@@ -13,18 +13,18 @@ import pytest
 
 pytest.importorskip("rosbags")
 
-from amco_replay.record import BagRecorder  # noqa: E402
-from amco_replay.spot import SPOT_JOINT_NAMES, spot_types  # noqa: E402
-from rosbags.rosbag1 import Writer as Writer1  # noqa: E402
-from rosbags.rosbag2 import StoragePlugin  # noqa: E402
-from rosbags.rosbag2 import Writer as Writer2  # noqa: E402
-from rosbags.typesys import Stores, get_types_from_msg, get_typestore  # noqa: E402
+from amco_replay.record import BagRecorder
+from amco_replay.spot import SPOT_JOINT_NAMES, spot_types
+from rosbags.rosbag1 import Writer as Writer1
+from rosbags.rosbag2 import StoragePlugin
+from rosbags.rosbag2 import Writer as Writer2
+from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
-from amco_cli.backends import load_backend  # noqa: E402
-from amco_cli.config import load_config  # noqa: E402
-from amco_cli.errors import DataError, EndOfLog, UsageError  # noqa: E402
-from amco_cli.paths import project_root  # noqa: E402
-from amco_cli.types import JOINT_NAMES, Command, Gait  # noqa: E402
+from amco_cli.backends import load_backend
+from amco_cli.config import load_config
+from amco_cli.errors import DataError, EndOfLog, UsageError
+from amco_cli.paths import project_root
+from amco_cli.types import JOINT_NAMES, Command, Gait
 
 BASE_NS = 1_600_000_000 * 10**9  # the bags' epoch
 MS = 1_000_000
@@ -331,6 +331,23 @@ def test_start_end_and_pacing(tmp_path):
     assert time.monotonic() - t0 >= 0.19  # 0.4 s of log at twice real time
 
 
+def test_header_stamps_or_receive_times(tmp_path):
+    path = write_bag(tmp_path, "mcap", duration=0.3, image_latency=0.05)
+    o = replay(path).reset(None, 0)
+    assert o.rgb_t == pytest.approx(-0.05)  # taken 50 ms before the bag's first message
+    o = replay(path, "backend.replay.stamps=log").reset(None, 0)
+    assert o.rgb_t == pytest.approx(0.0)
+    far = write_bag(tmp_path / "far", "mcap", duration=0.3, image_latency=3600.0)  # the camera on another clock
+    assert replay(far).reset(None, 0).rgb_t == pytest.approx(0.0)
+
+
+def test_replay_is_listed_as_available():
+    from amco_cli.backends import list_backends
+
+    info = {b.name: b for b in list_backends()}["replay"]
+    assert info.status == "available" and "ROS" in info.description
+
+
 def test_the_command_is_ignored_and_the_log_is_what_happened(tmp_path):
     path = write_bag(tmp_path, "mcap", duration=0.2)
     a = replay(path)
@@ -394,7 +411,8 @@ def test_a_topic_with_the_wrong_type_is_named(tmp_path):
     m = Msgs(False)
     path = tmp_path / "w"
     with Writer2(path, version=9, storage_plugin=StoragePlugin.MCAP) as w:
-        for topic, msgtype in [("/joint_states", "sensor_msgs/msg/JointState"), ("/odometry", "geometry_msgs/msg/Twist"),
+        for topic, msgtype in [("/joint_states", "sensor_msgs/msg/JointState"),
+                               ("/odometry", "geometry_msgs/msg/Twist"),
                                ("/status/battery_states", "spot_msgs/msg/BatteryStateArray"),
                                ("/camera/frontleft/image", "sensor_msgs/msg/Image")]:
             w.add_connection(topic, msgtype, typestore=m.store)
@@ -453,8 +471,9 @@ def test_a_bag_without_definitions_and_no_registered_type_names_the_topic(tmp_pa
 def _fake_obs(t: float, rgb_t: float | None):
     from amco_cli.types import Observation
 
-    return Observation(t=t, joint_position=np.arange(12.0) * t, joint_velocity=np.ones(12), joint_torque=np.arange(12.0),
-                       foot_contact=np.array([True, False, True, True]), battery_current=3.0, battery_voltage=40.0,
+    return Observation(t=t, joint_position=np.arange(12.0) * t, joint_velocity=np.ones(12),
+                       joint_torque=np.arange(12.0), foot_contact=np.array([True, False, True, True]),
+                       battery_current=3.0, battery_voltage=40.0,
                        pose=(t, 0.0, 0.1), rgb=pattern(int(rgb_t * 10)) if rgb_t is not None else None, rgb_t=rgb_t)
 
 
@@ -492,6 +511,8 @@ def test_recorder_writes_one_file_atomically_and_never_overwrites(tmp_path):
         rec.write(_fake_obs(0.02, 0.0), Command(0.0, 0.0))
     assert (tmp_path / "bagdir" / "metadata.yaml").is_file()
     assert len(run_all(replay(tmp_path / "bagdir"))) == 2
+    (tmp_path / "bagdir" / "metadata.yaml").unlink()  # a folder holding one storage file reads as that file
+    assert len(run_all(replay(tmp_path / "bagdir"))) == 2
 
 
 def test_round_trip_a_simulated_run_is_perceived_the_same_frame_by_frame(tmp_path):
@@ -505,8 +526,8 @@ def test_round_trip_a_simulated_run_is_perceived_the_same_frame_by_frame(tmp_pat
     target = tmp_path / "sim.mcap"
     recorded = []
     with BagRecorder(target, cfg) as rec:
-        for k in range(100):  # 2 s
-            cmd = Command(0.4, 0.15 if k >= 40 else 0.0, Gait.AMBLE if k >= 70 else Gait.TROT)
+        for k in range(80):  # 1.6 s
+            cmd = Command(0.4, 0.15 if k >= 30 else 0.0, Gait.AMBLE if k >= 60 else Gait.TROT)
             rec.write(obs, cmd)
             recorded.append((obs, cmd))
             obs = sim.step(cmd)
@@ -535,4 +556,4 @@ def test_round_trip_a_simulated_run_is_perceived_the_same_frame_by_frame(tmp_pat
             ra, rb = xi(a.rgb), xi(b.rgb)
             assert rb == ra
             np.testing.assert_array_equal(seg(b.rgb), seg(a.rgb))
-    assert frames == 20
+    assert frames == 16

@@ -28,6 +28,8 @@ from .spot import SPOT_JOINT_NAMES
 REQUIRED = ("joint_states", "odometry", "battery")
 #: Slack for a sample "at" a step time: timestamps written from floating-point seconds round to the ns.
 SLACK_NS = 1_000
+#: A header stamp this far from the bag's receive time is of another clock, and the receive time is used instead.
+CLOCK_MISMATCH_NS = 10 * 1_000_000_000
 
 
 @dataclass
@@ -175,9 +177,11 @@ class ReplayBackend:
         self.latest[stream.key] = Sample(self._seq, log_ns, conn, raw)
 
     def _stamp(self, msg: object, log_ns: int) -> int:
+        """When a sample was taken: its header stamp (stamps: header), else when the bag received it."""
         if self.cfg.backend.replay.stamps == "header":
             st = decode.stamp_ns(msg)
-            if st is not None:
+            # a stamp far from the receive time is of another clock (simulation time, an unsynced robot)
+            if st is not None and abs(st - log_ns) <= CLOCK_MISMATCH_NS:
                 return st
         return log_ns
 

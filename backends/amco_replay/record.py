@@ -3,7 +3,8 @@
 Per control step the recorder writes joint states (Spot joint names; effort = the joint torque),
 the battery (spot_msgs/BatteryStateArray), odometry (pose and a twist differenced from the poses),
 the foot contacts (spot_msgs/FootStateArray), the command (cmd_vel) and the IMU when there is one;
-a camera frame only when a new one arrived, lossless (rgb8), stamped with the frame's ``rgb_t``.
+a camera frame only when a new one arrived, lossless (rgb8; the mcap chunks are zstd-compressed),
+stamped with the frame's ``rgb_t``.
 The topic names are those of ``backend.replay.topics``, so replay with the same configuration
 reads a recording back. Time: the observation's ``t`` (simulation or robot time) plus a fixed
 epoch (:data:`EPOCH_NS`); log time is when the observation was made, header stamps when the data
@@ -52,7 +53,7 @@ class BagRecorder:
     """Writes observations and commands to ``path`` (``FILE.mcap``: one mcap file; another name: a bag directory)."""
 
     def __init__(self, path: str | Path, cfg: Config) -> None:
-        from rosbags.rosbag2 import StoragePlugin, Writer
+        from rosbags.rosbag2 import CompressionFormat, CompressionMode, StoragePlugin, Writer
         from rosbags.typesys import Stores, get_typestore
 
         self.path = Path(path).expanduser()
@@ -64,6 +65,7 @@ class BagRecorder:
         self.store.register(spot_types(ros1=False))
         self.T = self.store.types
         self.writer = Writer(self._tmp / "bag", version=9, storage_plugin=StoragePlugin.MCAP)
+        self.writer.set_compression(CompressionMode.STORAGE, CompressionFormat.ZSTD)  # mcap chunks: lossless zstd
         self.done = False
         try:
             self.writer.open()

@@ -1,12 +1,12 @@
-"""Boston Dynamics Spot through bosdyn-client (optional extra ``spot``)."""
+"""Boston Dynamics Spot through bosdyn-client (optional extra ``spot``), with a Spot emulator for tests."""
 
 from __future__ import annotations
 
-from amco_cli.errors import NotImplementedYet
-
-STATUS = "not implemented yet (issue 7)"
+STATUS = "available"
 
 
 def create(config: object) -> object:
-    """The Spot backend; not built yet."""
-    raise NotImplementedYet("the spot backend", "issue 7")
+    """The Spot backend for a configuration (``backend.spot``; credentials from the environment)."""
+    from .backend import SpotBackend
+
+    return SpotBackend(config)  # type: ignore[arg-type]

@@ -34,6 +34,7 @@ from pathlib import Path
 import numpy as np
 
 from amco_cli.config import Config
+from amco_cli.errors import RobotError, UsageError
 from amco_cli.types import Command, Gait
 
 from .certs import TestPki, load_or_make_test_pki, make_test_pki
@@ -246,26 +247,32 @@ class SpotEmulator:
 
         from .services import AuthInterceptor, add_services
 
-        if self._cert_dir_arg is not None:
-            self.pki = load_or_make_test_pki(self._cert_dir_arg)
-        else:
-            self._tmp_dir = Path(tempfile.mkdtemp(prefix="amco-spot-emulator-"))
-            self.pki = make_test_pki(self._tmp_dir)
-        self.sim = load_backend("pybullet", self.cfg)
-        obs = self.sim.reset(self.scenario, self.seed)
-        self._store(obs)
+        try:
+            if self._cert_dir_arg is not None:
+                self.pki = load_or_make_test_pki(self._cert_dir_arg)
+            else:
+                self._tmp_dir = Path(tempfile.mkdtemp(prefix="amco-spot-emulator-"))
+                self.pki = make_test_pki(self._tmp_dir)
+            self._server = grpc.server(
+                futures.ThreadPoolExecutor(max_workers=self.max_workers, thread_name_prefix="spot-emu-rpc"),
+                interceptors=[AuthInterceptor(self)],
+                options=[("grpc.so_reuseport", 0)],
+            )
+            add_services(self, self._server)
+            creds = grpc.ssl_server_credentials([self.pki.server_credentials()])
+            try:
+                self.port = self._server.add_secure_port(f"{self.host}:{self.requested_port}", creds)
+            except RuntimeError:
+                self.port = 0
+            if not self.port:
+                raise UsageError(f"spot-emulator: cannot listen on {self.host}:{self.requested_port} (port in use?)")
+            self.sim = load_backend("pybullet", self.cfg)
+            obs = self.sim.reset(self.scenario, self.seed)
+            self._store(obs)
+        except BaseException:
+            self.stop()
+            raise
         self.lease_last_use = self.robot_now()
-        self._server = grpc.server(
-            futures.ThreadPoolExecutor(max_workers=self.max_workers, thread_name_prefix="spot-emu-rpc"),
-            interceptors=[AuthInterceptor(self)],
-            options=[("grpc.so_reuseport", 0)],
-        )
-        add_services(self, self._server)
-        creds = grpc.ssl_server_credentials([self.pki.server_credentials()])
-        self.port = self._server.add_secure_port(f"{self.host}:{self.requested_port}", creds)
-        if not self.port:
-            self._cleanup_files()
-            raise OSError(f"cannot listen on {self.host}:{self.requested_port}")
         self._thread = threading.Thread(target=self._run, name="spot-emu-body", daemon=True)
         self._t_started = time.monotonic()
         self._thread.start()
@@ -666,17 +673,17 @@ def serve(
     def _on_signal(signum, frame):
         stop.set()
 
+    emu = SpotEmulator(
+        cfg, username=username, password=password, port=port, cert_dir=cert_dir, scenario=scenario, seed=seed
+    )
+    emu.start()
     previous = {}
     for sig in (signal.SIGINT, signal.SIGTERM):
         try:
             previous[sig] = signal.signal(sig, _on_signal)
         except ValueError:  # not the main thread: the caller stops us
             pass
-    emu = SpotEmulator(
-        cfg, username=username, password=password, port=port, cert_dir=cert_dir, scenario=scenario, seed=seed
-    )
     try:
-        emu.start()
         print(f"address: {emu.address}", flush=True)
         print(f"ca_cert: {emu.ca_cert}", flush=True)
         source = IMAGE_SOURCE if emu.camera_enabled else "null"
@@ -690,12 +697,10 @@ def serve(
             if emu.error is not None:
                 break
     finally:
-        rtf = emu.real_time_factor if emu.sim is not None else 0.0
+        rtf = emu.real_time_factor
         emu.stop()
         for sig, handler in previous.items():
             signal.signal(sig, handler)
         print(f"spot-emulator: stopped ({emu.steps} body steps, real-time factor {rtf:.2f})", flush=True)
     if emu.error is not None:
-        from amco_cli.errors import RobotError
-
         raise RobotError(f"spot-emulator: the simulated body failed ({type(emu.error).__name__}: {emu.error})")

@@ -1,0 +1,583 @@
+"""The Spot backend: ``reset`` connects and stands the robot, ``step`` sends one velocity command and
+reads RobotState, ``close`` stops, sits and returns the lease (docs/spot.md).
+
+Safety rests on the robot, not on this process: every velocity command carries an end time
+``backend.spot.command_timeout_s`` ahead (converted to robot time through time-sync), so a robot
+that stops hearing from us stops by itself. On top of that ``step`` sends zero velocity whenever
+RobotState has not advanced for ``backend.spot.stale_s``, and raises ``RobotError`` (exit code 3)
+on a lost link, a lost lease, an E-stop or motors that went off.
+"""
+
+from __future__ import annotations
+
+import glob
+import logging
+import math
+import os
+import threading
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from amco_cli.config import Config
+from amco_cli.errors import RobotError, UsageError
+from amco_cli.types import JOINT_NAMES, LEGS, Command, Gait, Observation
+
+_LOG = logging.getLogger("amco.spot")
+
+USERNAME_ENV = "BOSDYN_CLIENT_USERNAME"
+PASSWORD_ENV = "BOSDYN_CLIENT_PASSWORD"
+#: Locomotion hint of each gait (bosdyn.api.spot.LocomotionHint names).
+HINTS: dict[Gait, str] = {Gait.TROT: "HINT_TROT", Gait.CRAWL: "HINT_CRAWL", Gait.AMBLE: "HINT_AMBLE"}
+_ONE_CAMERA = "image_source or external_camera, not both"
+_TLS_MARKERS = ("certificate verify failed", "certificate_verify_failed", "handshake failed", "ssl_error_ssl")
+
+
+def _bosdyn():
+    """The bosdyn-client modules, or a one-line hint to install the ``spot`` extra."""
+    try:
+        import bosdyn.client as client
+        from bosdyn.api import estop_pb2, image_pb2, robot_state_pb2
+        from bosdyn.api.spot import robot_command_pb2 as spot_command_pb2
+        from bosdyn.client import auth as auth_mod
+        from bosdyn.client import exceptions, frame_helpers, lease, power, robot_command, time_sync
+        from bosdyn.client.estop import EstopClient
+        from bosdyn.client.image import ImageClient, build_image_request
+        from bosdyn.client.robot_state import RobotStateClient
+    except ImportError as exc:
+        raise UsageError(f"the spot backend needs bosdyn-client: pip install 'amco[spot]' ({exc})") from None
+    return {
+        "client": client,
+        "estop_pb2": estop_pb2,
+        "image_pb2": image_pb2,
+        "robot_state_pb2": robot_state_pb2,
+        "spot_command_pb2": spot_command_pb2,
+        "exceptions": exceptions,
+        "frame_helpers": frame_helpers,
+        "lease": lease,
+        "power": power,
+        "robot_command": robot_command,
+        "time_sync": time_sync,
+        "auth": auth_mod,
+        "EstopClient": EstopClient,
+        "ImageClient": ImageClient,
+        "build_image_request": build_image_request,
+        "RobotStateClient": RobotStateClient,
+    }
+
+
+def decode_image(image: Any, image_pb2: Any) -> np.ndarray | None:
+    """An ``bosdyn.api.Image`` as H×W×3 uint8 RGB (JPEG, or raw RGB / RGBA / greyscale); None if not a picture."""
+    import cv2
+
+    fmt, pix = image.format, image.pixel_format
+    data = np.frombuffer(image.data, dtype=np.uint8)
+    if fmt == image_pb2.Image.FORMAT_JPEG:
+        bgr = cv2.imdecode(data, cv2.IMREAD_COLOR)
+        return None if bgr is None else cv2.cvtColor(bgr, cv2.COLOR_BGR2RGB)
+    if fmt != image_pb2.Image.FORMAT_RAW:
+        return None
+    rows, cols = int(image.rows), int(image.cols)
+    channels = {
+        image_pb2.Image.PIXEL_FORMAT_RGB_U8: 3,
+        image_pb2.Image.PIXEL_FORMAT_RGBA_U8: 4,
+        image_pb2.Image.PIXEL_FORMAT_GREYSCALE_U8: 1,
+    }.get(pix)
+    if channels is None or data.size != rows * cols * channels:
+        return None
+    arr = data.reshape(rows, cols, channels)
+    if channels == 1:
+        return np.repeat(arr, 3, axis=2)
+    return np.ascontiguousarray(arr[:, :, :3])
+
+
+class ExternalCamera:
+    """An OpenCV camera (device index, URL or video file) read on a thread; the latest frame and its time."""
+
+    def __init__(self, source: str | int) -> None:
+        import cv2
+
+        self.source = source
+        src: str | int = int(source) if isinstance(source, str) and source.strip().isdigit() else source
+        self._cap = cv2.VideoCapture(src)
+        if not self._cap.isOpened():
+            self._cap.release()
+            raise UsageError(f"backend.spot.external_camera={source!r}: OpenCV cannot open this camera")
+        self._is_file = isinstance(src, str) and Path(src).is_file()
+        fps = float(self._cap.get(cv2.CAP_PROP_FPS) or 0.0)
+        self._frame_period = 1.0 / fps if self._is_file and 0.0 < fps < 1000.0 else (0.1 if self._is_file else 0.0)
+        self._lock = threading.Lock()
+        self._latest: tuple[np.ndarray, float] | None = None
+        self._stop = threading.Event()
+        self._thread = threading.Thread(target=self._run, name="amco-spot-camera", daemon=True)
+        self._thread.start()
+
+    def _run(self) -> None:
+        import cv2
+
+        failures = 0
+        while not self._stop.is_set():
+            ok, bgr = self._cap.read()
+            if not ok or bgr is None:
+                if self._is_file:
+                    return  # the video ended: keep its last frame
+                failures += 1
+                if failures == 50:
+                    _LOG.warning("external camera %r: no frames", self.source)
+                self._stop.wait(0.1)
+                continue
+            failures = 0
+            rgb = cv2.cvtColor(bgr, cv2.COLOR_BGR2RGB) if bgr.ndim == 3 else np.repeat(bgr[:, :, None], 3, axis=2)
+            with self._lock:
+                self._latest = (rgb, time.time())
+            if self._frame_period:
+                self._stop.wait(self._frame_period)
+
+    def latest(self, wait_s: float = 0.0) -> tuple[np.ndarray | None, float | None]:
+        """The newest frame (RGB) and when it was read (local clock); waits up to ``wait_s`` for a first one."""
+        deadline = time.monotonic() + wait_s
+        while True:
+            with self._lock:
+                if self._latest is not None:
+                    return self._latest
+            if time.monotonic() >= deadline:
+                return None, None
+            time.sleep(0.01)
+
+    def close(self) -> None:
+        self._stop.set()
+        self._thread.join(2.0)
+        self._cap.release()
+
+
+class SpotBackend:
+    """Boston Dynamics Spot through bosdyn-client; one ``step`` is ``backend.spot.period_s`` of real time."""
+
+    def __init__(self, config: Config) -> None:
+        self.cfg = config
+        sc = config.backend.spot
+        self.sc = sc
+        checks = (
+            (sc.period_s > 0, "backend.spot.period_s", "a period > 0 s"),
+            (sc.command_timeout_s > 0, "backend.spot.command_timeout_s", "a timeout > 0 s"),
+            (sc.rpc_timeout_s > 0, "backend.spot.rpc_timeout_s", "a timeout > 0 s"),
+            (sc.connect_timeout_s > 0, "backend.spot.connect_timeout_s", "a timeout > 0 s"),
+            (sc.stale_s > 0, "backend.spot.stale_s", "a threshold > 0 s"),
+            (sc.v_max > 0 and sc.omega_max > 0, "backend.spot", "v_max, omega_max > 0"),
+            (sc.port is None or 0 < sc.port < 65536, "backend.spot.port", "a port in 1..65535 or null"),
+            (not (sc.image_source and sc.external_camera is not None), "backend.spot", _ONE_CAMERA),
+        )
+        for ok, key, what in checks:
+            if not ok:
+                raise UsageError(f"config key '{key}': expected {what}")
+        self.period_s = float(sc.period_s)
+        self.where = f"{sc.hostname or '?'}:{sc.port or 443}"
+        self._b: dict[str, Any] | None = None
+        self._robot = None
+        self._keepalive = None
+        self._lease_client = None
+        self._cmd = None
+        self._state_client = None
+        self._image_client = None
+        self._image_request = None
+        self._camera: ExternalCamera | None = None
+        self._lease_error: BaseException | None = None
+        self._closed = True
+        self._connected = False  # authenticated at least once: later RPC failures are a lost link
+        self._tick = 0.0
+        self._last_acq: tuple[int, int] | None = None
+        self._last_new_state = 0.0
+        self._rgb: np.ndarray | None = None
+        self._rgb_t: float | None = None
+        self._image_failures = 0
+        self._sent = (0.0, 0.0)
+        self.command_rtt_s: list[float] = []  # round trip of every velocity command (s)
+        self.state_rtt_s: list[float] = []  # round trip of every RobotState read (s)
+        self.stale_stops = 0  # zero-velocity commands sent because RobotState went stale
+
+    # ---- errors ---------------------------------------------------------------------------------
+    def _fault(self, exc: BaseException, doing: str) -> RobotError:
+        """A one-line RobotError for a bosdyn exception raised while ``doing``."""
+        b = self._b or _bosdyn()
+        bx, lease, rc = b["exceptions"], b["lease"], b["robot_command"]
+        where, timeout = self.where, self.sc.command_timeout_s
+        if isinstance(exc, b["auth"].InvalidLoginError):
+            return RobotError(f"authentication failed for user {os.environ.get(USERNAME_ENV, '')!r} on Spot at {where}")
+        if isinstance(exc, bx.LeaseUseError):
+            r = exc.lease_use_result
+            owner = r.owner.client_name or "another client"
+            status = type(r).Status.Name(r.status)
+            if status in ("STATUS_OLDER", "STATUS_WRONG_EPOCH"):
+                return RobotError(f"Spot at {where}: the body lease was taken by {owner} while {doing}; AMCO stopped")
+            return RobotError(f"Spot at {where}: the body lease is not valid ({status}) while {doing}; AMCO stopped")
+        if isinstance(exc, lease.LeaseNotOwnedByWallet | lease.NoSuchLease):
+            owner = ""
+            state = getattr(exc, "lease_state", None)
+            if state is not None and state.lease_owner is not None and state.lease_owner.client_name:
+                owner = f" by {state.lease_owner.client_name}"
+            return RobotError(f"Spot at {where}: the body lease was taken{owner} while {doing}; AMCO stopped")
+        if isinstance(exc, lease.ResourceAlreadyClaimedError):
+            owner = exc.response.lease_owner.client_name or "another client"
+            return RobotError(
+                f"Spot at {where}: the body lease is held by {owner} (user {exc.response.lease_owner.user_name!r}); "
+                "return it (or take it from that client) before driving"
+            )
+        if isinstance(exc, b["power"].EstoppedError) or isinstance(exc, rc.NotPoweredOnError):
+            detail = self._estop_detail()
+            if detail:
+                return RobotError(f"Spot at {where} is E-stopped ({detail}); motors are off")
+            return RobotError(f"Spot at {where}: motors are off while {doing}")
+        if isinstance(exc, b["time_sync"].TimeSyncError):
+            return RobotError(f"Spot at {where}: no time-sync while {doing} ({type(exc).__name__})")
+        if isinstance(exc, bx.RpcError):
+            text = f"{exc} {getattr(exc, 'error', '')}"
+            err = getattr(exc, "error", None)
+            if err is not None and hasattr(err, "debug_error_string"):
+                try:
+                    text += " " + str(err.debug_error_string())
+                except Exception:  # a grpc error without a debug string
+                    pass
+            low = text.lower()
+            if isinstance(exc, bx.InvalidClientCertificateError | bx.NonexistentAuthorityError) or any(
+                m in low for m in _TLS_MARKERS
+            ):
+                ca = self.sc.ca_cert or "the Boston Dynamics robot CA shipped with bosdyn-client"
+                return RobotError(
+                    f"Spot at {where}: TLS handshake failed, the robot's certificate is not trusted by {ca} "
+                    "(backend.spot.ca_cert); connection refused"
+                )
+            if isinstance(exc, bx.UnauthenticatedError):
+                return RobotError(f"Spot at {where}: the robot rejected our user token while {doing}")
+            if not self._connected:
+                return RobotError(
+                    f"cannot reach Spot at {where} while {doing} ({type(exc).__name__}): "
+                    "check backend.spot.hostname / port and that the robot is on"
+                )
+            if isinstance(exc, bx.TimedOutError):
+                how = f"no answer within {self.sc.rpc_timeout_s:g} s"
+            else:
+                how = "connection refused or closed"
+            return RobotError(
+                f"lost the link to Spot at {where} while {doing} ({how}: {type(exc).__name__}); "
+                f"the robot stops by itself within {timeout:g} s"
+            )
+        if isinstance(exc, bx.ResponseError):
+            return RobotError(f"Spot at {where} refused {doing}: {type(exc).__name__}: {exc.error_message}")
+        return RobotError(f"Spot at {where}: {doing} failed ({type(exc).__name__}: {exc})")
+
+    def _estop_detail(self) -> str:
+        """What holds the E-stop, from RobotState (empty if not E-stopped or unknown)."""
+        if self._state_client is None:
+            return ""
+        try:
+            st = self._state_client.get_robot_state(timeout=self.sc.rpc_timeout_s)
+        except Exception:  # the link may be gone too
+            return ""
+        return self._estopped(st)
+
+    def _estopped(self, st: Any) -> str:
+        rs = self._b["robot_state_pb2"]
+        stopped = [
+            f"{e.name}" + (f": {e.state_description}" if e.state_description else "")
+            for e in st.estop_states
+            if e.state == rs.EStopState.STATE_ESTOPPED
+        ]
+        return "; ".join(stopped)
+
+    # ---- episode ----------------------------------------------------------------------------------
+    def reset(self, scenario: str | None = None, seed: int = 0) -> Observation:
+        """Connect, authenticate, time-sync, acquire the lease, power on and stand; the first observation.
+
+        ``scenario`` and ``seed`` mean nothing to a real robot and are ignored.
+        """
+        del scenario, seed
+        if not self._closed:
+            self.close()
+        self._closed = False
+        try:
+            self._connect()
+            self._stand()
+            self._tick = time.monotonic()
+            self._last_new_state = self._tick
+            self._last_acq = None
+            if self._image_request is not None:
+                rpc = self.sc.connect_timeout_s
+                self._take_image(self._image_client.get_image_async([self._image_request], timeout=rpc))
+            return self._observe(stale=False)
+        except BaseException:
+            self.close()
+            raise
+
+    def _connect(self) -> None:
+        sc = self.sc
+        if not sc.hostname:
+            raise UsageError("config key 'backend.spot.hostname' is empty: set it to the robot's address")
+        user, password = os.environ.get(USERNAME_ENV, ""), os.environ.get(PASSWORD_ENV, "")
+        if not user or not password:
+            raise UsageError(f"Spot credentials come from the environment: set {USERNAME_ENV} and {PASSWORD_ENV}")
+        cert_glob = None
+        if sc.ca_cert:
+            ca = Path(sc.ca_cert).expanduser()
+            if not ca.is_file():
+                raise UsageError(f"config key 'backend.spot.ca_cert': {ca} is not a file")
+            cert_glob = glob.escape(str(ca))
+        b = self._b = _bosdyn()
+        client = b["client"]
+        sdk = client.create_standard_sdk("amco", cert_resource_glob=cert_glob)
+        robot = sdk.create_robot(sc.hostname)
+        if sc.port:
+            robot.update_secure_channel_port(sc.port)
+        self._robot = robot
+        timeout = sc.connect_timeout_s
+        try:
+            robot.authenticate(user, password, timeout=timeout)
+        except Exception as exc:
+            raise self._fault(exc, "authenticating") from None
+        del password
+        self._connected = True
+        try:
+            robot.start_time_sync()
+            robot.time_sync.wait_for_sync(timeout_sec=timeout)
+        except Exception as exc:
+            raise self._fault(exc, "time-syncing") from None
+        self._state_client = robot.ensure_client(b["RobotStateClient"].default_service_name)
+        try:
+            status = robot.ensure_client(b["EstopClient"].default_service_name).get_status(timeout=timeout)
+        except Exception as exc:
+            raise self._fault(exc, "reading the E-stop") from None
+        if status.stop_level != b["estop_pb2"].ESTOP_LEVEL_NONE:
+            detail = status.stop_level_details or "stop level " + str(status.stop_level)
+            raise RobotError(f"Spot at {self.where} is E-stopped ({detail}); release the E-stop before driving")
+        lease_client = self._lease_client = robot.ensure_client(b["lease"].LeaseClient.default_service_name)
+        try:
+            self._keepalive = b["lease"].LeaseKeepAlive(
+                lease_client,
+                must_acquire=True,
+                return_at_exit=False,  # close() returns it, quietly when the link is gone
+                warnings=False,
+                rpc_interval_seconds=1.0,
+                on_failure_callback=self._on_lease_failure,
+            )
+        except Exception as exc:
+            raise self._fault(exc, "acquiring the lease") from None
+        self._cmd = robot.ensure_client(b["robot_command"].RobotCommandClient.default_service_name)
+        if sc.image_source:
+            try:
+                self._image_client = robot.ensure_client(b["ImageClient"].default_service_name)
+                sources = [s.name for s in self._image_client.list_image_sources(timeout=timeout)]
+            except b["client"].robot.UnregisteredServiceError:
+                sources = []  # the robot runs no image service
+            except Exception as exc:
+                raise self._fault(exc, "listing image sources") from None
+            if sc.image_source not in sources:
+                raise UsageError(
+                    f"config key 'backend.spot.image_source': the robot has no source {sc.image_source!r} "
+                    f"(it has: {', '.join(sources) or 'none'})"
+                )
+            self._image_request = b["build_image_request"](
+                sc.image_source, quality_percent=90, image_format=b["image_pb2"].Image.FORMAT_JPEG
+            )
+        elif sc.external_camera is not None:
+            self._camera = ExternalCamera(sc.external_camera)
+
+    def _on_lease_failure(self, exc: BaseException) -> None:
+        lease = self._b["lease"]
+        if isinstance(exc, self._b["exceptions"].LeaseUseError | lease.LeaseNotOwnedByWallet | lease.NoSuchLease):
+            self._lease_error = exc
+
+    def _stand(self) -> None:
+        b, timeout = self._b, self.sc.connect_timeout_s
+        try:
+            self._robot.power_on(timeout_sec=timeout, update_frequency=10.0, timeout=timeout)
+        except Exception as exc:
+            raise self._fault(exc, "powering on") from None
+        try:
+            b["robot_command"].blocking_stand(self._cmd, timeout_sec=timeout, update_frequency=10.0)
+        except Exception as exc:
+            raise self._fault(exc, "standing up") from None
+        if self._camera is not None:
+            self._camera.latest(wait_s=2.0)
+
+    def step(self, command: Command) -> Observation:
+        """Send ``command`` (zero velocity if RobotState is stale), wait out the period, read the robot."""
+        if self._cmd is None or self._closed:
+            raise UsageError("call reset() before step()")
+        if self._lease_error is not None:
+            raise self._fault(self._lease_error, "keeping the lease")
+        stale = time.monotonic() - self._last_new_state > self.sc.stale_s
+        v = 0.0 if stale else float(np.clip(command.v, -self.sc.v_max, self.sc.v_max))
+        w = 0.0 if stale else float(np.clip(command.omega, -self.sc.omega_max, self.sc.omega_max))
+        self._send_velocity(v, w, command.gait)
+        image_future = None
+        if self._image_request is not None:
+            image_future = self._image_client.get_image_async([self._image_request], timeout=self.sc.rpc_timeout_s)
+        target = self._tick + self.period_s
+        now = time.monotonic()
+        if target > now:
+            time.sleep(target - now)
+        else:
+            target = now
+        self._tick = target
+        if image_future is not None:
+            self._take_image(image_future)
+        obs = self._observe(stale=stale)
+        obs.extra.update({"sent_v": self._sent[0], "sent_omega": self._sent[1]})
+        return obs
+
+    def _send_velocity(self, v: float, w: float, gait: Gait) -> None:
+        b = self._b
+        rc, spot = b["robot_command"], b["spot_command_pb2"]
+        params = rc.RobotCommandBuilder.mobility_params(locomotion_hint=spot.LocomotionHint.Value(HINTS[Gait(gait)]))
+        lim, v_max, omega_max = params.vel_limit, self.sc.v_max, self.sc.omega_max
+        lim.max_vel.linear.x, lim.max_vel.linear.y, lim.max_vel.angular = v_max, v_max, omega_max
+        lim.min_vel.linear.x, lim.min_vel.linear.y, lim.min_vel.angular = -v_max, -v_max, -omega_max
+        cmd = rc.RobotCommandBuilder.synchro_velocity_command(v_x=v, v_y=0.0, v_rot=w, params=params)
+        t0 = time.monotonic()
+        try:
+            self._cmd.robot_command(
+                cmd, end_time_secs=time.time() + self.sc.command_timeout_s, timeout=self.sc.rpc_timeout_s
+            )
+        except Exception as exc:
+            raise self._fault(exc, "sending a velocity command") from None
+        self.command_rtt_s.append(time.monotonic() - t0)
+        self._sent = (v, w)
+
+    def _take_image(self, future: Any) -> None:
+        try:
+            responses = future.result(timeout=self.sc.rpc_timeout_s)
+            r = responses[0]
+            rgb = decode_image(r.shot.image, self._b["image_pb2"])
+            if rgb is None:
+                raise ValueError(f"cannot decode image format {r.shot.image.format}/{r.shot.image.pixel_format}")
+            self._rgb = rgb
+            self._rgb_t = self._local(r.shot.acquisition_time)
+            self._image_failures = 0
+        except Exception as exc:  # a missed frame is not a lost robot; the state read decides that
+            self._image_failures += 1
+            if self._image_failures in (1, 50):
+                _LOG.warning("Spot image %r: %s: %s", self.sc.image_source, type(exc).__name__, exc)
+
+    def _local(self, robot_timestamp: Any) -> float:
+        return self._robot.time_sync.get_robot_time_converter().local_seconds_from_robot_timestamp(robot_timestamp)
+
+    def _observe(self, stale: bool) -> Observation:
+        b = self._b
+        t0 = time.monotonic()
+        try:
+            st = self._state_client.get_robot_state(timeout=self.sc.rpc_timeout_s)
+        except Exception as exc:
+            raise self._fault(exc, "reading RobotState") from None
+        self.state_rtt_s.append(time.monotonic() - t0)
+        estop = self._estopped(st)
+        if estop:
+            raise RobotError(f"Spot at {self.where} was E-stopped ({estop}); motors are off")
+        rs = b["robot_state_pb2"]
+        if st.power_state.motor_power_state != rs.PowerState.MOTOR_POWER_STATE_ON:
+            name = rs.PowerState.MotorPowerState.Name(st.power_state.motor_power_state)
+            raise RobotError(f"Spot at {self.where}: motors are no longer powered ({name})")
+        try:
+            lease_state = self._robot.lease_wallet.get_lease_state()
+        except b["lease"].NoSuchLease:
+            raise RobotError(f"Spot at {self.where}: AMCO no longer holds the body lease; AMCO stopped") from None
+        if lease_state.lease_status != b["lease"].LeaseState.Status.SELF_OWNER:
+            who = lease_state.lease_owner.client_name if lease_state.lease_owner is not None else "another client"
+            raise RobotError(f"Spot at {self.where}: the body lease was taken by {who}; AMCO stopped")
+        ks = st.kinematic_state
+        acq = (ks.acquisition_timestamp.seconds, ks.acquisition_timestamp.nanos)
+        now = time.monotonic()
+        if acq != self._last_acq:
+            self._last_acq = acq
+            self._last_new_state = now
+        elif now - self._last_new_state > self.sc.stale_s:
+            if not stale:  # it just went stale: stop now rather than at the next step
+                self._send_velocity(0.0, 0.0, Gait.TROT)
+            stale = True
+        if stale:
+            self.stale_stops += 1
+        return self._to_observation(st, stale)
+
+    def _to_observation(self, st: Any, stale: bool) -> Observation:
+        ks = st.kinematic_state
+        joints = {j.name: j for j in ks.joint_states}
+        missing = [n for n in JOINT_NAMES if n not in joints]
+        if missing:
+            raise RobotError(f"Spot at {self.where}: RobotState lacks joints {', '.join(missing)}")
+        q = np.array([joints[n].position.value for n in JOINT_NAMES])
+        dq = np.array([joints[n].velocity.value for n in JOINT_NAMES])
+        load = np.array([joints[n].load.value for n in JOINT_NAMES])
+        contact_made = self._b["robot_state_pb2"].FootState.CONTACT_MADE
+        contact = np.array([f.contact == contact_made for f in st.foot_state][: len(LEGS)], dtype=bool)
+        if contact.size < len(LEGS):
+            contact = np.concatenate([contact, np.zeros(len(LEGS) - contact.size, dtype=bool)])
+        if st.battery_states:
+            current, voltage = st.battery_states[0].current.value, st.battery_states[0].voltage.value
+        else:
+            current, voltage = math.nan, math.nan
+        try:
+            odom_t_body = self._b["frame_helpers"].get_odom_tform_body(ks.transforms_snapshot)
+        except Exception as exc:
+            raise RobotError(f"Spot at {self.where}: no odom → body transform in RobotState ({exc})") from None
+        pose = (float(odom_t_body.x), float(odom_t_body.y), float(odom_t_body.rot.to_yaw()))
+        if self._camera is not None:
+            self._rgb, self._rgb_t = self._camera.latest()
+        return Observation(
+            t=self._local(ks.acquisition_timestamp),
+            joint_position=q,
+            joint_velocity=dq,
+            joint_torque=load,
+            foot_contact=contact,
+            battery_current=float(current),
+            battery_voltage=float(voltage),
+            pose=pose,
+            rgb=self._rgb,
+            rgb_t=self._rgb_t,
+            extra={"stale": stale},
+        )
+
+    def close(self) -> None:
+        """Stop, sit (and power off the motors if ``power_off_on_close``), return the lease, disconnect."""
+        if self._closed:
+            return
+        self._closed = True
+        self._connected = False
+        b, robot, rpc = self._b, self._robot, self.sc.rpc_timeout_s
+        link_ok = self._cmd is not None
+        if link_ok:
+            try:
+                self._cmd.robot_command(b["robot_command"].RobotCommandBuilder.stop_command(), timeout=rpc)
+            except Exception as exc:
+                link_ok = isinstance(exc, b["exceptions"].ResponseError)
+                _LOG.debug("close: stop: %s", exc)
+        if link_ok and self._lease_error is None:
+            try:
+                if self.sc.power_off_on_close:
+                    robot.power_off(cut_immediately=False, timeout_sec=10.0, update_frequency=10.0, timeout=rpc)
+                else:
+                    b["robot_command"].blocking_sit(self._cmd, timeout_sec=10.0, update_frequency=10.0)
+            except Exception as exc:
+                _LOG.debug("close: sit/power off: %s", exc)
+        if self._keepalive is not None:
+            try:
+                self._keepalive.shutdown()
+                if link_ok and self._lease_error is None:
+                    self._lease_client.return_lease(robot.lease_wallet.get_lease(), timeout=rpc)
+            except Exception as exc:  # not ours any more, or no link: nothing to return
+                _LOG.debug("close: return lease: %s", exc)
+            self._keepalive = None
+        if self._camera is not None:
+            self._camera.close()
+            self._camera = None
+        if robot is not None:
+            try:
+                if getattr(robot, "_time_sync_thread", None) is not None:
+                    robot.stop_time_sync()
+                manager = getattr(robot, "_token_manager", None)
+                if manager is not None:
+                    manager.stop()
+                robot.shutdown()
+            except Exception as exc:
+                _LOG.debug("close: disconnect: %s", exc)
+        self._robot = self._cmd = self._state_client = self._image_client = self._image_request = None
+        self._lease_client = None
