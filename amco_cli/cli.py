@@ -342,16 +342,20 @@ def navigate_cmd(
         raise UsageError(f"--record {record}: expected a .mcap file (a ROS 2 bag)")
     live = Live(Text(""), console=err_console, transient=True, auto_refresh=False)
     last = [0.0]
+    t0: list[float] = []
 
     def status(obs, decision) -> None:
         now = time.monotonic()
+        if not t0:
+            t0.append(obs.t)  # a robot's clock is the epoch: show time since the start
         if now - last[0] < 0.2:
             return
         last[0] = now
         c = decision.command
         xi = "—" if math.isnan(decision.xi) else f"{decision.xi:.2f}"
-        live.update(Text(f"t {obs.t:6.1f} s  to goal {decision.distance_to_goal:5.2f} m  gait {c.gait.value:5s}  "
-                         f"ξ {xi}  v {c.v:4.2f} m/s  ω {c.omega:+5.2f} rad/s"), refresh=True)
+        line = (f"t {obs.t - t0[0]:6.1f} s  to goal {decision.distance_to_goal:5.2f} m  gait {c.gait.value:5s}  "
+                f"ξ {xi}  v {c.v:4.2f} m/s  ω {c.omega:+5.2f} rad/s")
+        live.update(Text(line), refresh=True)
 
     with live:
         run = navigate(cfg, backend, scenario, out=out, frames=frames, record=record, on_step=status,
@@ -438,7 +442,7 @@ def eval_scenarios_cmd(
         prog.stop()
         r = exc.run
         err_console.print(f"amco: interrupted: {r.ran} episodes recorded in {r.out / 'episodes.jsonl'}; "
-                          f"continue with amco eval scenarios --resume {r.out}")
+                          f"continue with amco eval scenarios --resume {r.out}", highlight=False, soft_wrap=True)
         raise typer.Exit(130) from None
     finally:
         prog.stop()

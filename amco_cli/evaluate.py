@@ -509,6 +509,10 @@ def _run_process(plan: EvalPlan, specs: list[EpisodeSpec], workers: int, sink: S
                     feed(w)
                 elif not w.proc.is_alive():
                     died(w)
+    except BaseException:  # Ctrl-C or a failure here: the episodes in flight are abandoned, not waited for
+        for w in pool:
+            w.proc.terminate()
+        raise
     finally:
         for w in pool:
             with contextlib.suppress(Exception):
@@ -517,7 +521,7 @@ def _run_process(plan: EvalPlan, specs: list[EpisodeSpec], workers: int, sink: S
         for w in pool:
             w.proc.join(timeout=max(0.1, deadline - time.monotonic()))
             if w.proc.is_alive():
-                w.proc.terminate()
+                w.proc.kill()
                 w.proc.join(timeout=5)
             with contextlib.suppress(Exception):
                 w.conn.close()
@@ -724,6 +728,8 @@ def run_eval(
     finally:
         log.close()
         wall = time.monotonic() - t0
+        new = read_episodes(out_dir / EPISODES)[len(records):]  # what landed, even if Ctrl-C hit the sink
+        counts = {"ran": len(new), "errors": sum(r.get("error") is not None for r in new)}
         run_info.update(finished=datetime.now().isoformat(timespec="seconds"), wall_s=round(wall, 2),
                         ran=counts["ran"], errors=counts["errors"], interrupted=interrupted)
         _write_plan(out_dir, plan, [*runs, run_info])

@@ -187,10 +187,27 @@ def plot_trajectory(scenario: object | None, track: Track, path: str | Path, tit
 
 
 def plot_method_tracks(scenario: object | None, tracks: dict[str, list[Track]], path: str | Path, title: str) -> None:
-    """One panel per method, every trial's path over the same ground (like the paper's Fig. 6)."""
+    """One panel per method, every trial's path over the same ground (like the paper's Fig. 6).
+
+    Panels are sized to the scenario's aspect, two columns from five methods on, with one gait
+    legend for the figure.
+    """
     names = list(tracks)
-    fig, axes = plt.subplots(len(names), 1, figsize=(10, 3.0 * len(names)), squeeze=False)
-    for ax, name in zip(axes[:, 0], names, strict=True):
+    if scenario is not None:
+        x0, x1, y0, y1 = scenario.bounds  # type: ignore[attr-defined]
+        aspect = (y1 - y0) / max(x1 - x0, 1e-9)
+    else:
+        aspect = 0.45
+    cols = 2 if len(names) >= 5 else 1
+    rows = max(1, math.ceil(len(names) / cols))
+    width = 6.5 if cols == 2 else 9.0
+    fig, axes = plt.subplots(rows, cols, figsize=(width * cols, rows * (width * aspect + 0.7) + 0.9),
+                             squeeze=False, layout="constrained")
+    for k, ax in enumerate(axes.flat):
+        if k >= len(names):
+            ax.axis("off")
+            continue
+        name = names[k]
         if scenario is not None:
             _draw_ground(ax, scenario)
         for tr in tracks[name]:
@@ -198,8 +215,11 @@ def plot_method_tracks(scenario: object | None, tracks: dict[str, list[Track]], 
         if scenario is None:
             ax.autoscale()
         ax.set_aspect("equal")
+        ax.tick_params(labelsize=7)
         ok = sum(not t.failed for t in tracks[name])
         ax.set_title(f"{name}: {ok}/{len(tracks[name])} reached the goal", fontsize=9)
-        _gait_legend(ax)
-    fig.suptitle(title)
+    handles = [Line2D([], [], color=GAIT_COLORS[g], lw=2, label=g.value) for g in GAITS]
+    handles.append(Line2D([], [], color="r", marker="x", ls="", label="failed"))
+    fig.legend(handles=handles, loc="outside lower center", ncol=len(handles), fontsize=8)
+    fig.suptitle(title, fontsize=11)
     _save(fig, path, dpi=80)

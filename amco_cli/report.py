@@ -151,6 +151,7 @@ class Row:
     gaits: dict[str, float]  # share of the recorded path in each gait, all valid trials
     xi_mean: float
     wall_s: float  # mean wall-clock seconds per episode
+    time_limit_s: float | None = None  # the episodes' limit (None: the scenario's own)
 
     @property
     def rate(self) -> float:
@@ -198,6 +199,8 @@ def aggregate(
             xis = [x for x in xis if math.isfinite(x)]
             walls = [_num(r, "wall_s") for r in group]
             walls = [w for w in walls if math.isfinite(w)]
+            limits = [_num(r, "time_limit_s") for r in valid]
+            limits = [x for x in limits if math.isfinite(x)]
             rows.append(Row(
                 scenario=sc, method=m, n=n, errors=len(group) - n, successes=k, success_low=low, success_high=high,
                 ntl=t_interval([_num(r, "normalized_trajectory_length") for r in valid], conf),
@@ -207,6 +210,7 @@ def aggregate(
                 failures=failures, gaits=gaits,
                 xi_mean=float(np.mean(xis)) if xis else math.nan,
                 wall_s=float(np.mean(walls)) if walls else math.nan,
+                time_limit_s=max(limits) if limits else None,
             ))
     return rows
 
@@ -254,6 +258,7 @@ class Traits:
     min_light: float = 1.0
     hidden: list[str] = field(default_factory=list)  # patches that look like one terrain and feel like another
     layout: Any = None
+    time_limit_s: float | None = None  # the scenario's own episode limit
 
     @property
     def dark(self) -> bool:
@@ -270,7 +275,7 @@ def scenario_traits(name: str) -> Traits:
     light = sc.lighting
     gains = [g for _, g in light.profile] if light.profile else [light.gain]
     hidden = [p.name or p.material for p in sc.patches if p.physics or (p.look is not None and p.look != p.material)]
-    return Traits(sc.name, sc.description, float(min(gains)), hidden, sc)
+    return Traits(sc.name, sc.description, float(min(gains)), hidden, sc, float(sc.time_limit_s))
 
 
 # ---- report.md ---------------------------------------------------------------------------------
@@ -409,7 +414,26 @@ def _success_vs(a: Row, b: Row) -> tuple[bool | None, float]:
     return a.rate > b.rate, p
 
 
-def _leads_success(s: str, by: dict[str, Row]) -> Finding | None:
+def _timeout_note(r: Row, traits: Traits) -> str:
+    """Say so when every failure of r is a timeout under a limit shorter than the scenario's."""
+    fails = r.n - r.successes
+    if not fails or r.failures["timeout"] != fails or r.time_limit_s is None or traits.time_limit_s is None:
+        return ""
+    if r.time_limit_s >= traits.time_limit_s:
+        return ""
+    return (f" (all timeouts under this eval's {r.time_limit_s:g} s limit; the scenario allows "
+            f"{traits.time_limit_s:g} s)")
+
+
+def _crawl_note(a: Row, b: Row) -> str:
+    """The difference in crawling (slow, careful) between AMCO and b, when it is 10 points or more."""
+    ca, cb = a.gaits.get("crawl", math.nan), b.gaits.get("crawl", math.nan)
+    if math.isfinite(ca) and math.isfinite(cb) and abs(ca - cb) >= 0.1:
+        return f"; AMCO crawled {100 * ca:.0f} % of its path, {short(b.method)} {100 * cb:.0f} %"
+    return ""
+
+
+def _leads_success(s: str, by: dict[str, Row], traits: Traits) -> Finding | None:
     a = by.get("amco")
     others = [r for m, r in by.items() if m != "amco" and r.n]
     if a is None or not a.n or not others:
@@ -431,7 +455,7 @@ def _leads_success(s: str, by: dict[str, Row]) -> Finding | None:
                        "tie")
     who = ", ".join(f"{short(r.method)} ({r.successes}/{r.n})" for r in above)
     ours = (f"AMCO reached the goal in {a.successes}/{a.n} trials, below {who}{_sig(p)}; "
-            f"AMCO's failures: {failures_text(a)}")
+            f"AMCO's failures: {failures_text(a)}{_timeout_note(a, traits)}{_crawl_note(a, above[0])}")
     return Finding(s, expectation, ours, _verdict(False, p))
 
 
@@ -458,10 +482,7 @@ def _lowest_metric(s: str, by: dict[str, Row], attr: str, name: str) -> Finding 
         return Finding(s, expectation, f"AMCO's {name} {_fmt(sa.mean)} equals {who}'s", "tie")
     lower = sorted((r for r in others if getattr(r, attr).mean < sa.mean), key=lambda r: getattr(r, attr).mean)
     who = ", ".join(f"{short(r.method)} ({_fmt(getattr(r, attr).mean)})" for r in lower)
-    why = ""
-    a_crawl, b_crawl = a.gaits.get("crawl", math.nan), best.gaits.get("crawl", math.nan)
-    if math.isfinite(a_crawl) and math.isfinite(b_crawl) and abs(a_crawl - b_crawl) >= 0.1:
-        why = f"; AMCO crawled {100 * a_crawl:.0f} % of its path, {short(best.method)} {100 * b_crawl:.0f} %"
+    why = _crawl_note(a, best)
     if a.duration.n and best.duration.n and abs(a.duration.mean - best.duration.mean) > 0.2 * best.duration.mean:
         why += (f"; AMCO took {a.duration.mean:.0f} s to the goal, {short(best.method)} "
                 f"{best.duration.mean:.0f} s (the costs are sums over the walk)")
@@ -469,15 +490,18 @@ def _lowest_metric(s: str, by: dict[str, Row], attr: str, name: str) -> Finding 
     return Finding(s, expectation, ours, _verdict(False, p))
 
 
-def _suffers(s: str, by: dict[str, Row], m: str, expectation: str, context: str) -> Finding | None:
+def _suffers(s: str, by: dict[str, Row], m: str, expectation: str, context: str, traits: Traits) -> Finding | None:
     """Does method m do worse than AMCO: lower success, or equal success with higher IMU energy and vibration?"""
     a, b = by.get("amco"), by.get(m)
     if a is None or b is None or not a.n or not b.n:
         return None
+    if a.rate == 0 and b.rate == 0:
+        return Finding(s, expectation, f"neither reached the goal ({short(m)} 0/{b.n}, AMCO 0/{a.n}): "
+                       f"AMCO's failures: {failures_text(a)}{_timeout_note(a, traits)}{context}", "not measurable")
     better, p = _success_vs(a, b)
     if better is not None:
         ours = (f"{short(m)} reached the goal in {b.successes}/{b.n} trials, AMCO in {a.successes}/{a.n}{_sig(p)}; "
-                f"{short(m)}'s failures: {failures_text(b)}{context}")
+                f"{short(m)}'s failures: {failures_text(b)}{_timeout_note(b, traits)}{context}")
         return Finding(s, expectation, ours, _verdict(better, p))
     if a.imu.n and b.imu.n and a.vib.n and b.vib.n:
         worse_imu, worse_vib = b.imu.mean > a.imu.mean, b.vib.mean > a.vib.mean
@@ -502,22 +526,23 @@ def findings(scenario: str, rows: list[Row], traits: Traits) -> list[Finding]:
     """The paper's expectations that apply to this scenario, each checked against the rows."""
     by = {r.method: r for r in rows}
     out: list[Finding | None] = [
-        _leads_success(scenario, by),
+        _leads_success(scenario, by, traits),
         _lowest_metric(scenario, by, "imu", "IMU energy density"),
         _lowest_metric(scenario, by, "vib", "vibration cost"),
     ]
     if traits.dark:
         ctx = _xi_context(by)
         out.append(_suffers(scenario, by, "amco-no-reliability",
-                            "without reliability AMCO suffers in the dark", ctx))
-        out.append(_suffers(scenario, by, "ganav", "vision-only (GA-Nav) fails in the dark", ctx))
+                            "without reliability AMCO suffers in the dark", ctx, traits))
+        out.append(_suffers(scenario, by, "ganav", "vision-only (GA-Nav) fails in the dark", ctx, traits))
     if traits.hidden:
         ctx = f"; look-alike patches here: {', '.join(traits.hidden)}"
         out.append(_suffers(scenario, by, "amco-no-history",
-                            "without history AMCO suffers where look-alike terrain differs in softness", ctx))
+                            "without history AMCO suffers where look-alike terrain differs in softness", ctx,
+                            traits))
     for m in PROPRIO_ONLY:
         out.append(_suffers(scenario, by, m, f"proprioception-only ({short(m)}) walks into what it cannot foresee",
-                            ""))
+                            "", traits))
     return [f for f in out if f is not None]
 
 

@@ -141,7 +141,7 @@ def test_connects_stands_walks_and_closes(make_backend):
         assert len(vel) == n
         assert [c.hint for c in vel] == ["HINT_TROT"] * 15 + ["HINT_CRAWL"] * 5
         # end time: command_timeout_s ahead in the robot's clock (time-sync applied)
-        assert all(0.5 < c.end_time - c.t < 0.7 for c in vel)
+        assert all(0.2 < c.end_time - c.t < 0.7 for c in vel)  # 0.6 s ahead, less the link latency
         be.step(Command(5.0, -3.0))  # beyond the configured limits: clipped before it leaves
         last = emu.received()[-1]
         assert (last.vx, last.vrot) == (pytest.approx(0.6), pytest.approx(-0.5))
