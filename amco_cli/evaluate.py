@@ -38,8 +38,11 @@ from .config import load_config, method_config_path
 from .errors import DataError, UsageError
 from .io import make_run_dir, write_text
 
-#: Environment of every worker: one thread per math library, so N workers share N cores fairly.
-THREAD_ENV = {"OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1"}
+#: Environment of every worker: one thread per math library, so N workers share N cores fairly, and a
+#: fixed string-hash seed, so that nothing keyed on Python's per-process string hash can make the same
+#: seed give two different episodes (the simulator seeds its textures with a stable CRC since).
+WORKER_ENV = {"OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1", "PYTHONHASHSEED": "0"}
+THREAD_ENV = {k: v for k, v in WORKER_ENV.items() if k != "PYTHONHASHSEED"}
 EXECUTORS = ("process", "ray", "inline")
 EPISODES = "episodes.jsonl"
 PLAN = "eval.yaml"
@@ -303,6 +306,7 @@ def episode_record(spec: EpisodeSpec, result: Any, track_every: int, time_limit_
             "gait": [steps[i].gait for i in idx],
         },
         "worker": _worker_name(),
+        "hash_seed": os.environ.get("PYTHONHASHSEED"),  # "0" in workers: the episode is reproducible
         "finished": datetime.now().isoformat(timespec="seconds"),
     }
     if result.exception is not None:
@@ -376,13 +380,14 @@ def _guarded(runner: EpisodeRunner, spec: EpisodeSpec) -> dict[str, Any]:
         return error_record(spec, f"{type(exc).__name__}: {exc}", time.monotonic() - t0, tb, _worker_name())
 
 
-def _run_inline(plan: EvalPlan, specs: list[EpisodeSpec], sink: Sink) -> None:
+def _run_inline(plan: EvalPlan, specs: list[EpisodeSpec], sink: Sink) -> int:
     runner = EpisodeRunner(plan)
     try:
         for spec in specs:
             sink(_guarded(runner, spec))
     finally:
         runner.close()
+    return 1
 
 
 def _process_worker(conn: Any, plan_data: dict[str, Any]) -> None:
@@ -441,8 +446,11 @@ class _Worker:
 
 
 def _run_process(plan: EvalPlan, specs: list[EpisodeSpec], workers: int, sink: Sink, start_method: str = "spawn",
-                 max_respawns: int | None = None) -> None:
-    """A pool of worker processes fed one episode at a time, so the parent always knows who runs what."""
+                 max_respawns: int | None = None) -> int:
+    """A pool of worker processes fed one episode at a time, so the parent always knows who runs what.
+
+    Returns the number of workers it ran at once.
+    """
     import multiprocessing as mp
     from multiprocessing.connection import wait
 
@@ -455,7 +463,7 @@ def _run_process(plan: EvalPlan, specs: list[EpisodeSpec], workers: int, sink: S
 
     def start() -> _Worker:
         parent, child = ctx.Pipe()
-        with _environ(THREAD_ENV):
+        with _environ(WORKER_ENV):
             proc = ctx.Process(target=_process_worker, args=(child, plan_data), daemon=True, name="amco-eval-worker")
             proc.start()
         child.close()
@@ -485,8 +493,9 @@ def _run_process(plan: EvalPlan, specs: list[EpisodeSpec], workers: int, sink: S
             while queue:  # workers keep dying: record what is left rather than loop forever
                 sink(error_record(queue.popleft(), "not run: the worker processes kept dying"))
 
+    n = min(max(1, workers), len(queue))
     try:
-        for _ in range(min(max(1, workers), len(queue))):
+        for _ in range(n):
             w = start()
             pool.append(w)
             feed(w)
@@ -525,6 +534,7 @@ def _run_process(plan: EvalPlan, specs: list[EpisodeSpec], workers: int, sink: S
                 w.proc.join(timeout=5)
             with contextlib.suppress(Exception):
                 w.conn.close()
+    return n
 
 
 class _RayEpisodeActor:
@@ -546,8 +556,11 @@ RAY_LOCAL = {"include_dashboard": False, "object_store_memory": 80 * 1024 * 1024
 
 
 def _run_ray(plan: EvalPlan, specs: list[EpisodeSpec], workers: int | None, sink: Sink,
-             address: str | None = None) -> None:
-    """Episodes on Ray actors (one CPU each), each reusing its backend; local Ray or a cluster by address."""
+             address: str | None = None) -> int:
+    """Episodes on Ray actors (one CPU each), each reusing its backend; local Ray or a cluster by address.
+
+    Returns the number of actors (by default one per CPU of the cluster).
+    """
     try:
         import ray
         from ray.exceptions import RayActorError, RayError
@@ -555,7 +568,7 @@ def _run_ray(plan: EvalPlan, specs: list[EpisodeSpec], workers: int | None, sink
         raise UsageError("--executor ray needs Ray: pip install -e '.[ray]'") from None
     started = False
     if not ray.is_initialized():
-        env = {"env_vars": dict(THREAD_ENV)}
+        env = {"env_vars": dict(WORKER_ENV)}
         if address:
             ray.init(address=address, log_to_driver=False, runtime_env=env)
         else:
@@ -603,14 +616,15 @@ def _run_ray(plan: EvalPlan, specs: list[EpisodeSpec], workers: int | None, sink
                 submit(actor)
         while queue:
             sink(error_record(queue.popleft(), "not run: the Ray actors kept dying"))
-    finally:
+        with contextlib.suppress(Exception):  # all idle now: let them close their simulators
+            ray.get([a.close.remote() for a in actors], timeout=10)
+    finally:  # on Ctrl-C too: the episodes in flight are abandoned, not waited for
         for a in actors:
-            with contextlib.suppress(Exception):
-                ray.get(a.close.remote(), timeout=10)
             with contextlib.suppress(Exception):
                 ray.kill(a)
         if started:
             ray.shutdown()
+    return n
 
 
 # ---- the eval ------------------------------------------------------------------------------------
@@ -627,7 +641,7 @@ class EvalRun:
     errors: int  # of the episodes run by this call
     wall_s: float
     interrupted: bool = False
-    rows: list[Any] = field(default_factory=list)  # report.ScenarioMethodRow of the whole eval
+    rows: list[Any] = field(default_factory=list)  # report.Row per scenario × method, of the whole eval
 
 
 def _read_plan(out: Path) -> tuple[EvalPlan, dict[str, Any]]:
@@ -694,8 +708,8 @@ def run_eval(
     n_workers = workers if workers is not None else (os.cpu_count() or 1)
     run_info: dict[str, Any] = {
         "started": datetime.now().isoformat(timespec="seconds"), "executor": executor,
-        "workers": n_workers if executor != "inline" else 1, "address": address, "to_run": len(todo),
-        "skipped": skipped,
+        "workers": 1 if executor == "inline" else ((workers or "all CPUs") if executor == "ray" else n_workers),
+        "address": address, "to_run": len(todo), "skipped": skipped,
     }
     _write_plan(out_dir, plan, [*runs, run_info])
     counts = {"ran": 0, "errors": 0}
@@ -718,11 +732,12 @@ def run_eval(
     try:
         if todo:
             if executor == "inline":
-                _run_inline(plan, todo, sink)
+                used = _run_inline(plan, todo, sink)
             elif executor == "process":
-                _run_process(plan, todo, n_workers, sink, start_method)
+                used = _run_process(plan, todo, n_workers, sink, start_method)
             else:
-                _run_ray(plan, todo, workers, sink, address)
+                used = _run_ray(plan, todo, workers, sink, address)
+            run_info["workers"] = used
     except KeyboardInterrupt:
         interrupted = True
     finally:

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import math
 import tempfile
+import zlib
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -173,7 +174,8 @@ class World:
     def _texture(self, look: str) -> int:
         if look not in self._textures:
             lk = self.library[look].look
-            img = make_texture(lk.pattern, lk.color, lk.contrast, seed=hash((look, self.seed)) % (2**31))
+            seed = zlib.crc32(f"{look}:{self.seed}".encode()) % (2**31)  # stable across processes, unlike hash()
+            img = make_texture(lk.pattern, lk.color, lk.contrast, seed=seed)
             path = self.tmp / f"{look}.png"
             cv2.imwrite(str(path), cv2.cvtColor(img, cv2.COLOR_RGB2BGR))
             self._textures[look] = p.loadTexture(str(path), physicsClientId=self.client)
