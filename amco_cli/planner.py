@@ -50,6 +50,10 @@ def obstacle_points(ranges: np.ndarray | None, angles: np.ndarray | None, max_ra
     return np.stack([r * np.cos(a), r * np.sin(a)], axis=1)
 
 
+#: Slowest speed limit the goal's reachability sets (m/s): the robot still creeps while it turns.
+V_REACH_MIN = 0.1
+
+
 class DwaPlanner:
     """Vectorized DWA over the coupled cost map."""
 
@@ -63,10 +67,22 @@ class DwaPlanner:
         """Speed limit of a gait (crawl is slower)."""
         return self.cfg.v_max_crawl if Gait(gait) == Gait.CRAWL else self.cfg.v_max
 
-    def window(self, v_now: float, w_now: float, gait: Gait, period: float) -> tuple[np.ndarray, np.ndarray]:
-        """(v, ω) samples of the dynamic window inside [0, v_max(gait)] × [−ω_max, ω_max]."""
+    def reachable_speed(self, goal: tuple[float, float]) -> float:
+        """The fastest v at which ω_max still turns onto the goal: ω_max times the radius of the arc
+        tangent to the heading through the goal. Faster, the goal lies inside every reachable turn and
+        a rollout-end objective orbits it; a goal straight ahead sets no limit."""
+        gx, gy = goal
+        if abs(gy) < 1e-9:
+            return math.inf if gx >= 0 else V_REACH_MIN
+        radius = (gx * gx + gy * gy) / (2.0 * abs(gy))
+        return max(V_REACH_MIN, self.cfg.omega_max * radius)
+
+    def window(
+        self, v_now: float, w_now: float, gait: Gait, period: float, v_cap: float = math.inf
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """(v, ω) samples of the dynamic window inside [0, min(v_max(gait), v_cap)] × [−ω_max, ω_max]."""
         c = self.cfg
-        vmax = self.v_max(gait)
+        vmax = min(self.v_max(gait), v_cap)
         v_lo, v_hi = max(0.0, v_now - c.accel_v * period), min(vmax, v_now + c.accel_v * period)
         if v_lo > v_hi:  # above the new gait's limit: slow down as fast as allowed
             v_lo = v_hi = min(vmax, max(0.0, v_now - c.accel_v * period))
@@ -138,7 +154,7 @@ class DwaPlanner:
         goal and obs in metres, sur in cost units (0–255 per map), so with β = 2.4, 3.2, 0.05 a
         rollout may trade about 1 m of goal distance for 48 cost units of terrain.
         """
-        V, W = self.window(v_now, w_now, gait, period)
+        V, W = self.window(v_now, w_now, gait, period, self.reachable_speed(goal))
         J, collide = self.objective(V, W, goal, obstacles, cost_map, image_hw)
         J = np.where(collide, np.inf, J)
         k = int(np.argmin(J))

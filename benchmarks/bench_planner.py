@@ -31,7 +31,7 @@ from amco_cli.types import Command, Gait  # noqa: E402
 def loop_plan(planner: DwaPlanner, goal, v_now, w_now, gait, period, obstacles, cost_map, image_hw):
     """One sample at a time, one rollout step at a time: the plain reading of eq. 7–9."""
     c = planner.cfg
-    V, W = planner.window(v_now, w_now, gait, period)
+    V, W = planner.window(v_now, w_now, gait, period, planner.reachable_speed(goal))
     cam = planner.camera.resized(image_hw[1], image_hw[0])
     th = math.radians(cam.pitch_deg)
     gh, gw = cost_map.shape

@@ -75,3 +75,16 @@ def test_surface_cost_reads_the_cells_under_the_rollout(planner):
     assert planner.surface_cost(x, y, cost, (240, 320))[0] == expected
     far = planner.surface_cost(np.array([[-5.0]]), np.array([[0.0]]), cost, (240, 320))
     assert far[0] == pytest.approx(cost.mean())  # nothing in view
+
+
+def test_slows_down_to_turn_onto_a_goal_beside_it(planner):
+    """A goal 2 m to the side is inside the 3 m turning circle of v = 0.6 at ω_max = 0.2: the speed
+    limit is ω_max·r with r = d²/(2|y|) (the arc tangent to the heading through the goal)."""
+    assert planner.reachable_speed((10.0, 0.0)) == math.inf
+    assert planner.reachable_speed((1.0, 2.0)) == pytest.approx(0.2 * 5.0 / 4.0)
+    assert planner.reachable_speed((-1.0, 0.0)) == pytest.approx(0.1)
+    v, w = 0.6, 0.2
+    for _ in range(200):  # 4 s at 50 Hz from full speed: it slows toward the 0.25 m/s limit while turning left
+        p = planner.plan((1.0, 2.0), v, w, Gait.TROT, 0.02, np.zeros((0, 2)))
+        v, w = p.v, p.omega
+    assert v <= 0.25 + 1e-9 and w > 0.15
