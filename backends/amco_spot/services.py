@@ -166,6 +166,13 @@ class _Service:
     def user(self, context: grpc.ServicerContext) -> str:
         return self.emu.user_of(token_of(context.invocation_metadata())) or ""
 
+    def leased(self, request, response, rx) -> bool:
+        """What every commanding call does first (under the lock): apply the safety rules, then check the
+        lease; False (the refusal already in ``response``) when the lease is not valid."""
+        self.emu._apply_safety(rx)
+        response.lease_use_result.CopyFrom(self.emu.use_lease(request.lease, rx))
+        return response.lease_use_result.status == lease_pb2.LeaseUseResult.STATUS_OK
+
 
 # ---- auth, directory, robot-id, time-sync ------------------------------------------------------
 class AuthService(_Service, auth_service_pb2_grpc.AuthServiceServicer):
@@ -326,9 +333,7 @@ class PowerService(_Service, power_service_pb2_grpc.PowerServiceServicer):
         emu = self.emu
         R = power_pb2.PowerCommandRequest
         with emu._lock:
-            emu._apply_safety(rx)
-            response.lease_use_result.CopyFrom(emu.use_lease(request.lease, rx))
-            if response.lease_use_result.status != lease_pb2.LeaseUseResult.STATUS_OK:
+            if not self.leased(request, response, rx):
                 return
             if request.request in (R.REQUEST_ON_MOTORS, R.REQUEST_ON):
                 status, pid = emu.power_on(rx)
@@ -598,9 +603,7 @@ class RobotCommandService(_Service, robot_command_service_pb2_grpc.RobotCommandS
         emu = self.emu
         cmd = request.command
         with emu._lock:
-            emu._apply_safety(rx)
-            response.lease_use_result.CopyFrom(emu.use_lease(request.lease, rx))
-            if response.lease_use_result.status != lease_pb2.LeaseUseResult.STATUS_OK:
+            if not self.leased(request, response, rx):
                 return
             which = cmd.WhichOneof("command")
             if which == "full_body_command":
