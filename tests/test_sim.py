@@ -86,6 +86,24 @@ def test_same_seed_same_trajectory(sim):
     assert np.array_equal(poses[0][1], poses[1][1]) and np.array_equal(poses[0][2], poses[1][2])
 
 
+def test_without_camera_the_physics_and_other_sensors_are_unchanged(sim):
+    """reset(options={"camera": False}) skips rendering (methods without vision) and changes nothing else."""
+    runs = []
+    for camera in (True, False):
+        sim.reset("terrain:sand", 2, {"camera": camera})
+        obs = walk(sim, 1.5, 0.5, 0.15, Gait.CRAWL)
+        runs.append(obs)
+    on, off = runs
+    assert on.rgb is not None and off.rgb is None and off.rgb_t is None
+    assert on.pose == off.pose
+    for name in ("joint_position", "joint_torque", "imu_accel", "imu_gyro", "ranges"):
+        assert np.array_equal(getattr(on, name), getattr(off, name)), name
+    assert on.battery_current == off.battery_current
+    assert np.array_equal(on.extra["stereo_ranges"], off.extra["stereo_ranges"])
+    sim.reset("flat", 0)  # the option lasts one episode
+    assert sim.step(Command.stop()).rgb is not None
+
+
 def test_patch_in_view_is_labelled_and_dark_lowers_brightness(sim):
     cfg = load_config()
     grass = {"material": "grass", "rect": [2.0, 4.0, -1.0, 1.0]}

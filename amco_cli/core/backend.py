@@ -10,6 +10,9 @@ a backend in another package can be written against this page alone (docs/backen
   ``"fallen"``, ``"stuck"``, ``"sunk"``, ``"collided"``), or None to go on;
 - ``scenario_info()``: what the backend knows of the scenario it was reset to (goal, time limit, a
   layout for figures), or None;
+- ``reset`` options every backend may honour (and may ignore): ``{"camera": False}`` — the caller
+  reads no images (a method without vision), so a simulator need not render them; the physics and
+  every other sensor must stay the same;
 - exceptions from ``step``: :class:`~amco_cli.core.errors.EndOfLog` when a recorded log has ended,
   :class:`~amco_cli.core.errors.RobotError` when a real robot cannot go on (link lost, E-stop).
 

@@ -94,7 +94,8 @@ def run_episode(
 ) -> EpisodeResult:
     """Run one episode. ``goal=None`` takes the goal of the backend's scenario (simulators)."""
     wall0 = time.monotonic()
-    obs = backend.reset(scenario, seed)
+    # a method without vision reads no images: the simulator need not render them (unless they are recorded)
+    obs = backend.reset(scenario, seed, {"camera": bool(navigator.vision or recorder is not None)})
     info = backend.scenario_info()
     if goal is None:
         goal = info.goal if info is not None else None

@@ -118,6 +118,7 @@ class PybulletBackend(BackendBase):
         self.world: World | None = None
         self.robot: A1Robot | None = None
         self.scenario: Scenario | None = None
+        self._render = True
 
     # ---- episode -----------------------------------------------------------------------------
     @property
@@ -132,7 +133,10 @@ class PybulletBackend(BackendBase):
 
         ``scenario``: a name in configs/scenarios/, a path to a scenario YAML, a parsed mapping, or
         ``terrain:NAME`` for a long straight course of one material (data collection).
+        ``options``: ``{"camera": False}`` renders no frames this episode (the caller reads no images;
+        rendering is most of a step's cost, and the camera draws nothing from the physics or its RNG).
         """
+        self._render = bool((options or {}).get("camera", True))
         scenario = "flat" if scenario is None else scenario
         if isinstance(scenario, str) and scenario.startswith("terrain:"):
             material = scenario.split(":", 1)[1]
@@ -252,7 +256,7 @@ class PybulletBackend(BackendBase):
         pb = self.cfg.backend.pybullet
         yaw = yaw_of(st.base_quat)
         true_ranges, hit_ids = self.lidar.cast(st.base_pos, yaw, self.world.obstacle_ids)
-        if pb.camera_hz > 0 and self.t + 1e-9 >= self._next_frame_t:
+        if self._render and pb.camera_hz > 0 and self.t + 1e-9 >= self._next_frame_t:
             lux = self.scenario.lighting.at(float(st.base_pos[0]))
             rates = np.array(self._rates) if self._rates else np.zeros((1, 3))
             vels = np.array(self._vels) if self._vels else np.zeros((1, 3))
