@@ -245,3 +245,31 @@ def test_report_prints_the_papers_numbers_and_both_readings():
     table = scenario_table(aggregate(recs))
     assert "IMU energy per metre" in table and "vibration cost (trot ref.)" in table
     assert "100 · 1.171 · 13928 · 9.3" in table and "| 7.00 ± 0.00 |" in table and "| 9.00 ± 0.00 |" in table
+
+
+def test_ground_truth_is_pooled_per_region_and_explains_a_disagreement():
+    from amco_cli.evaluation.findings import Traits
+    from amco_cli.evaluation.report import ground_table
+
+    def g(s, sink, slip, share):
+        return {"s": s, "sinkage_m": sink, "slip_mps": slip, "gait_share": share}
+
+    amble, trot = {"trot": 0.0, "crawl": 0.0, "amble": 1.0}, {"trot": 1.0, "crawl": 0.0, "amble": 0.0}
+    recs = [
+        {**rec("amco", "x", 0, imu=200.0), "ground": {"wet-sand": g(10.0, 0.06, 0.3, amble)}},
+        {**rec("amco", "x", 1, imu=210.0), "ground": {"wet-sand": g(30.0, 0.02, 0.1, trot)}},
+        {**rec("ganav", "x", 0, imu=100.0), "ground": {"wet-sand": g(8.0, 0.03, 0.2, trot)}},
+        {**rec("ganav", "x", 1, imu=110.0), "ground": {"wet-sand": g(8.0, 0.03, 0.2, trot)}},
+    ]
+    rows = aggregate(recs)
+    a = rows[0].ground["wet-sand"]
+    # by hand: 40 s over 2 trials; sinkage (10·0.06 + 30·0.02)/40 = 0.03; slip (3 + 3)/40 = 0.15; amble 10/40
+    assert a["s"] == 20.0 and a["sinkage_m"] == pytest.approx(0.03) and a["slip_mps"] == pytest.approx(0.15)
+    assert a["gait_share"] == {"trot": 0.75, "crawl": 0.0, "amble": 0.25}
+    table = ground_table(rows)
+    assert "| wet-sand | 20.0 s · 75 / 0 / 25 · 3.0 cm · 0.15 m/s | 8.0 s · 100 / 0 / 0 · 3.0 cm · 0.20 m/s |" in table
+    f = {x.expectation: x for x in findings("x", rows, Traits("x"))}
+    ours = f["AMCO has the lowest IMU energy density"].ours
+    assert f["AMCO has the lowest IMU energy density"].verdict.startswith("disagrees")
+    assert "on wet-sand: AMCO 20.0 s, 75 % trot, sinkage 3.0 cm, slip 0.15 m/s vs GA-Nav 8.0 s" in ours
+    assert ground_table(aggregate([rec("amco", "x", 0)])) is None  # no truth (a robot, a log): no table

@@ -106,6 +106,29 @@ def _crawl_note(a: Row, b: Row) -> str:
     return ""
 
 
+def ground_note(a: Row, b: Row) -> str:
+    """Where the ground treated AMCO and b most differently (the simulator's truth): the region with the largest
+    difference in time × sinkage, and how each walked it; empty without truth."""
+    common = [g for g in a.ground if g in b.ground]
+    if not common:
+        return ""
+
+    def load(x: dict) -> float:
+        return x["s"] * x["sinkage_m"]
+
+    g = max(common, key=lambda k: abs(load(a.ground[k]) - load(b.ground[k])))
+    if abs(load(a.ground[g]) - load(b.ground[g])) == 0.0:
+        return ""
+
+    def how(r: Row) -> str:
+        x = r.ground[g]
+        gait = max(x["gait_share"], key=x["gait_share"].get)
+        return (f"{short(r.method)} {x['s']:.1f} s, {100 * x['gait_share'][gait]:.0f} % {gait}, sinkage "
+                f"{100 * x['sinkage_m']:.1f} cm, slip {x['slip_mps']:.2f} m/s")
+
+    return f"; on {g}: {how(a)} vs {how(b)}"
+
+
 def _leads_success(s: str, by: dict[str, Row], traits: Traits) -> Finding | None:
     a = by.get("amco")
     others = [r for m, r in by.items() if m != "amco" and r.n]
@@ -128,7 +151,8 @@ def _leads_success(s: str, by: dict[str, Row], traits: Traits) -> Finding | None
                        "tie")
     who = ", ".join(f"{short(r.method)} ({r.successes}/{r.n})" for r in above)
     ours = (f"AMCO reached the goal in {a.successes}/{a.n} trials, below {who}{_sig(p)}; "
-            f"AMCO's failures: {failures_text(a)}{_timeout_note(a, traits)}{_crawl_note(a, above[0])}")
+            f"AMCO's failures: {failures_text(a)}{_timeout_note(a, traits)}{_crawl_note(a, above[0])}"
+            f"{ground_note(a, above[0])}")
     return Finding(s, expectation, ours, _verdict(False, p))
 
 
@@ -155,7 +179,7 @@ def _lowest_metric(s: str, by: dict[str, Row], attr: str, name: str) -> Finding 
         return Finding(s, expectation, f"AMCO's {name} {_fmt(sa.mean)} equals {who}'s", "tie")
     lower = sorted((r for r in others if getattr(r, attr).mean < sa.mean), key=lambda r: getattr(r, attr).mean)
     who = ", ".join(f"{short(r.method)} ({_fmt(getattr(r, attr).mean)})" for r in lower)
-    why = _crawl_note(a, best)
+    why = _crawl_note(a, best) + ground_note(a, best)
     if a.duration.n and best.duration.n and abs(a.duration.mean - best.duration.mean) > 0.2 * best.duration.mean:
         why += (f"; AMCO took {a.duration.mean:.0f} s to the goal, {short(best.method)} "
                 f"{best.duration.mean:.0f} s (the costs are sums over the walk)")
@@ -175,6 +199,8 @@ def _suffers(s: str, by: dict[str, Row], m: str, expectation: str, context: str,
     if better is not None:
         ours = (f"{short(m)} reached the goal in {b.successes}/{b.n} trials, AMCO in {a.successes}/{a.n}{_sig(p)}; "
                 f"{short(m)}'s failures: {failures_text(b)}{_timeout_note(b, traits)}{context}")
+        if not better:
+            ours += ground_note(a, b)
         return Finding(s, expectation, ours, _verdict(better, p))
     if a.imu.n and b.imu.n and a.vib.n and b.vib.n:
         worse_imu, worse_vib = b.imu.mean > a.imu.mean, b.vib.mean > a.vib.mean
@@ -182,6 +208,8 @@ def _suffers(s: str, by: dict[str, Row], m: str, expectation: str, context: str,
         ours = (f"both reached the goal in {_pct(a.rate)} of trials; {short(m)}'s IMU energy density "
                 f"{_fmt(b.imu.mean)} vs AMCO's {_fmt(a.imu.mean)}, vibration cost {_fmt(b.vib.mean)} vs "
                 f"{_fmt(a.vib.mean)}{_sig(p2)}{context}")
+        if not (worse_imu and worse_vib):
+            ours += ground_note(a, b)
         if worse_imu == worse_vib:
             return Finding(s, expectation, ours, _verdict(worse_imu, p2))
         return Finding(s, expectation, ours + " (the two costs disagree)", "tie")

@@ -83,6 +83,26 @@ def scenario_table(rows: list[Row]) -> str:
     return "\n".join(lines)
 
 
+def ground_table(rows: list[Row]) -> str | None:
+    """Where each method walked and what the ground did to it: per region (the simulator's truth), seconds per
+    trial, gait shares, the deepest foot's mean sinkage and the stance feet's mean slip; None without truth."""
+    regions = _ordered({g for r in rows for g in r.ground}, [g for r in rows for g in r.ground])
+    if not regions:
+        return None
+    lines = ["| region | " + " | ".join(label(r.method) for r in rows) + " |", "|---|" + "---|" * len(rows)]
+    for g in regions:
+        cells = []
+        for r in rows:
+            x = r.ground.get(g)
+            if x is None:
+                cells.append("—")
+                continue
+            share = " / ".join(f"{100 * x['gait_share'].get(k, 0.0):.0f}" for k in ("trot", "crawl", "amble"))
+            cells.append(f"{x['s']:.1f} s · {share} · {100 * x['sinkage_m']:.1f} cm · {x['slip_mps']:.2f} m/s")
+        lines.append(f"| {g} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
 def ablation_table(rows: list[Row]) -> str | None:
     """AMCO against its ablations: the differences in success, IMU energy density and vibration cost."""
     by = {r.method: r for r in rows}
@@ -153,6 +173,9 @@ def render_report(rows: list[Row], plan: EvalPlan, runs: list[dict[str, Any]], f
         out += [scenario_table(srows), ""]
         if sc in figures:
             out += [f"![{title}: every trial's path, coloured by gait]({figures[sc]})", ""]
+        if (gt := ground_table(srows)) is not None:
+            out += ["What the ground did (simulator truth, all trials; per region: seconds per trial · trot / crawl "
+                    "/ amble % · mean sinkage of the deepest foot · mean slip of the stance feet):", "", gt, ""]
         found = findings(sc, srows, tr)
         all_found += found
         out += ["**Against the paper.** " + _paragraph(tr, found), ""]

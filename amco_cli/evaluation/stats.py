@@ -140,6 +140,9 @@ class Row:
     xi_mean: float
     wall_s: float  # mean wall-clock seconds per episode
     time_limit_s: float | None = None  # the episodes' limit (None: the scenario's own)
+    #: per region of ground (a simulator's truth, runtime/ground.py), all valid trials: "s" (mean seconds per
+    #: trial), "sinkage_m", "slip_mps" and "gait_share" (time-weighted over the trials)
+    ground: dict[str, dict[str, Any]] = field(default_factory=dict)
 
     @property
     def rate(self) -> float:
@@ -188,6 +191,32 @@ def metric_names(records: list[dict[str, Any]]) -> list[str]:
 def _num(r: dict[str, Any], key: str) -> float:
     v = r.get(key)
     return float(v) if isinstance(v, int | float) and not isinstance(v, bool) else math.nan
+
+
+def ground_of(records: list[dict[str, Any]]) -> dict[str, dict[str, Any]]:
+    """The records' ``ground`` summaries pooled per region: mean seconds per record, and sinkage, slip and gait
+    shares weighted by the time each record spent there; regions by time spent."""
+    acc: dict[str, dict[str, Any]] = {}
+    for r in records:
+        for region, g in (r.get("ground") or {}).items():
+            if not isinstance(g, dict):
+                continue
+            t = _num(g, "s")
+            if not math.isfinite(t) or t <= 0:
+                continue
+            a = acc.setdefault(region, {"s": 0.0, "sink": 0.0, "slip": 0.0, "share": Counter()})
+            a["s"] += t
+            a["sink"] += t * (_num(g, "sinkage_m") if math.isfinite(_num(g, "sinkage_m")) else 0.0)
+            a["slip"] += t * (_num(g, "slip_mps") if math.isfinite(_num(g, "slip_mps")) else 0.0)
+            for gait, share in (g.get("gait_share") or {}).items():
+                if isinstance(share, int | float):
+                    a["share"][gait] += t * float(share)
+    n = max(len(records), 1)
+    return {
+        region: {"s": a["s"] / n, "sinkage_m": a["sink"] / a["s"], "slip_mps": a["slip"] / a["s"],
+                 "gait_share": {gait: a["share"].get(gait, 0.0) / a["s"] for gait in GAIT_NAMES}}
+        for region, a in sorted(acc.items(), key=lambda kv: -kv[1]["s"])
+    }
 
 
 def _ordered(names: set[str] | list[str], preferred: list[str]) -> list[str]:
@@ -240,6 +269,7 @@ def aggregate(
                 xi_mean=float(np.mean(xis)) if xis else math.nan,
                 wall_s=float(np.mean(walls)) if walls else math.nan,
                 time_limit_s=max(limits) if limits else None,
+                ground=ground_of(valid),
             ))
     return rows
 

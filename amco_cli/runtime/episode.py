@@ -15,13 +15,14 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from amco_cli.core.backend import Backend, Recorder
+from amco_cli.core.backend import Backend, GroundTruth, Recorder
 from amco_cli.core.config import EpisodeConfig
 from amco_cli.core.datatypes import GAITS, Command, Observation
 from amco_cli.core.errors import EndOfLog, RobotError
 from amco_cli.perception.features import observation_signals
 from amco_cli.perception.proprio import EllipseModel
 from amco_cli.planning.navigator import Decision, Navigator
+from amco_cli.runtime.ground import GroundLog
 from amco_cli.runtime.metrics import Episode, episode_metrics
 
 #: Default time limit where neither the config nor the scenario gives one.
@@ -72,6 +73,7 @@ class EpisodeResult:
     metrics: dict[str, object]
     wall_s: float
     stale_stops: int = 0
+    ground: dict[str, dict[str, object]] | None = None  # per material, from a simulator's truth (runtime/ground.py)
     exception: BaseException | None = field(default=None, repr=False)
 
 
@@ -119,6 +121,7 @@ def run_episode(
     last_t, last_new_wall = obs.t, time.monotonic()
     command = Command.stop()
     first = True
+    ground = GroundLog(getattr(backend, "period_s", 0.02)) if isinstance(backend, GroundTruth) else None
     try:
         while True:
             now = time.monotonic()
@@ -132,6 +135,8 @@ def run_episode(
                 xy.append((obs.pose[0], obs.pose[1]))
                 hips.append(observation_signals(obs, hip_signals))
                 walked.append((command if first else walking).gait.value)
+                if ground is not None:
+                    ground.add(backend.truth(), walked[-1])  # type: ignore[attr-defined]
                 if obs.imu_accel is not None:
                     accel.append(np.asarray(obs.imu_accel, dtype=float))
                 steps.append(StepRecord(obs.t - t0, *map(float, obs.pose), command.v, command.omega,
@@ -196,4 +201,4 @@ def run_episode(
     metrics["final_distance_m"] = math.hypot(goal[0] - xy[-1][0], goal[1] - xy[-1][1])
     metrics["stale_stops"] = stale_stops
     return EpisodeResult(goal, start, success, failure, error, steps, frames, metrics,
-                         time.monotonic() - wall0, stale_stops, exc_out)
+                         time.monotonic() - wall0, stale_stops, ground.summary() if ground else None, exc_out)

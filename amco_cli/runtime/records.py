@@ -47,6 +47,8 @@ def result_record(result: EpisodeResult, *, track_every: int | None = None,
         "start": list(result.start),
         "goal": list(result.goal),
     }
+    if result.ground is not None:
+        rec["ground"] = result.ground
     if track_every is not None:
         idx = list(range(0, len(steps), max(1, track_every)))
         if steps and idx[-1] != len(steps) - 1:
