@@ -5,7 +5,9 @@
 Runs trot at 0.4 m/s with the camera at 10 Hz, 320×240 (the defaults), on `flat` and on `scenario1`,
 and once without the camera, so the share of rendering is visible in the same run; then times one
 camera frame alone (render + sensor model) per renderer, CPU time of the whole process (llvmpipe's
-threads included) and wall time, and prints each renderer's ratio against TinyRenderer from this run.
+threads included) and wall time, and prints each renderer's ratio against TinyRenderer from this run;
+last, TinyRenderer's frame with the ground drawn as 2 m tiles (world.QUAD_TILE_M, the default) against
+one quad per ground rectangle, on scenarios 1–4.
 llvmpipe (EGL) is held to one thread (LP_NUM_THREADS=1) unless --lp-threads says otherwise.
 """
 
@@ -112,6 +114,19 @@ def main() -> None:
         agree = float((labels == base[1]).mean())
         ratio = render / base[0]
         print(f"{renderer:>8} | {render:13.1f} | {full:21.1f} | {wall:7.1f} | {100 * agree:14.2f} % | {ratio:5.2f}×")
+    if "tiny" in renderers:
+        import amco_pybullet.world as world
+
+        tiled = world.QUAD_TILE_M
+        print(f"\nTinyRenderer, render CPU ms per frame: ground as one quad per rectangle vs {tiled:g} m tiles")
+        print(f"{'scenario':>10} | one quad | tiles | tiles / one quad")
+        for scenario in ("scenario1", "scenario2", "scenario3", "scenario4"):
+            cost = {}
+            for tile in (1e9, tiled):
+                world.QUAD_TILE_M = tile
+                cost[tile] = frame_cost(scenario, "tiny", args.frames)[0]
+            world.QUAD_TILE_M = tiled
+            print(f"{scenario:>10} | {cost[1e9]:8.1f} | {cost[tiled]:5.1f} | {cost[tiled] / cost[1e9]:16.2f}")
     if ("tiny", "scenario1", 10.0) in rtf and ("egl", "scenario1", 10.0) in rtf:
         ratio = rtf[("egl", "scenario1", 10.0)] / rtf[("tiny", "scenario1", 10.0)]
         print(f"\nscenario1 real-time factor (CPU time), EGL / TinyRenderer: {ratio:.2f}")

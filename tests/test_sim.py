@@ -199,3 +199,18 @@ def test_stereo_sees_the_pole_in_daylight_and_loses_it_in_the_dark(sim):
             assert obs.ranges[ahead] == pytest.approx(1.9, abs=0.1)  # the lidar in any light
         seen[lux] = np.mean(hits)
     assert seen[10_000.0] == 1.0 and seen[0.2] <= 0.2
+
+
+def test_ground_quads_are_tiled_with_world_uvs(tmp_path):
+    """A 5 × 3 m ground rectangle renders as 3 × 2 tiles (≤ 2 m) whose UVs are world position / texture tile."""
+    from amco_pybullet.world import _quad_obj
+
+    path = tmp_path / "q.obj"
+    _quad_obj(path, 5.0, 3.0, 10.0, -1.0, 0.5)
+    lines = path.read_text().splitlines()
+    verts = [tuple(map(float, ln.split()[1:3])) for ln in lines if ln.startswith("v ")]
+    uvs = [tuple(map(float, ln.split()[1:3])) for ln in lines if ln.startswith("vt ")]
+    assert len(verts) == 4 * 3 and sum(ln.startswith("f ") for ln in lines) == 3 * 2 * 2
+    assert min(verts) == (-2.5, -1.5) and max(verts) == (2.5, 1.5)
+    for (x, y), (u, v) in zip(verts, uvs, strict=True):
+        assert u == pytest.approx((x + 10.0) / 0.5, abs=1e-4) and v == pytest.approx((y - 1.0) / 0.5, abs=1e-4)

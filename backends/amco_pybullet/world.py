@@ -86,13 +86,27 @@ def merge_rectangles(grid: np.ndarray) -> list[tuple[int, int, int, int, int]]:
     return [tuple(r) for r in rects]  # type: ignore[misc]
 
 
+#: m, the largest side of one ground quad in the render mesh: TinyRenderer tests every pixel of a triangle's
+#: screen bounding box, so a rectangle drawn as tiles of this size renders faster than two large triangles
+#: (benchmarks/bench_sim.py); the image is the same (UVs from world coordinates)
+QUAD_TILE_M = 2.0
+
+
 def _quad_obj(path: Path, sx: float, sy: float, cx: float, cy: float, tile: float) -> None:
-    """A flat rectangle with UVs from world coordinates, so the texture tiles continuously."""
-    xs, ys = (-sx / 2, sx / 2), (-sy / 2, sy / 2)
-    verts = [(xs[0], ys[0]), (xs[1], ys[0]), (xs[1], ys[1]), (xs[0], ys[1])]
+    """A flat rectangle, as tiles of at most ``QUAD_TILE_M``, with UVs from world coordinates, so the texture
+    tiles continuously."""
+    nx, ny = max(1, math.ceil(sx / QUAD_TILE_M - 1e-9)), max(1, math.ceil(sy / QUAD_TILE_M - 1e-9))
+    xs = [-sx / 2 + sx * i / nx for i in range(nx + 1)]
+    ys = [-sy / 2 + sy * j / ny for j in range(ny + 1)]
+    verts = [(x, y) for x in xs for y in ys]
     lines = [f"v {x:.4f} {y:.4f} 0" for x, y in verts]
     lines += [f"vt {(x + cx) / tile:.5f} {(y + cy) / tile:.5f}" for x, y in verts]
-    lines += ["vn 0 0 1", "f 1/1/1 2/2/1 3/3/1", "f 1/1/1 3/3/1 4/4/1"]
+    lines.append("vn 0 0 1")
+    for i in range(nx):
+        for j in range(ny):
+            a = i * (ny + 1) + j + 1
+            b, c, d = a + ny + 1, a + ny + 2, a + 1
+            lines += [f"f {a}/{a}/1 {b}/{b}/1 {c}/{c}/1", f"f {a}/{a}/1 {c}/{c}/1 {d}/{d}/1"]
     path.write_text("\n".join(lines) + "\n")
 
 
