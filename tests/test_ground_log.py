@@ -33,3 +33,16 @@ def test_a_truth_without_soil_fields_counts_time_only():
     log.add(SimpleNamespace(terrain="grass"), "amble")
     assert log.summary() == {"grass": {"s": 0.1, "sinkage_m": 0.0, "slip_mps": 0.0,
                                        "gait_share": {"trot": 0.0, "crawl": 0.0, "amble": 1.0}}}
+
+
+def test_imu_energy_per_metre_per_region_by_hand():
+    import numpy as np
+
+    log = GroundLog(0.02)
+    for region in ("a", "a", "b", "b"):
+        log.add(truth(region, (0.0,) * 4, (0.0,) * 4), "trot")
+    accel = np.array([[1.0, 0, 0], [3.0, 0, 0], [1.0, 0, 0], [3.0, 0, 0]])  # mean 2: energy 1 per sample
+    xy = np.array([[0.0, 0.0], [1.0, 0.0], [1.5, 0.0], [3.5, 0.0]])  # steps 0, 1 (in a), 0.5, 2 (in b)
+    s = log.summary(accel, xy)
+    assert s["a"]["m"] == 1.0 and s["a"]["imu_energy_per_metre"] == 2.0
+    assert s["b"]["m"] == 2.5 and s["b"]["imu_energy_per_metre"] == 0.8

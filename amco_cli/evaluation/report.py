@@ -39,6 +39,7 @@ from amco_cli.evaluation.stats import (
     METHOD_ORDER,
     Row,
     Stat,
+    _fmt,
     _gaits_text,
     _ordered,
     _pct,
@@ -98,7 +99,9 @@ def ground_table(rows: list[Row]) -> str | None:
                 cells.append("—")
                 continue
             share = " / ".join(f"{100 * x['gait_share'].get(k, 0.0):.0f}" for k in ("trot", "crawl", "amble"))
-            cells.append(f"{x['s']:.1f} s · {share} · {100 * x['sinkage_m']:.1f} cm · {x['slip_mps']:.2f} m/s")
+            cell = f"{x['s']:.1f} s · {share} · {100 * x['sinkage_m']:.1f} cm · {x['slip_mps']:.2f} m/s"
+            epm = x.get("imu_energy_per_metre", math.nan)
+            cells.append(cell + (f" · IMU {_fmt(epm)}/m" if math.isfinite(epm) else ""))
         lines.append(f"| {g} | " + " | ".join(cells) + " |")
     return "\n".join(lines)
 
@@ -175,7 +178,8 @@ def render_report(rows: list[Row], plan: EvalPlan, runs: list[dict[str, Any]], f
             out += [f"![{title}: every trial's path, coloured by gait]({figures[sc]})", ""]
         if (gt := ground_table(srows)) is not None:
             out += ["What the ground did (simulator truth, all trials; per region: seconds per trial · trot / crawl "
-                    "/ amble % · mean sinkage of the deepest foot · mean slip of the stance feet):", "", gt, ""]
+                    "/ amble % · mean sinkage of the deepest foot · mean slip of the stance feet · IMU energy per "
+                    "metre walked there):", "", gt, ""]
         found = findings(sc, srows, tr)
         all_found += found
         out += ["**Against the paper.** " + _paragraph(tr, found), ""]

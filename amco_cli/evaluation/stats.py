@@ -194,8 +194,9 @@ def _num(r: dict[str, Any], key: str) -> float:
 
 
 def ground_of(records: list[dict[str, Any]]) -> dict[str, dict[str, Any]]:
-    """The records' ``ground`` summaries pooled per region: mean seconds per record, and sinkage, slip and gait
-    shares weighted by the time each record spent there; regions by time spent."""
+    """The records' ``ground`` summaries pooled per region: mean seconds per record, sinkage, slip and gait
+    shares weighted by the time each record spent there, IMU energy per metre as Σ energy / Σ metres there;
+    regions by time spent."""
     acc: dict[str, dict[str, Any]] = {}
     for r in records:
         for region, g in (r.get("ground") or {}).items():
@@ -204,7 +205,11 @@ def ground_of(records: list[dict[str, Any]]) -> dict[str, dict[str, Any]]:
             t = _num(g, "s")
             if not math.isfinite(t) or t <= 0:
                 continue
-            a = acc.setdefault(region, {"s": 0.0, "sink": 0.0, "slip": 0.0, "share": Counter()})
+            a = acc.setdefault(region, {"s": 0.0, "sink": 0.0, "slip": 0.0, "share": Counter(), "m": 0.0, "e": 0.0})
+            metres, epm = _num(g, "m"), _num(g, "imu_energy_per_metre")
+            if math.isfinite(metres) and math.isfinite(epm) and metres > 0:
+                a["m"] += metres
+                a["e"] += metres * epm
             a["s"] += t
             a["sink"] += t * (_num(g, "sinkage_m") if math.isfinite(_num(g, "sinkage_m")) else 0.0)
             a["slip"] += t * (_num(g, "slip_mps") if math.isfinite(_num(g, "slip_mps")) else 0.0)
@@ -214,7 +219,8 @@ def ground_of(records: list[dict[str, Any]]) -> dict[str, dict[str, Any]]:
     n = max(len(records), 1)
     return {
         region: {"s": a["s"] / n, "sinkage_m": a["sink"] / a["s"], "slip_mps": a["slip"] / a["s"],
-                 "gait_share": {gait: a["share"].get(gait, 0.0) / a["s"] for gait in GAIT_NAMES}}
+                 "gait_share": {gait: a["share"].get(gait, 0.0) / a["s"] for gait in GAIT_NAMES},
+                 "imu_energy_per_metre": a["e"] / a["m"] if a["m"] > 0 else math.nan}
         for region, a in sorted(acc.items(), key=lambda kv: -kv[1]["s"])
     }
 

@@ -201,4 +201,5 @@ def run_episode(
     metrics["final_distance_m"] = math.hypot(goal[0] - xy[-1][0], goal[1] - xy[-1][1])
     metrics["stale_stops"] = stale_stops
     return EpisodeResult(goal, start, success, failure, error, steps, frames, metrics,
-                         time.monotonic() - wall0, stale_stops, ground.summary() if ground else None, exc_out)
+                         time.monotonic() - wall0, stale_stops,
+                         ground.summary(ep.imu_accel, ep.xy) if ground else None, exc_out)
