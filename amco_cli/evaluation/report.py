@@ -31,6 +31,7 @@ from amco_cli.evaluation.findings import (
     findings,
     scenario_traits,
 )
+from amco_cli.evaluation.mechanisms import mechanism_sections
 from amco_cli.evaluation.paper import paper_row
 from amco_cli.evaluation.plan import EvalPlan
 from amco_cli.evaluation.records import EPISODES, latest_records, read_episodes
@@ -137,7 +138,8 @@ def _run_text(x: dict[str, Any]) -> str:
 
 
 def render_report(rows: list[Row], plan: EvalPlan, runs: list[dict[str, Any]], figures: dict[str, str],
-                  traits: dict[str, Traits], errors: list[dict[str, Any]], time_limit: str) -> str:
+                  traits: dict[str, Traits], errors: list[dict[str, Any]], time_limit: str,
+                  mechanisms: list[str] | None = None) -> str:
     """report.md: how the eval ran, Table II per scenario, the ablations, and the comparison in words."""
     conf = f"{100 * plan.confidence:.0f} %"
     scenarios = _ordered({r.scenario for r in rows}, plan.scenarios)
@@ -191,6 +193,7 @@ def render_report(rows: list[Row], plan: EvalPlan, runs: list[dict[str, Any]], f
                 "Δ of the costs relative to AMCO's (successful trials).", ""]
         for sc, t in ab:
             out += [f"### {Path(sc).stem if sc.endswith(('.yaml', '.yml')) else sc}", "", t, ""]
+    out += mechanisms or []
     if all_found:
         out += ["## Agreement with the paper's shape", "",
                 "| scenario | expectation | ours | verdict |", "|---|---|---|---|"]
@@ -259,7 +262,9 @@ def write_all(out: str | Path, plan: EvalPlan, runs: list[dict[str, Any]], figur
         time_limit = "the scenario's own (`time_limit_s` of its file)"
     else:
         time_limit = ", ".join("the scenario's own" if v is None else f"{v:g} s" for v in limits)
-    write_text(out / "report.md", render_report(rows, plan, runs, figs, traits, errors, time_limit))
+    layouts = {Path(sc).stem: tr.layout for sc, tr in traits.items()}
+    mech = mechanism_sections(records, layouts)
+    write_text(out / "report.md", render_report(rows, plan, runs, figs, traits, errors, time_limit, mech))
     return rows
 
 
