@@ -149,6 +149,27 @@ def test_deep_mud_is_slow_but_has_a_bottom(sim):
     assert 0.06 < float(np.max(sink)) < 0.09 + 0.01  # stopped at the firm layer
 
 
+def test_firm_layer_ramps_up_to_the_ground_beside_it_by_hand():
+    """firm_heights: a 9 cm layer beside rigid ground rises at the slope; beside a 6 cm layer it rises to 6 cm."""
+    from amco_pybullet.world import firm_heights
+
+    top = np.array([[0.0, *[-0.09] * 6, -0.06]]).T  # cells 0.05 m apart along x
+    f = firm_heights(top, 0.05, slope=0.3)[:, 0]
+    # from the rigid cell, 0.05…0.30 m: −0.015 … −0.09; from the −0.06 cell, 0.05 m: −0.075, 0.10 m: −0.09
+    assert f == pytest.approx([0.0, -0.015, -0.03, -0.045, -0.06, -0.075, -0.075, -0.06])
+
+
+def test_leaving_deep_mud_onto_concrete_is_no_trap(sim):
+    """A trot out of 9 cm deep mud onto concrete (mech_dusk's ground) walks on: the firm layer's bank, not a
+    wall, meets the concrete (every method fell at that edge before)."""
+    deep = {"material": "mud", "rect": [0.8, 3.0, -5.0, 5.0], "physics": {"soil_depth": 0.09, "drag": 150.0}}
+    for seed in (0, 1):
+        sim.reset(scenario([deep]), seed)
+        walk(sim, 12.0, 0.5)
+        truth = sim.truth()
+        assert truth.failure is None and truth.position[0] > 4.0, (seed, truth.position)
+
+
 def test_unknown_scenario_and_terrain_are_clear_errors(sim):
     from amco_cli.core.errors import UsageError
 

@@ -126,6 +126,31 @@ def _grid_obj(path: Path, hx: np.ndarray, hy: np.ndarray, z: np.ndarray, cx: flo
     path.write_text("\n".join(lines) + "\n")
 
 
+#: A soil's rigid firm layer rises to the ground beside it with this slope (m per m, ~17°): a basin's edge, not a
+#: wall. Without it a foot sunk 9 cm in deep mud met the vertical face of the concrete beside the patch and the
+#: robot fell at the exit edge in every trial of every method (mech_dusk, seed 0). Assumption: no published
+#: value for the banks of a mud patch.
+FIRM_EDGE_SLOPE = 0.3
+FIRM_RES_M = 0.05  # m, the firm layer's heightfield spacing
+
+
+def firm_heights(top: np.ndarray, res: float, slope: float = FIRM_EDGE_SLOPE) -> np.ndarray:
+    """The firm layer's height on a grid (m; 0 is the undisturbed surface) from each cell's own layer top
+    (0 for rigid ground, −soil_depth for a soil): no cell lower than any higher cell's height less
+    ``slope`` × their distance, so a soil's layer ramps up to the ground beside it (vectorised: one Euclidean
+    distance transform per distinct layer height)."""
+    from scipy.ndimage import distance_transform_edt
+
+    out = top.astype(float).copy()
+    for level in np.unique(top)[1:]:  # every height above the lowest: cells below it ramp up towards it
+        above = top >= level
+        if above.all():
+            continue
+        dist = distance_transform_edt(~above) * res
+        out = np.maximum(out, level - slope * dist)
+    return out
+
+
 def rock_heights(x: np.ndarray, y: np.ndarray, amplitude: float, scale: float, seed: int) -> np.ndarray:
     """Static rock bumps on a regular grid (x, y from ``meshgrid(..., indexing="ij")``): Gaussian-
     smoothed noise scaled to [0, amplitude], tapered to 0 over 0.2 m at the borders so that a rock
@@ -223,7 +248,25 @@ class World:
             self._textures[look] = p.loadTexture(str(path), physicsClientId=self.client)
         return self._textures[look]
 
+    def _firm_grid(self) -> None:
+        """The firm layer's heights over the scenario at FIRM_RES_M (firm_heights of each point's layer top)."""
+        x0, x1, y0, y1 = self.scenario.bounds
+        self.firm_x = np.round(x0 + FIRM_RES_M * np.arange(int(round((x1 - x0) / FIRM_RES_M)) + 1), 6)
+        self.firm_y = np.round(y0 + FIRM_RES_M * np.arange(int(round((y1 - y0) / FIRM_RES_M)) + 1), 6)
+        tops = np.array([-r.physics.soil_depth if r.physics.soil is not None else 0.0 for r in self.regions])
+        gx, gy = np.meshgrid(self.firm_x, self.firm_y, indexing="ij")
+        self.firm = firm_heights(tops[self.region_index(gx, gy)], FIRM_RES_M)
+
+    def _firm_patch(self, rx0: float, rx1: float, ry0: float, ry1: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Heightfield axes (relative to the rectangle's centre) and heights of the firm layer under a rectangle."""
+        i = np.flatnonzero((self.firm_x >= rx0 - 1e-6) & (self.firm_x <= rx1 + 1e-6))
+        j = np.flatnonzero((self.firm_y >= ry0 - 1e-6) & (self.firm_y <= ry1 + 1e-6))
+        hx = self.firm_x[i] - (rx0 + rx1) / 2
+        hy = self.firm_y[j] - (ry0 + ry1) / 2
+        return hx, hy, self.firm[np.ix_(i, j)]
+
     def _build_ground(self) -> None:
+        self._firm_grid()
         x0, _, y0, _ = self.scenario.bounds
         c = self.scenario.cell_m
         cid = self.client
@@ -265,21 +308,32 @@ class World:
                 # (a trip no real sand has): soft boxes reach SEAM_OVERLAP under their neighbours, so
                 # near a seam the nearest face of both boxes is the top one.
                 # A soil (phys.soil) has no collision at its surface: the foot-soil law carries the toes and
-                # the box is its rigid firm layer, soil_depth down, that every link collides with.
+                # its rigid firm layer, soil_depth down, is what every link collides with: a heightfield that
+                # rises to the ground beside it at FIRM_EDGE_SLOPE (a bank, not a wall; firm_heights).
                 m = SEAM_OVERLAP if (phys.stiffness is not None and phys.soil is None) else 0.0
-                top = -phys.soil_depth if phys.soil is not None else 0.0
-                col = p.createCollisionShape(
-                    p.GEOM_BOX, halfExtents=[sx / 2 + m, sy / 2 + m, BOX_DEPTH / 2], physicsClientId=cid
-                )
                 obj = self.tmp / f"ground{k}.obj"
                 _quad_obj(obj, sx, sy, cx, cy, tile)
-                vis = p.createVisualShape(
-                    p.GEOM_MESH, fileName=str(obj), visualFramePosition=[0, 0, BOX_DEPTH / 2 - top],
-                    physicsClientId=cid,
-                )
-                body = p.createMultiBody(
-                    0, col, vis, basePosition=[cx, cy, top - BOX_DEPTH / 2], physicsClientId=cid
-                )
+                if phys.soil is not None:  # the firm layer: a heightfield that ramps up to the ground beside it
+                    hx, hy, z = self._firm_patch(rx0, rx1, ry0, ry1)
+                    col = p.createCollisionShape(
+                        p.GEOM_HEIGHTFIELD, meshScale=[hx[1] - hx[0], hy[1] - hy[0], 1.0],
+                        heightfieldData=z.T.ravel().tolist(), numHeightfieldRows=len(hx),
+                        numHeightfieldColumns=len(hy), physicsClientId=cid,
+                    )
+                    zc = (float(z.max()) + float(z.min())) / 2.0  # Bullet centres a heightfield on its height range
+                    vis = p.createVisualShape(
+                        p.GEOM_MESH, fileName=str(obj), visualFramePosition=[0, 0, -zc], physicsClientId=cid
+                    )
+                    body = p.createMultiBody(0, col, vis, basePosition=[cx, cy, zc], physicsClientId=cid)
+                else:
+                    col = p.createCollisionShape(
+                        p.GEOM_BOX, halfExtents=[sx / 2 + m, sy / 2 + m, BOX_DEPTH / 2], physicsClientId=cid
+                    )
+                    vis = p.createVisualShape(
+                        p.GEOM_MESH, fileName=str(obj), visualFramePosition=[0, 0, BOX_DEPTH / 2],
+                        physicsClientId=cid,
+                    )
+                    body = p.createMultiBody(0, col, vis, basePosition=[cx, cy, -BOX_DEPTH / 2], physicsClientId=cid)
                 p.changeVisualShape(body, -1, textureUniqueId=self._texture(region.look), physicsClientId=cid)
             dyn: dict = {"lateralFriction": phys.friction, "restitution": 0.0}
             if phys.stiffness is not None and phys.soil is None:
