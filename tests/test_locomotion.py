@@ -8,7 +8,7 @@ import numpy as np
 import pybullet as p
 import pybullet_data
 import pytest
-from amco_pybullet.locomotion import GaitController
+from amco_pybullet.locomotion import NOMINAL_FEET, GaitController
 from amco_pybullet.robot import SPOT_ORDER, STAND_Q, TIME_STEP, TORQUE_LIMIT, A1Robot, configure_physics
 
 COMMANDS = {"trot": 0.5, "amble": 0.4, "crawl": 0.2}
@@ -168,3 +168,19 @@ def test_crawl_crosses_concrete_to_mud_boundary():
         assert o.pose[0] > 2.6
     finally:
         b.close()
+
+
+def test_stance_forces_balance_the_weight_about_the_com():
+    """Three feet down: the feed-forward forces carry the weight with no moment about the whole robot's COM (the
+    static share of a three-legged stance); four feet down, a foot at the end of its load ramp carries ~nothing."""
+    c = GaitController()
+    c.shift = [0.03, 0.03]  # the trunk swayed towards the front-left triangle
+    cx, cy = 0.03 + c.COM_OFFSET[0], 0.03 + c.COM_OFFSET[1]
+    targets = [(x, y, 0.0, 1.0) for x, y in NOMINAL_FEET.tolist()]
+    f = c._stance_forces(targets, [1.0, 1.0, 1.0, 0.0], 100.0, 0.0, 0.0)  # hr in the air
+    assert f[3] == 0.0 and min(f[:3]) > 0.0
+    assert sum(f) == pytest.approx(100.0)
+    assert sum(fi * (t[0] - cx) for fi, t in zip(f, targets, strict=True)) == pytest.approx(0.0, abs=0.05)
+    assert sum(fi * (t[1] - cy) for fi, t in zip(f, targets, strict=True)) == pytest.approx(0.0, abs=0.05)
+    f4 = c._stance_forces(targets, [1.0, 1.0, 1.0, c.LOAD_FLOOR], 100.0, 0.0, 0.0)  # hr about to lift
+    assert f4[3] < 5.0 and sum(f4) == pytest.approx(100.0)

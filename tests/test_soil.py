@@ -169,6 +169,10 @@ def walk_stats(sim, scenario, gait: Gait, v: float, seconds: float = 6.0) -> dic
 def test_sinkage_per_gait_orders_as_per_foot_pressure(sim):
     runs = ((Gait.TROT, 0.4), (Gait.AMBLE, 0.4), (Gait.CRAWL, 0.2))
     stats = {g.value: walk_stats(sim, "terrain:sand", g, v) for g, v in runs}
+    # the crawl stands on three feet while one swings: less peak load per footprint than the trot's diagonal
+    # pairs, so shallower footprints (before its stance force distribution and sway: 73 N vs 57 N, 5.0 vs 4.0 cm)
+    assert stats["crawl"]["load"] < 0.97 * stats["trot"]["load"], stats
+    assert stats["crawl"]["sink"] < stats["trot"]["sink"], stats
     pairs = [(a, b) for a in stats for b in stats if a < b and abs(stats[a]["load"] - stats[b]["load"]) > 2.0]
     assert pairs, stats  # some gaits load their feet differently
     for a, b in pairs:  # the same plastic law for every gait: more load per foot, deeper footprints

@@ -15,14 +15,19 @@ Structure (vectorised over the four legs, order fl, fr, hl, hr):
   differential stride (so that the speed matches the command on soft or draggy ground), a slow integral removes
   lateral drift, a roll/pitch-rate term (IMU) shortens or lengthens the stance legs, and an integrator holds the trunk
   height above the stance feet.  Targets in the trunk frame make stiff stance legs level the trunk by themselves.
-* Crawl body shift.  At crawl duty the trunk follows (low-passed, a fraction of) the centroid of the stance feet,
-  each weighted by a smooth function of its stance progress that vanishes at lift-off and touch-down, so the trunk
-  sways towards the support triangle before a leg lifts (static stability on soft ground).  The sway's rate is
-  removed from the measured velocity that the speed, lateral and Raibert loops use.
+* Crawl sway.  At crawl duty the trunk sways on a sinusoid phase-locked to the gait clock (``_sway``): laterally
+  once a cycle, away from the side whose legs swing, and fore-aft twice a cycle, back while a fore leg swings and
+  forward while a hind leg swings, so that the centre of pressure (the COM less h/g times its acceleration) stays
+  inside the support triangle of the three feet that stay down.  The sway's rate is removed from the measured
+  velocity that the speed, lateral and Raibert loops use.
 * Soft ground.  A foot that sank during its stance (world height at first contact minus its lowest height) swings
   that much higher on its next step, so that it comes out of its hole.
-* Joints.  Analytic leg IK, joint PD, plus a gravity feed-forward on the stance legs (τ = Jᵀ f, the weight shared
-  over the stance legs, ramped in after touch-down and out before lift-off).
+* Joints.  Analytic leg IK, joint PD, plus a feed-forward on the stance legs, τ = Jᵀ f, with f the vertical force of
+  a stance force distribution (``_stance_forces``): the least-norm forces that carry the weight with the moment
+  about the whole robot's COM that the sway's acceleration needs, each foot weighted by a load ramp that vanishes
+  at touch-down and lift-off (three feet down: the static share of a three-legged stance).  Over the same ramp a
+  leaving foot's target rises by ``UNLOAD_DZ``, so that the position-controlled leg gives its load to the others
+  before it lifts.  The same laws for every gait; only the sway is tied to the crawl's duty.
 
 The ``t`` argument of :meth:`GaitController.torques` is accepted for the interface; the controller keeps its own
 clock, advanced by ``control_dt`` per call, which keeps it deterministic.
@@ -110,8 +115,22 @@ class GaitController:
     SHIFT_OUT = 0.3  # ... and out before lift-off
     SHIFT_FLOOR = 0.02
     SHIFT_TAU = 0.15
-    FF_BALANCE = False  # feed-forward forces from the static balance of the weight over the stance feet
-    SUPPORT_MARGIN = 0.03  # m: crawl keeps the COM this far inside the three-foot support triangle (0: old sway)
+    # stance force distribution: the feed-forward vertical force of each stance foot from the balance of the weight
+    # about the whole robot's COM (and the sway's inertial moment) over the stance feet, each foot weighted by a load
+    # ramp that vanishes at touch-down and lift-off (_stance_forces); over the same ramp a leaving foot's target rises
+    # by UNLOAD_DZ, so that the position-controlled leg sheds its load onto the others before it lifts
+    FORCE_DIST = True
+    COM_OFFSET = (-0.018, 0.0)  # whole robot's COM in the trunk (inertial) frame, A1 URDF at the stand pose (m)
+    LOAD_IN = 0.08  # fraction of the stance over which a foot's load ramps in after touch-down
+    LOAD_OUT = 0.08  # ... and out before lift-off (the crawl's four-foot phase is 0.0625 of its stance)
+    LOAD_FLOOR = 0.02  # the smallest load weight of a stance foot
+    UNLOAD_DZ = 0.02  # m: a stance foot's target rises this much over its load ramp-out before lift-off
+    # crawl (at crawl duty): a trunk sway phase-locked to the gait clock that puts the centre of pressure inside the
+    # support triangle of the three feet that stay down (_sway); amplitudes of the centre of pressure, m
+    SWAY_Y = 0.045  # the triangle centroid's lateral offset is a third of the half-track, 0.044 m
+    SWAY_X = 0.02  # (its fore-aft offset is ~0.06 m; more than 0.02 made the trunk bounce: tools/probe_terrain.py)
+    SWAY_H = 0.25  # m, the whole robot's COM above the toes (centre-of-pressure term of the sway)
+    SUPPORT_MARGIN = 0.03  # m, with no sway: crawl keeps the COM this far inside the support triangle
     COM_X = 0.0  # trunk ahead of the feet's centre (m), every gait: the whole robot's COM over the feet
     CRAWL_DROP = 0.0  # the crawl may carry the trunk this much lower (m); 0.03 did not help in wet sand
     # soft ground: a foot that sank during its stance lifts higher by this fraction of its sinkage
@@ -148,6 +167,7 @@ class GaitController:
         self.i_h = 0.0
         self.h_meas = BODY_HEIGHT
         self.shift = [0.0, 0.0]
+        self.sway_acc = (0.0, 0.0)  # the sway's planned acceleration (x, y), m/s²
         self.shift_v = [0.0, 0.0]  # filtered rate of the shift (removed from the measured velocity)
         self.z_td = [None] * 4  # world height of each stance foot at its first contact
         self.sink = [0.0] * 4  # how far each stance foot sank since then (m)
@@ -194,31 +214,74 @@ class GaitController:
         push = m - d0
         return push * nx, push * ny
 
-    def _balanced_forces(self, targets: list, swing: list) -> list[float]:
-        """Vertical feed-forward force per leg (N) that balances the weight and its moments about the COM over
-        the stance feet: min Σ f²/w subject to Σ f = W, Σ f·(x, y) = 0 (foot positions relative to the COM,
-        w the stance ramp weights), regularised for two feet, clipped at 0."""
-        weight = self.FF_GAIN * self.MASS * 9.81
-        sx, sy = self.shift
-        rows, w, idx = [], [], []
-        for i in range(4):
-            if not swing[i]:
-                fx, fy, _, wgt = targets[i]
-                rows.append((1.0, fx - sx, fy - sy))
-                w.append(wgt)
-                idx.append(i)
+    def _sway(self, clock: float, offsets: list, duty: float, freq: float, crawl_w: float) -> tuple[float, float]:
+        """The crawl's trunk sway (x, y, trunk frame), phase-locked to the gait clock, that puts the centre of
+        pressure inside the support triangle of the three feet that stay down: laterally once a cycle, away from
+        the side whose legs swing; fore-aft twice a cycle, backwards while a fore leg swings and forwards while a
+        hind leg swings. A sinusoidal sway of the COM moves the centre of pressure the same way, amplified by
+        1 + ω²h/g (the trunk's inertial force), so the COM sways by the centre-of-pressure amplitudes
+        ``SWAY_X`` / ``SWAY_Y`` divided by that factor."""
+        mid = [(offsets[i] + 0.5 * (1.0 - duty)) % 1.0 for i in range(4)]
+        c = math.cos(_TWO_PI * mid[0]) + math.cos(_TWO_PI * mid[2])
+        s = math.sin(_TWO_PI * mid[0]) + math.sin(_TWO_PI * mid[2])
+        left = math.atan2(s, c) / _TWO_PI  # middle of the left legs' swings
+        hind = mid[3]  # middle of the right hind leg's swing (the left hind's is half a cycle away)
+        amp = self.SWAY_H / 9.81
+        wy, wx = _TWO_PI * freq, 2.0 * _TWO_PI * freq
+        ty = -self.SWAY_Y / (1.0 + wy * wy * amp) * math.cos(_TWO_PI * (clock - left))
+        tx = self.SWAY_X / (1.0 + wx * wx * amp) * math.cos(2.0 * _TWO_PI * (clock - hind))
+        self.sway_acc = (-wx * wx * tx * crawl_w, -wy * wy * ty * crawl_w)
+        return tx * crawl_w, ty * crawl_w
+
+    def _stance_forces(self, targets: list, load_w: list, fz: float, mx: float, my: float) -> list[float]:
+        """Vertical force per stance foot (N): the weighted least-norm solution of Σf = ``fz``, Σf·(x − c_x) =
+        ``my``, Σf·(y − c_y) = ``mx`` (feet relative to the whole robot's COM c), min Σ f²/w with w the feet's
+        load ramps, so a foot about to lift or just down takes little; clipped at 0 and rescaled to ``fz``.
+        With three feet the moments fix the forces (the static share of a three-legged stance); two feet
+        (trot) or a COM outside the support polygon give the least-squares compromise."""
+        cx = self.shift[0] + self.COM_X + self.COM_OFFSET[0]
+        cy = self.shift[1] + self.COM_OFFSET[1]
         out = [0.0] * 4
-        if not idx:
+        # normal equations M·λ = (fz, my, mx), M = Σ wᵢ·rᵢ·rᵢᵀ + regularisation, rᵢ = (1, xᵢ − c_x, yᵢ − c_y);
+        # fᵢ = wᵢ·rᵢ·λ (pure Python: a 3 × 3 solve per control step)
+        s0 = s1 = s2 = s11 = s12 = s22 = 0.0
+        rows = []
+        for i in range(4):
+            wi = load_w[i]
+            if wi <= 0.0:
+                continue
+            x, y = targets[i][0] - cx, targets[i][1] - cy
+            rows.append((i, wi, x, y))
+            s0 += wi
+            s1 += wi * x
+            s2 += wi * y
+            s11 += wi * x * x
+            s12 += wi * x * y
+            s22 += wi * y * y
+        if not rows:
             return out
-        a = np.array(rows).T  # 3 x n
-        d = np.array(w)
-        m = (a * d) @ a.T + np.diag([1e-9, 1e-4, 1e-4])
-        lam = np.linalg.solve(m, np.array([weight, 0.0, 0.0]))
-        f = np.maximum(d * (a.T @ lam), 0.0)
-        tot = f.sum()
-        f = f * (weight / tot) if tot > 0 else np.full(len(idx), weight / len(idx))
-        for k, i in enumerate(idx):
-            out[i] = float(f[k])
+        s11 += 1e-4 * s0
+        s22 += 1e-4 * s0
+        s00 = s0 + 1e-9 * s0
+        c00 = s11 * s22 - s12 * s12  # cofactors of the symmetric M = [[s00, s1, s2], [s1, s11, s12], [s2, s12, s22]]
+        c01 = s2 * s12 - s1 * s22
+        c02 = s1 * s12 - s2 * s11
+        c11 = s00 * s22 - s2 * s2
+        c12 = s1 * s2 - s00 * s12
+        c22 = s00 * s11 - s1 * s1
+        det = s00 * c00 + s1 * c01 + s2 * c02
+        l0 = (c00 * fz + c01 * my + c02 * mx) / det
+        l1 = (c01 * fz + c11 * my + c12 * mx) / det
+        l2 = (c02 * fz + c12 * my + c22 * mx) / det
+        tot = 0.0
+        for i, wi, x, y in rows:
+            fi = wi * (l0 + l1 * x + l2 * y)
+            fi = fi if fi > 0.0 else 0.0
+            out[i] = fi
+            tot += fi
+        scale = fz / tot if tot > 0.0 else 0.0
+        for i, wi, _, _ in rows:
+            out[i] = out[i] * scale if tot > 0.0 else wi * fz / s0
         return out
 
     @property
@@ -329,6 +392,8 @@ class GaitController:
         inv_in, inv_out = 1.0 / self.SHIFT_IN, 1.0 / self.SHIFT_OUT
         csum = cx = cy_ = 0.0
         targets = [None] * 4
+        load_w = [0.0] * 4
+        inv_lin, inv_lout = 1.0 / self.LOAD_IN, 1.0 / self.LOAD_OUT
         for i in range(4):
             err = (clock - offsets[i] - phase[i] + 0.5) % 1.0 - 0.5
             ph = phase[i] + fdt * (1.0 + _clip(sync * err, -0.5, 0.5))
@@ -357,9 +422,12 @@ class GaitController:
                 fx0, fy0 = foot
                 fx = fx0 + (ws * fy0 - vsx) * dt
                 fy = fy0 + (-ws * fx0 - vsy) * dt
-                dz = 0.0
                 u = (ph - swing_len[i]) / (1.0 - swing_len[i])
                 wgt = _clip(min(u, 1.0 - u) * inv_ramp, 0.1, 1.0)
+                lw = _clip(min(u * inv_lin, (1.0 - u) * inv_lout, 1.0), 0.0, 1.0)
+                load_w[i] = max(lw * lw * (3.0 - 2.0 * lw), self.LOAD_FLOOR)
+                r_out = _clip((1.0 - u) * inv_lout, 0.0, 1.0)  # a leaving foot's target rises: its load goes first
+                dz = self.UNLOAD_DZ * (1.0 - r_out * r_out * (3.0 - 2.0 * r_out))
             foot[0] = fx
             foot[1] = fy
             targets[i] = (fx, fy, dz, wgt)
@@ -373,8 +441,12 @@ class GaitController:
         # --- crawl: trunk over the support triangle of the three feet that stay down while the next leg swings
         sh = self.shift
         c_sh = dt / (self.SHIFT_TAU + dt)
+        self.sway_acc = (0.0, 0.0)
         if crawl_w <= 0.0:
             tx = ty = 0.0
+        elif self.SWAY_Y > 0.0 or self.SWAY_X > 0.0:
+            tx, ty = self._sway(clock, offsets, duty, freq, crawl_w)
+            c_sh = 1.0
         elif self.SUPPORT_MARGIN > 0.0:
             tx, ty = self._support_target(phase, swing, swing_len, targets)
             tx *= crawl_w
@@ -415,7 +487,12 @@ class GaitController:
         dq = state.dq.tolist()
         tau = [0.0] * 12
         fscale = self.FF_GAIN * self.MASS * 9.81 / wsum if wsum > 0.0 else 0.0
-        ff = self._balanced_forces(targets, swing) if self.FF_BALANCE else None
+        ff = None
+        if self.FORCE_DIST:  # Σf = W; the sway's inertial force moves the centre of pressure by −(h/g)·a
+            mh = self.MASS * self.SWAY_H
+            ff = self._stance_forces(
+                targets, load_w, self.FF_GAIN * self.MASS * 9.81, -mh * self.sway_acc[1], -mh * self.sway_acc[0]
+            )
         kps, kds, kpw, kdw = self.KP_STANCE, self.KD_STANCE, self.KP_SWING, self.KD_SWING
         for i in range(4):
             lx, ly, lz, zp, hx, a12, wgt = legs[i]
