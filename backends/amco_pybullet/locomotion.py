@@ -214,22 +214,27 @@ class GaitController:
         push = m - d0
         return push * nx, push * ny
 
-    def _sway(self, clock: float, offsets: list, duty: float, freq: float, crawl_w: float) -> tuple[float, float]:
-        """The crawl's trunk sway (x, y, trunk frame), phase-locked to the gait clock, that puts the centre of
-        pressure inside the support triangle of the three feet that stay down: laterally once a cycle, away from
-        the side whose legs swing; fore-aft twice a cycle, backwards while a fore leg swings and forwards while a
-        hind leg swings. A sinusoidal sway of the COM moves the centre of pressure the same way, amplified by
-        1 + ω²h/g (the trunk's inertial force), so the COM sways by the centre-of-pressure amplitudes
-        ``SWAY_X`` / ``SWAY_Y`` divided by that factor."""
-        mid = [(offsets[i] + 0.5 * (1.0 - duty)) % 1.0 for i in range(4)]
-        c = math.cos(_TWO_PI * mid[0]) + math.cos(_TWO_PI * mid[2])
-        s = math.sin(_TWO_PI * mid[0]) + math.sin(_TWO_PI * mid[2])
-        left = math.atan2(s, c) / _TWO_PI  # middle of the left legs' swings
-        hind = mid[3]  # middle of the right hind leg's swing (the left hind's is half a cycle away)
+    def _sway(self, phase: list, duty: float, freq: float, crawl_w: float) -> tuple[float, float]:
+        """The crawl's trunk sway (x, y, trunk frame), phase-locked to the legs, that puts the centre of pressure
+        inside the support triangle of the three feet that stay down: laterally once a cycle, away from the side
+        whose legs swing; fore-aft twice a cycle, backwards while a fore leg swings and forwards while a hind leg
+        swings. Each leg contributes a sinusoid of its own phase from mid-swing, ψ (``phase`` less half a swing), so
+        the sway follows the legs through a gait switch (their phases move continuously while they converge on the
+        new gait's) and vanishes where the legs' sinusoids cancel: laterally when the two legs of a side are half a
+        cycle apart, fore-aft when diagonal legs swing together (the trot). A sinusoidal sway of the COM moves the
+        centre of pressure the same way, amplified by 1 + ω²h/g (the trunk's inertial force), so the COM sways by
+        the centre-of-pressure amplitudes ``SWAY_X`` / ``SWAY_Y`` divided by that factor."""
+        half = 0.5 * (1.0 - duty)
+        cy_ = cx_ = 0.0
+        for i, (side, fore) in enumerate(((1.0, 1.0), (-1.0, 1.0), (1.0, -1.0), (-1.0, -1.0))):
+            psi = _TWO_PI * (phase[i] - half)
+            cy_ += side * math.cos(psi)  # left legs at mid-swing: +1 each (right legs half a cycle away)
+            cx_ -= fore * math.cos(2.0 * psi)  # hind legs at mid-swing: +1 each, fore legs: −1
+        norm = 4.0 * math.cos(math.pi * GAIT_PARAMS["crawl"]["lag"])  # the lateral sum in a synced crawl
         amp = self.SWAY_H / 9.81
         wy, wx = _TWO_PI * freq, 2.0 * _TWO_PI * freq
-        ty = -self.SWAY_Y / (1.0 + wy * wy * amp) * math.cos(_TWO_PI * (clock - left))
-        tx = self.SWAY_X / (1.0 + wx * wx * amp) * math.cos(2.0 * _TWO_PI * (clock - hind))
+        ty = -self.SWAY_Y / (1.0 + wy * wy * amp) * cy_ / norm
+        tx = self.SWAY_X / (1.0 + wx * wx * amp) * cx_ / 4.0
         self.sway_acc = (-wx * wx * tx * crawl_w, -wy * wy * ty * crawl_w)
         return tx * crawl_w, ty * crawl_w
 
@@ -445,7 +450,7 @@ class GaitController:
         if crawl_w <= 0.0:
             tx = ty = 0.0
         elif self.SWAY_Y > 0.0 or self.SWAY_X > 0.0:
-            tx, ty = self._sway(clock, offsets, duty, freq, crawl_w)
+            tx, ty = self._sway(phase, duty, freq, crawl_w)
             c_sh = 1.0
         elif self.SUPPORT_MARGIN > 0.0:
             tx, ty = self._support_target(phase, swing, swing_len, targets)
