@@ -8,7 +8,7 @@ import numpy as np
 import pybullet as p
 import pybullet_data
 import pytest
-from amco_pybullet.locomotion import NOMINAL_FEET, GaitController
+from amco_pybullet.locomotion import NOMINAL_FEET, GaitController, liftoff_offsets
 from amco_pybullet.robot import SPOT_ORDER, STAND_Q, TIME_STEP, TORQUE_LIMIT, A1Robot, configure_physics
 
 COMMANDS = {"trot": 0.5, "amble": 0.4, "crawl": 0.2}
@@ -25,8 +25,9 @@ def world():
     p.disconnect(c)
 
 
-def walk(c: int, seconds: float, v: float, omega: float, gait, start_yaw: float = 0.0) -> np.ndarray:
-    """Walk and log (vx heading frame, yaw rate, roll, pitch, z, x, y) per step; ``gait`` may be a function of t."""
+def walk(c: int, seconds: float, v, omega: float, gait, start_yaw: float = 0.0) -> np.ndarray:
+    """Walk and log (vx heading frame, yaw rate, roll, pitch, z, x, y) per step; ``v`` and ``gait`` may be
+    functions of t."""
     robot = A1Robot(c, start_yaw=start_yaw)
     ctrl = GaitController(TIME_STEP)
     n = round(seconds / TIME_STEP)
@@ -35,7 +36,7 @@ def walk(c: int, seconds: float, v: float, omega: float, gait, start_yaw: float 
         t = k * TIME_STEP
         s = robot.read_state()
         g = gait(t) if callable(gait) else gait
-        robot.apply_torques(ctrl.torques(t, s, v, omega, g))
+        robot.apply_torques(ctrl.torques(t, s, v(t) if callable(v) else v, omega, g))
         p.stepSimulation(physicsClientId=c)
         roll, pitch, yaw = p.getEulerFromQuaternion(s.base_quat)
         vx = math.cos(yaw) * s.base_lin_vel[0] + math.sin(yaw) * s.base_lin_vel[1]
@@ -128,6 +129,24 @@ def test_gait_switches_while_walking(world):
     log = walk(world, 8.0, 0.2, 0.0, gait)
     assert_upright(log)
     assert abs(log[-round(1.0 / TIME_STEP) :, 0].mean() - 0.2) < 0.05
+
+
+def test_crawl_to_trot_switch_while_turning_and_speeding_up(world):
+    """A crawl -> trot switch at the start of the crawl clock's cycle (t = 3 s), turning at 0.2 rad/s, the speed
+    stepping 0.2 -> 0.6 -> 0.3 m/s as the planner does: it fell at t ≈ 3.8 s while the crawl sway, phased on the
+    trot's offsets, still swayed the trunk (tools/probe_switches.py)."""
+    log = walk(world, 5.0, lambda t: 0.2 if t < 3.0 else 0.6 if t < 3.5 else 0.3, 0.2,
+               lambda t: "crawl" if t < 3.0 else "trot")
+    assert_upright(log)
+
+
+def test_sway_follows_the_legs_and_vanishes_in_a_trot():
+    c = GaitController()
+    trot = [(0.5 - o) % 1.0 for o in liftoff_offsets(0.5).tolist()]  # synced trot phases at clock 0.5
+    assert c._sway(trot, 0.55, 2.5, 1.0) == pytest.approx((0.0, 0.0), abs=1e-12)
+    crawl = [(0.3 - o) % 1.0 for o in liftoff_offsets(0.25).tolist()]
+    tx, ty = c._sway(crawl, 0.8, 1.0, 1.0)
+    assert abs(ty) > 0.01 or abs(tx) > 0.002
 
 
 def test_deterministic(world):

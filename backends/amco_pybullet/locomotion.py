@@ -15,11 +15,12 @@ Structure (vectorised over the four legs, order fl, fr, hl, hr):
   differential stride (so that the speed matches the command on soft or draggy ground), a slow integral removes
   lateral drift, a roll/pitch-rate term (IMU) shortens or lengthens the stance legs, and an integrator holds the trunk
   height above the stance feet.  Targets in the trunk frame make stiff stance legs level the trunk by themselves.
-* Crawl sway.  At crawl duty the trunk sways on a sinusoid phase-locked to the gait clock (``_sway``): laterally
-  once a cycle, away from the side whose legs swing, and fore-aft twice a cycle, back while a fore leg swings and
-  forward while a hind leg swings, so that the centre of pressure (the COM less h/g times its acceleration) stays
-  inside the support triangle of the three feet that stay down.  The sway's rate is removed from the measured
-  velocity that the speed, lateral and Raibert loops use.
+* Crawl sway.  At crawl duty the trunk sways on sinusoids phase-locked to the legs' own phases (``_sway``), so it
+  follows the legs through a gait switch and cancels out in a trot: laterally once a cycle, away from the side whose
+  legs swing, and fore-aft twice a cycle, back while a fore leg swings and forward while a hind leg swings, so that
+  the centre of pressure (the COM less h/g times its acceleration) stays inside the support triangle of the three
+  feet that stay down.  The sway's rate is removed from the measured velocity that the speed, lateral and Raibert
+  loops use.
 * Soft ground.  A foot that sank during its stance (world height at first contact minus its lowest height) swings
   that much higher on its next step, so that it comes out of its hole.
 * Joints.  Analytic leg IK, joint PD, plus a feed-forward on the stance legs, τ = Jᵀ f, with f the vertical force of
@@ -125,7 +126,7 @@ class GaitController:
     LOAD_OUT = 0.08  # ... and out before lift-off (the crawl's four-foot phase is 0.0625 of its stance)
     LOAD_FLOOR = 0.02  # the smallest load weight of a stance foot
     UNLOAD_DZ = 0.02  # m: a stance foot's target rises this much over its load ramp-out before lift-off
-    # crawl (at crawl duty): a trunk sway phase-locked to the gait clock that puts the centre of pressure inside the
+    # crawl (at crawl duty): a trunk sway phase-locked to the legs' phases that puts the centre of pressure inside the
     # support triangle of the three feet that stay down (_sway); amplitudes of the centre of pressure, m
     SWAY_Y = 0.045  # the triangle centroid's lateral offset is a third of the half-track, 0.044 m
     SWAY_X = 0.02  # (its fore-aft offset is ~0.06 m; more than 0.02 made the trunk bounce: tools/probe_terrain.py)
