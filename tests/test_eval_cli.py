@@ -97,7 +97,7 @@ def test_resume_needs_an_eval_directory(tmp_path):
 def test_ctrl_c_keeps_what_finished_and_says_how_to_resume(tmp_path):
     out = tmp_path / "eval"
     proc = subprocess.Popen(
-        [sys.executable, "-c", "from amco_cli.app.cli import main; main()", "eval", "scenarios", "--methods", "inbuilt",
+        [sys.executable, "-c", "from amco_cli.app.cli import main; main()", "eval", "scenarios", "--methods", "ganav",
          "--scenarios", "flat", "--trials", "4", "--set", "episode.time_limit_s=4", "--workers", "1",
          "--out", str(out)],
         cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,

@@ -47,8 +47,9 @@ def test_exit_codes():
 def test_navigate_stops_and_writes_its_outputs(tmp_path: Path, sig: signal.Signals):
     out = tmp_path / "run"
     # 25 m at 0.6 m/s: ≥ 40 s of simulated walking, so the signal lands mid-episode, not in the interpreter's
-    # shutdown after an early goal (there Python has restored the default handler)
-    proc = _amco("navigate", "--scenario", "flat", "--method", "inbuilt", "--goal", "25,0", "--time-limit", "120",
+    # shutdown after an early goal (there Python has restored the default handler); a method that looks, since
+    # a camera-less one (no frames rendered) walks those 40 s in a few seconds of wall time
+    proc = _amco("navigate", "--scenario", "flat", "--method", "ganav", "--goal", "25,0", "--time-limit", "120",
                  "--out", str(out))
     # the stage exists from the start; the episode is stepping a few seconds later (backend + navigator loaded)
     _wait_for(lambda: any(tmp_path.glob(".run.*.partial")), 60)
@@ -64,7 +65,7 @@ def test_navigate_stops_and_writes_its_outputs(tmp_path: Path, sig: signal.Signa
 
 def test_eval_ends_its_workers_and_keeps_what_finished(tmp_path: Path):
     out = tmp_path / "e"
-    proc = _amco("eval", "scenarios", "--methods", "inbuilt", "--scenarios", "flat", "--trials", "4", "--workers", "1",
+    proc = _amco("eval", "scenarios", "--methods", "ganav", "--scenarios", "flat", "--trials", "4", "--workers", "1",
                  "--out", str(out), "--set", "episode.time_limit_s=6")
     _wait_for(lambda: (out / "episodes.jsonl").is_file() and (out / "episodes.jsonl").read_text().count("\n") >= 1,
               180)
