@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+import signal
 import subprocess
 import sys
 from pathlib import Path
@@ -16,6 +17,17 @@ ROOT = Path(__file__).resolve().parent.parent
 SAMPLE_SCENES = ROOT / "datasets" / "sample_scenes"
 SAMPLE_PROPRIO = ROOT / "datasets" / "sim_proprio"
 DEFAULT_ELLIPSES = ROOT / "models" / "ellipses" / "default.yaml"
+
+
+@pytest.fixture(scope="session", autouse=True)
+def _sigint_raises():
+    """Ctrl-C raises KeyboardInterrupt here and in the CLIs the tests start, as in a terminal: a suite started
+    in the background (`pytest &`, nohup) inherits SIGINT ignored, and so would every child it starts, which
+    made the interrupt tests fail for the way they were launched (a child keeps a handler's disposition only
+    as SIG_DFL across exec, so Python installs its own)."""
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    yield
+    signal.signal(signal.SIGINT, previous)
 
 
 @pytest.fixture()
