@@ -29,25 +29,14 @@ plan:
   track_every: 5
   confidence: 0.95
 runs:
-- started: '2026-12-15T15:58:54'
+- started: '2026-12-15T19:26:39'
   executor: process
   workers: 2
   address: null
   to_run: 280
   skipped: 0
-  finished: '2026-12-15T16:26:48'
-  wall_s: 1674.03
-  ran: 114
-  errors: 0
-  interrupted: true
-- started: '2026-12-15T16:41:43'
-  executor: process
-  workers: 2
-  address: null
-  to_run: 166
-  skipped: 114
-  finished: '2026-12-15T17:07:06'
-  wall_s: 1522.6
-  ran: 166
+  finished: '2026-12-15T20:11:46'
+  wall_s: 2706.67
+  ran: 280
   errors: 0
   interrupted: false
