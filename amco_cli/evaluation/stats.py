@@ -211,8 +211,9 @@ def ground_of(records: list[dict[str, Any]]) -> dict[str, dict[str, Any]]:
                 a["m"] += metres
                 a["e"] += metres * epm
             a["s"] += t
-            a["sink"] += t * (_num(g, "sinkage_m") if math.isfinite(_num(g, "sinkage_m")) else 0.0)
-            a["slip"] += t * (_num(g, "slip_mps") if math.isfinite(_num(g, "slip_mps")) else 0.0)
+            sink, slip = _num(g, "sinkage_m"), _num(g, "slip_mps")
+            a["sink"] += t * (sink if math.isfinite(sink) else 0.0)
+            a["slip"] += t * (slip if math.isfinite(slip) else 0.0)
             for gait, share in (g.get("gait_share") or {}).items():
                 if isinstance(share, int | float):
                     a["share"][gait] += t * float(share)

@@ -73,7 +73,7 @@ class EpisodeResult:
     metrics: dict[str, object]
     wall_s: float
     stale_stops: int = 0
-    ground: dict[str, dict[str, object]] | None = None  # per material, from a simulator's truth (runtime/ground.py)
+    ground: dict[str, dict[str, object]] | None = None  # per region, from a simulator's truth (runtime/ground.py)
     exception: BaseException | None = field(default=None, repr=False)
 
 
@@ -121,7 +121,7 @@ def run_episode(
     last_t, last_new_wall = obs.t, time.monotonic()
     command = Command.stop()
     first = True
-    ground = GroundLog(getattr(backend, "period_s", 0.02)) if isinstance(backend, GroundTruth) else None
+    ground = GroundLog(backend.period_s) if isinstance(backend, GroundTruth) else None
     try:
         while True:
             now = time.monotonic()

@@ -16,10 +16,11 @@ from typing import Any
 import numpy as np
 
 from amco_cli.core.datatypes import GAITS
+from amco_cli.runtime.metrics import imu_energy_samples, step_lengths
 
 
 @dataclass
-class _Material:
+class _Region:
     steps: int = 0
     sinkage: float = 0.0  # Σ of the deepest foot's sinkage (m)
     slip: float = 0.0  # Σ of the mean stance-foot slip (m/s), over the steps with a stance foot slipping
@@ -32,14 +33,14 @@ class GroundLog:
 
     def __init__(self, period_s: float) -> None:
         self.period_s = float(period_s)
-        self._by: dict[str, _Material] = {}
+        self._by: dict[str, _Region] = {}
         self._region: list[str] = []  # the region of each sample, in order
 
     def add(self, truth: Any, gait: str) -> None:
         """One sample: ``truth`` has ``region`` (the patch's name) or ``terrain`` (material name) and, where
         the simulator models soil, ``foot_sinkage`` and ``foot_slip`` (4 floats each)."""
         name = getattr(truth, "region", None) or getattr(truth, "terrain", None) or "unknown"
-        m = self._by.setdefault(str(name), _Material())
+        m = self._by.setdefault(str(name), _Region())
         self._region.append(str(name))
         m.steps += 1
         m.gaits[gait] = m.gaits.get(gait, 0) + 1
@@ -60,10 +61,8 @@ class GroundLog:
         n = len(self._region)
         per: dict[str, tuple[float, float]] = {}
         if accel is not None and xy is not None and len(accel) == n == len(xy) and n > 1:
-            a = np.asarray(accel, dtype=float)
-            a = a - a.mean(axis=0)
-            energy = (a * a).sum(axis=1)
-            step = np.r_[0.0, np.hypot(*np.diff(np.asarray(xy, dtype=float), axis=0).T)]
+            energy = imu_energy_samples(accel)
+            step = np.r_[0.0, step_lengths(xy)]
             names = np.asarray(self._region)
             for name in self._by:
                 sel = names == name

@@ -23,9 +23,14 @@ class Episode:
     gait: np.ndarray | None = None  # (N,) the gait being walked at each sample (names); None: unknown
 
 
+def step_lengths(xy: np.ndarray) -> np.ndarray:
+    """(N-1,) length of each segment of a polyline (m)."""
+    return np.hypot(*np.diff(np.asarray(xy, dtype=float), axis=0).T)
+
+
 def path_length(xy: np.ndarray) -> float:
     """Length of a polyline (m)."""
-    return float(np.hypot(*np.diff(np.asarray(xy, dtype=float), axis=0).T).sum()) if len(xy) > 1 else 0.0
+    return float(step_lengths(xy).sum()) if len(xy) > 1 else 0.0
 
 
 def normalized_trajectory_length(ep: Episode) -> float:
@@ -42,9 +47,20 @@ def imu_energy_density(accel: np.ndarray | None) -> float:
     """
     if accel is None or len(accel) == 0:
         return math.nan
-    a = np.asarray(accel, dtype=float)
-    a = a - a.mean(axis=0)
+    a = _vibration(accel)
     return float((a * a).sum())
+
+
+def _vibration(accel: np.ndarray) -> np.ndarray:
+    """The IMU samples less their mean per axis (gravity out), as the IMU energy reads them."""
+    a = np.asarray(accel, dtype=float)
+    return a - a.mean(axis=0)
+
+
+def imu_energy_samples(accel: np.ndarray) -> np.ndarray:
+    """(N,) each sample's share of the IMU energy density (a_x² + a_y² + a_z², the episode's mean removed)."""
+    a = _vibration(accel)
+    return (a * a).sum(axis=1)
 
 
 def imu_energy_per_metre(accel: np.ndarray | None, xy: np.ndarray) -> float:
