@@ -203,3 +203,40 @@ def test_stance_forces_balance_the_weight_about_the_com():
     assert sum(fi * (t[1] - cy) for fi, t in zip(f, targets, strict=True)) == pytest.approx(0.0, abs=0.05)
     f4 = c._stance_forces(targets, [1.0, 1.0, 1.0, c.LOAD_FLOOR], 100.0, 0.0, 0.0)  # hr about to lift
     assert f4[3] < 5.0 and sum(f4) == pytest.approx(100.0)
+
+
+def test_switch_into_the_crawl_in_water_keeps_the_stride_in_reach():
+    """Amble at 0.2, then 0.55 m/s through water (drag 160), then the crawl at 0.2 m/s, as the planner switches: the
+    speed integral that the amble built against the drag made the crawl's 2.5× longer stride (duty / freq) reach
+    0.3 m past a foot's nominal point, and the robot pitched over 1 s later (tools/probe_switches.py, water, seed 1).
+    With the stride bounded by the leg's reach it stays upright and every stance foot stays in reach."""
+    from amco_pybullet.backend import PybulletBackend
+
+    from amco_cli.core.config import load_config
+    from amco_cli.core.datatypes import Command, Gait
+
+    scenario = {
+        "name": "water", "bounds": [-12, 32, -12, 12], "base": "water", "start": [0, 0, 0], "goal": None,
+        "time_limit_s": 1e9, "stuck_s": 4, "patches": [{"material": "water", "rect": [-12, 32, -12, 12]}],
+        "obstacles": [],
+    }
+    b = PybulletBackend(load_config(overrides=["backend.pybullet.camera_hz=0"]))
+    try:
+        o = b.reset(scenario, 1)
+        c = b.controller
+        reach = 0.0
+        switched, last = None, 0.0
+        while o.t < 6.0:
+            now = (c.clock - 1.0 / 3.0) % 1.0
+            if switched is None and o.t >= 3.0 and now < last:
+                switched = o.t
+            last = now
+            crawl = switched is not None
+            o = b.step(Command(0.2 if crawl or o.t < 2.5 else 0.55, 0.0, Gait.CRAWL if crawl else Gait.AMBLE))
+            assert b.truth().failure is None, o.t
+            if crawl:
+                reach = max(reach, *(abs(f[0] - n[0]) for f, n, s in zip(c.feet, NOMINAL_FEET, c.swing,
+                                                                          strict=True) if not s))
+        assert switched is not None and reach <= c.STRIDE_REACH + 0.03, reach
+    finally:
+        b.close()

@@ -12,8 +12,9 @@ Structure (vectorised over the four legs, order fl, fr, hl, hr):
   (forward, lateral, yaw); a swing foot goes from its lift-off point to a Raibert foothold (half the stance stride
   plus a gain times the velocity error; laterally the measured velocity) on a cycloid with a raised-cosine lift.
 * Feedback.  A PI loop on the measured forward speed and one on the yaw rate set the stride velocity and the
-  differential stride (so that the speed matches the command on soft or draggy ground), a slow integral removes
-  lateral drift, a roll/pitch-rate term (IMU) shortens or lengthens the stance legs, and an integrator holds the trunk
+  differential stride (so that the speed matches the command on soft or draggy ground), bounded by the leg's reach
+  (``STRIDE_REACH``; the speed integral stops at the bound), a slow integral removes lateral drift, a roll/pitch-rate
+  term (IMU) shortens or lengthens the stance legs, and an integrator holds the trunk
   height above the stance feet.  Targets in the trunk frame make stiff stance legs level the trunk by themselves.
 * Crawl sway.  At crawl duty the trunk sways on sinusoids phase-locked to the legs' own phases (``_sway``), so it
   follows the legs through a gait switch and cancels out in a trot: laterally once a cycle, away from the side whose
@@ -100,6 +101,7 @@ class GaitController:
     YAW_I_MAX = 0.6
     # foot placement
     K_RAIBERT = 0.05
+    STRIDE_REACH = 0.15  # m, the farthest a stance foot goes fore or aft of its nominal point (the stride's half)
     K_RAIBERT_Y = 0.03
     # attitude / height (leg-length corrections)
     K_ATT_P = 0.0  # trunk-frame targets already level the trunk through the stiff stance legs
@@ -355,6 +357,12 @@ class GaitController:
         vsy = self.i_v[1]
         ws = self.w_ref + self.K_YAW_P * ew + self.i_w
         half = 0.5 * duty / freq
+        # the leg's reach bounds the stride: |vsx|·half ≤ STRIDE_REACH, and the speed integral stops at that bound
+        vs_max = self.STRIDE_REACH / half
+        if vsx > vs_max or vsx < -vs_max:
+            lim = vs_max if vsx > 0.0 else -vs_max
+            self.i_v[0] += lim - vsx
+            vsx = lim
         rx = half * vsx + self.K_RAIBERT * (vfx - self.v_ref)  # Raibert foothold offsets
         ry = (half + self.K_RAIBERT_Y) * vfy
 
