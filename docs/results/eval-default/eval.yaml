@@ -29,14 +29,14 @@ plan:
   track_every: 5
   confidence: 0.95
 runs:
-- started: '2026-12-15T19:26:39'
+- started: '2026-12-15T20:50:38'
   executor: process
   workers: 2
   address: null
   to_run: 280
   skipped: 0
-  finished: '2026-12-15T20:11:46'
-  wall_s: 2706.67
+  finished: '2026-12-15T21:34:43'
+  wall_s: 2645.13
   ran: 280
   errors: 0
   interrupted: false
