@@ -125,7 +125,8 @@ class A1Robot:
 
     def apply_torques(self, tau_spot_order: np.ndarray) -> np.ndarray:
         """Clip to ±TORQUE_LIMIT and apply with TORQUE_CONTROL; returns the clipped torques."""
-        tau = np.clip(np.asarray(tau_spot_order, dtype=float), -TORQUE_LIMIT, TORQUE_LIMIT)
+        # np.minimum/np.maximum: np.clip's Python wrapper costs more than the clip on 12 numbers, 500 times a second
+        tau = np.minimum(np.maximum(np.asarray(tau_spot_order, dtype=float), -TORQUE_LIMIT), TORQUE_LIMIT)
         p.setJointMotorControlArray(
             self.body_id, self.joint_ids, p.TORQUE_CONTROL, forces=tau.tolist(), physicsClientId=self.client
         )

@@ -449,7 +449,7 @@ class MotorPowerModel:
     def power(self, tau: np.ndarray, dq: np.ndarray) -> float:
         """Electrical power (W) drawn for joint torques ``tau`` at joint speeds ``dq``."""
         mech = tau * dq
-        drive = float(np.clip(mech, 0, None).sum()) / self.efficiency + self.regen * float(np.clip(mech, None, 0).sum())
+        drive = float(np.maximum(mech, 0.0).sum()) / self.efficiency + self.regen * float(np.minimum(mech, 0.0).sum())
         copper = float(((tau / self.kt) ** 2).sum()) * self.winding_r
         return self.idle_w + max(drive, 0.0) + copper
 

@@ -174,14 +174,14 @@ class FootSoil:
         h, snag = cols[DRAG_H], cols[SNAG]
         swinging = ~contact & (snag > 0.0) & (zb < h)
         if swinging.any():
-            frac = np.clip(1.0 - np.maximum(zb, 0.0) / np.maximum(h, 1e-6), 0.0, 1.0)
+            frac = np.minimum(np.maximum(1.0 - np.maximum(zb, 0.0) / np.maximum(h, 1e-6), 0.0), 1.0)
             sp = np.sqrt((vxy * vxy).sum(axis=1))
             toe[:, :2] -= (snag * frac * swinging / (sp + SNAG_V0))[:, None] * vxy
         # drag of stems, water or mud on the lower leg, by how deep the leg is inside it
         leg = np.zeros((self.n, 3))
         drag = cols[DRAG]
         if drag.any():
-            depth = np.clip(h - zb, 0.0, LEG_IN_CANOPY_MAX)
+            depth = np.minimum(np.maximum(h - zb, 0.0), LEG_IN_CANOPY_MAX)  # (np.clip's wrapper: 10 µs a call)
             leg[:, :2] = -(drag * depth)[:, None] * vxy
         self.loaded = contact
         self.normal = fn

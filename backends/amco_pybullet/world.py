@@ -372,8 +372,9 @@ class World:
         """Region id at world points (the base region outside every patch and the bounds)."""
         x0, _, y0, _ = self.scenario.bounds
         c = self.scenario.cell_m
-        i = np.clip(((np.asarray(x) - x0) / c).astype(int), 0, self.nx - 1)
-        j = np.clip(((np.asarray(y) - y0) / c).astype(int), 0, self.ny - 1)
+        # np.minimum/np.maximum, not np.clip: this runs every physics step, and np.clip's wrapper costs 10 µs a call
+        i = np.minimum(np.maximum(((np.asarray(x) - x0) / c).astype(int), 0), self.nx - 1)
+        j = np.minimum(np.maximum(((np.asarray(y) - y0) / c).astype(int), 0), self.ny - 1)
         return self.grid[i, j]
 
     def soil_at(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
