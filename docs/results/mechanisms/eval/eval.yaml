@@ -29,14 +29,14 @@ plan:
   track_every: 5
   confidence: 0.95
 runs:
-- started: '2026-12-15T18:38:56'
+- started: '2026-12-15T21:36:22'
   executor: process
   workers: 2
   address: null
   to_run: 280
   skipped: 0
-  finished: '2026-12-15T19:26:29'
-  wall_s: 2852.91
+  finished: '2026-12-15T22:34:56'
+  wall_s: 3513.95
   ran: 280
   errors: 0
   interrupted: false
