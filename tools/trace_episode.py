@@ -40,13 +40,12 @@ def main() -> None:
         if obs.t >= args.t_from:
             c, st = sim.controller, sim.robot.read_state()
             roll, pitch, _ = p.getEulerFromQuaternion(st.base_quat)
-            vsx = c.v_ref + c.K_SPEED_P * (c.v_ref - c.v_f[0]) + c.i_v[0]
             swing = "".join("S" if s else "." for s in c.swing)
             contact = "".join("c" if x else "-" for x in st.foot_contact)
             feet = " ".join(f"{f[0]:+.2f}" for f in c.feet)
             sink = " ".join(f"{s * 100:.0f}" for s in sim.soil.sinkage)
             print(f"{obs.t:6.2f} x {obs.pose[0]:.2f} | {cmd.gait.value} {cmd.v:.2f} {cmd.omega:+.2f} "
-                  f"| v {c.v_f[0]:+.2f} i {c.i_v[0]:+.2f} vs {vsx:.2f} "
+                  f"| v {c.v_f[0]:+.2f} i {c.i_v[0]:+.2f} vs {c.stride_v:.2f} "
                   f"| f {c.freq:.2f} d {c.duty:.2f} {swing} {contact} | x {feet} "
                   f"| sink {sink} | h {c.h_meas:.3f} | roll {math.degrees(roll):+.0f} pitch {math.degrees(pitch):+.0f}")
         return obs

@@ -101,8 +101,10 @@ class GaitController:
     YAW_I_MAX = 0.6
     # foot placement
     K_RAIBERT = 0.05
-    STRIDE_REACH = 0.15  # m, the farthest a stance foot goes fore or aft of its nominal point (the stride's half)
     K_RAIBERT_Y = 0.03
+    # m, the farthest a stance foot goes fore or aft of its nominal point (the stride's half). An assumption: half the
+    # A1 leg's horizontal reach at the standing height, √(0.4² − 0.27²) = 0.295 m (docs/scenarios.md)
+    STRIDE_REACH = 0.15
     # attitude / height (leg-length corrections)
     K_ATT_P = 0.0  # trunk-frame targets already level the trunk through the stiff stance legs
     K_ATT_I = 0.0
@@ -167,6 +169,7 @@ class GaitController:
         self.i_v = [0.0, 0.0]
         self.i_w = 0.0
         self.i_att = [0.0, 0.0]
+        self.stride_v = 0.0  # the forward stride velocity of the last step (m/s), after the reach bound
         self.i_h = 0.0
         self.h_meas = BODY_HEIGHT
         self.shift = [0.0, 0.0]
@@ -359,10 +362,9 @@ class GaitController:
         half = 0.5 * duty / freq
         # the leg's reach bounds the stride: |vsx|·half ≤ STRIDE_REACH, and the speed integral stops at that bound
         vs_max = self.STRIDE_REACH / half
-        if vsx > vs_max or vsx < -vs_max:
-            lim = vs_max if vsx > 0.0 else -vs_max
-            self.i_v[0] += lim - vsx
-            vsx = lim
+        lim = _clip(vsx, -vs_max, vs_max)
+        self.i_v[0] += lim - vsx
+        self.stride_v = vsx = lim
         rx = half * vsx + self.K_RAIBERT * (vfx - self.v_ref)  # Raibert foothold offsets
         ry = (half + self.K_RAIBERT_Y) * vfy
 

@@ -181,7 +181,7 @@ class FootSoil:
         leg = np.zeros((self.n, 3))
         drag = cols[DRAG]
         if drag.any():
-            depth = np.minimum(np.maximum(h - zb, 0.0), LEG_IN_CANOPY_MAX)  # (np.clip's wrapper: 10 µs a call)
+            depth = np.minimum(np.maximum(h - zb, 0.0), LEG_IN_CANOPY_MAX)  # (np.clip's wrapper: ~2 µs a call)
             leg[:, :2] = -(drag * depth)[:, None] * vxy
         self.loaded = contact
         self.normal = fn

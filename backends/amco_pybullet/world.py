@@ -372,7 +372,7 @@ class World:
         """Region id at world points (the base region outside every patch and the bounds)."""
         x0, _, y0, _ = self.scenario.bounds
         c = self.scenario.cell_m
-        # np.minimum/np.maximum, not np.clip: this runs every physics step, and np.clip's wrapper costs 10 µs a call
+        # np.minimum/np.maximum, not np.clip: this runs every physics step, and np.clip's wrapper costs ~2 µs a call
         i = np.minimum(np.maximum(((np.asarray(x) - x0) / c).astype(int), 0), self.nx - 1)
         j = np.minimum(np.maximum(((np.asarray(y) - y0) / c).astype(int), 0), self.ny - 1)
         return self.grid[i, j]
