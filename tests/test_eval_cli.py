@@ -9,7 +9,9 @@ import subprocess
 import sys
 import time
 
+import numpy
 import pytest
+import yaml
 
 from .conftest import ROOT, run_amco
 from .test_cli import one_line_error
@@ -35,6 +37,8 @@ def check_outputs(out, executor: str) -> list[dict]:
     report = (out / "report.md").read_text()
     assert "## two_patch" in report and "(figures/two_patch.png)" in report and "Quick run" in report
     assert f"{executor} × 2 ran 2" in report
+    sw = yaml.safe_load((out / "eval.yaml").read_text())["runs"][-1]["software"]
+    assert sw["numpy"] == numpy.__version__ and sw["pybullet"] and sw["scikit-learn"]  # what produced the episodes
     assert (out / "figures" / "two_patch.png").stat().st_size > 10_000
     assert not list(out.glob(".*.tmp*"))
     return recs

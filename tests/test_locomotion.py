@@ -240,3 +240,51 @@ def test_switch_into_the_crawl_in_water_keeps_the_stride_in_reach():
         assert switched is not None and reach <= c.STRIDE_REACH + 0.03, reach
     finally:
         b.close()
+
+
+def _swing_overlap_after_a_switch(c: GaitController) -> tuple[int, list[tuple[float, float]]]:
+    """Trot at 0.6 m/s for 2 s, then the crawl at 0.2 m/s for 4 s, on a still standing state (the legs' clock and
+    phases do not read the state); returns the most legs that swing at once while the crawl's sway is in (duty ≥
+    0.75) and the (sync error, frequency change) of every step of the switch."""
+    from amco_pybullet.robot import RobotState
+
+    st = RobotState(q=STAND_Q.copy(), base_pos=np.array([0.0, 0.0, 0.27]), foot_contact=np.ones(4, dtype=bool))
+    most, steps = 0, []
+    for k in range(int(6.0 / c.dt)):
+        crawl = k * c.dt >= 2.0
+        err, f0 = c.sync_err, c.freq
+        c.torques(k * c.dt, st, 0.2 if crawl else 0.6, 0.0, "crawl" if crawl else "trot")
+        if crawl:
+            steps.append((err, c.freq - f0))
+            if c.duty >= 0.75:
+                most = max(most, sum(c.swing))
+    return most, steps
+
+
+def test_a_switch_into_the_crawl_resequences_the_legs_before_it_slows(monkeypatch):
+    """The crawl's slow steps start only once the legs follow the crawl's sequence: the step frequency holds while
+    any leg is more than SYNC_TOL of a cycle off the new offsets. Lowering it at once (the old ramp) left a trot's
+    diagonal pair swinging together at 1.3 Hz with the crawl's sway already in, and RFC fell in scenario4's deep mud
+    on 5 of 10 seeds about 1 s after its trot → crawl switch (docs/scenarios.md)."""
+    c = GaitController()
+    most, steps = _swing_overlap_after_a_switch(c)
+    assert most == 1
+    assert all(df >= 0.0 for err, df in steps if err > c.SYNC_TOL)
+    assert c.freq == pytest.approx(1.0) and c.sync_err < c.SYNC_TOL  # it does reach the crawl
+    monkeypatch.setattr(GaitController, "SYNC_TOL", 0.0)
+    assert _swing_overlap_after_a_switch(GaitController())[0] == 2  # the old ramp: two legs swing in the crawl
+
+
+def test_rfc_switches_into_the_crawl_in_deep_mud_and_reaches_the_goal():
+    """The eval's own episode that first showed the defect (RFC, scenario4, seed 3: it fell in the deep mud 1 s after
+    its trot → crawl switch); with the legs re-sequenced before the crawl slows down it crawls on to the goal."""
+    from amco_cli.evaluation.executors import EpisodeRunner
+    from amco_cli.evaluation.plan import EpisodeSpec, EvalPlan
+
+    runner = EpisodeRunner(EvalPlan(methods=["rfc"], scenarios=["scenario4"], seeds=[3]))
+    try:
+        rec = runner.run(EpisodeSpec("rfc", "scenario4", 3))
+    finally:
+        runner.close()
+    assert rec["error"] is None and rec["failure"] is None and rec["success"], rec["failure"]
+    assert rec["ground"]["deep-mud"]["gait_share"]["crawl"] > 0.2  # it did crawl there

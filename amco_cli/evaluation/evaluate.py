@@ -39,7 +39,15 @@ from amco_cli.evaluation.plan import (
     make_plan,
     resume_plan,
 )
-from amco_cli.evaluation.records import EPISODES, EpisodeLog, done_keys, latest_records, read_episodes, record_key
+from amco_cli.evaluation.records import (
+    EPISODES,
+    EpisodeLog,
+    done_keys,
+    latest_records,
+    read_episodes,
+    record_key,
+    software,
+)
 
 __all__ = [
     "EPISODES",
@@ -115,7 +123,7 @@ def _run_eval(
     run_info: dict[str, Any] = {
         "started": datetime.now().isoformat(timespec="seconds"), "executor": executor,
         "workers": 1 if executor == "inline" else ((workers or "all CPUs") if executor == "ray" else n_workers),
-        "address": address, "to_run": len(todo), "skipped": skipped,
+        "address": address, "to_run": len(todo), "skipped": skipped, "software": software(),
     }
     _write_plan(out_dir, plan, [*runs, run_info])
     counts = {"ran": 0, "errors": 0}

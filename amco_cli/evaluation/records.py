@@ -10,8 +10,11 @@ import contextlib
 import json
 import math
 import os
+import platform
 import socket
+import subprocess
 from datetime import datetime
+from importlib import metadata
 from pathlib import Path
 from typing import Any
 
@@ -146,3 +149,28 @@ def episode_record(spec: EpisodeSpec, result: Any, track_every: int, time_limit_
         "hash_seed": os.environ.get("PYTHONHASHSEED"),  # "0" in workers: the episode is reproducible
         "finished": datetime.now().isoformat(timespec="seconds"),
     }
+
+
+# the packages whose numerics an episode goes through (physics, arrays, the random forest, the networks, images)
+SOFTWARE_PACKAGES = ("amco", "numpy", "pybullet", "scikit-learn", "torch", "opencv-python-headless")
+
+
+def software() -> dict[str, Any]:
+    """The commit and package versions an eval ran on: the same seed can walk differently on another build (RFC's
+    random forest did between two machines), so a result names what produced it."""
+    try:
+        out = subprocess.run(["git", "rev-parse", "--short=12", "HEAD"], cwd=Path(__file__).resolve().parent,
+                             capture_output=True, text=True, timeout=5, check=False)
+        commit = out.stdout.strip() or None
+        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"],
+                               cwd=Path(__file__).resolve().parent, capture_output=True, text=True, timeout=5,
+                               check=False).stdout.strip()
+    except (OSError, subprocess.SubprocessError):  # no git, or not a checkout (an installed wheel)
+        commit, dirty = None, ""
+    versions: dict[str, Any] = {"python": platform.python_version()}
+    for name in SOFTWARE_PACKAGES:
+        try:
+            versions[name] = metadata.version(name)
+        except metadata.PackageNotFoundError:
+            versions[name] = None
+    return {"commit": commit, "modified": bool(dirty), **versions, "machine": platform.machine()}

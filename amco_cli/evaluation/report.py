@@ -134,6 +134,9 @@ def ablation_table(rows: list[Row]) -> str | None:
 
 def _run_text(x: dict[str, Any]) -> str:
     text = f"{x.get('executor')} × {x.get('workers')} ran {x.get('ran', 0)} in {float(x.get('wall_s') or 0):.0f} s"
+    sw = x.get("software") or {}
+    if sw.get("commit"):
+        text += f" on {sw['commit']}{' (modified)' if sw.get('modified') else ''}"
     return text + (" (interrupted)" if x.get("interrupted") else "")
 
 

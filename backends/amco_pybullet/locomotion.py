@@ -141,6 +141,9 @@ class GaitController:
     # soft ground: a foot that sank during its stance lifts higher by this fraction of its sinkage
     K_SINK_LIFT = 1.0
     SINK_LIFT_MAX = 0.06
+    # a switch lowers the step frequency only once every leg's phase is within SYNC_TOL (cycles) of the new gait's
+    # offsets: re-sequencing the legs at 1 Hz left a trot's diagonal pair in the crawl's first steps (an assumption)
+    SYNC_TOL = 0.05
     # filters and ramps
     VEL_FILTER_TAU = 0.05
     RATE_FILTER_TAU = 0.01
@@ -178,6 +181,7 @@ class GaitController:
         self.z_td = [None] * 4  # world height of each stance foot at its first contact
         self.sink = [0.0] * 4  # how far each stance foot sank since then (m)
         self.lift_extra = [0.0] * 4  # extra swing height of each leg (m)
+        self.sync_err = 0.0  # the largest phase error of a leg against the gait's offsets, last step (cycles)
         self.started = False
         self.q_des = np.zeros(12)
 
@@ -337,7 +341,8 @@ class GaitController:
         if not self.gait:
             self._start_gait(gait)
         self.gait = gait
-        self.freq += _clip(prm["freq"] - self.freq, -self.FREQ_RATE * dt, self.FREQ_RATE * dt)
+        f_down = 0.0 if self.SYNC_TOL > 0.0 and self.sync_err > self.SYNC_TOL else -self.FREQ_RATE * dt
+        self.freq += _clip(prm["freq"] - self.freq, f_down, self.FREQ_RATE * dt)
         self.duty += _clip(prm["duty"] - self.duty, -self.DUTY_RATE * dt, self.DUTY_RATE * dt)
         self.lift += _clip(prm["lift"] - self.lift, -self.LIFT_RATE * dt, self.LIFT_RATE * dt)
         freq, duty = self.freq, self.duty
@@ -410,8 +415,10 @@ class GaitController:
         targets = [None] * 4
         load_w = [0.0] * 4
         inv_lin, inv_lout = 1.0 / self.LOAD_IN, 1.0 / self.LOAD_OUT
+        e_max = 0.0
         for i in range(4):
             err = (clock - offsets[i] - phase[i] + 0.5) % 1.0 - 0.5
+            e_max = err if err > e_max else (-err if -err > e_max else e_max)
             ph = phase[i] + fdt * (1.0 + _clip(sync * err, -0.5, 0.5))
             foot = feet[i]
             if ph >= 1.0:  # lift-off
@@ -454,6 +461,7 @@ class GaitController:
                 csum += ws_i
                 cx += ws_i * fx
                 cy_ += ws_i * fy
+        self.sync_err = e_max
         # --- crawl: trunk over the support triangle of the three feet that stay down while the next leg swings
         sh = self.shift
         c_sh = dt / (self.SHIFT_TAU + dt)
