@@ -39,6 +39,7 @@ def check_outputs(out, executor: str) -> list[dict]:
     assert f"{executor} × 2 ran 2" in report
     sw = yaml.safe_load((out / "eval.yaml").read_text())["runs"][-1]["software"]
     assert sw["numpy"] == numpy.__version__ and sw["pybullet"] and sw["scikit-learn"]  # what produced the episodes
+    assert isinstance(sw["modified"], list)
     assert (out / "figures" / "two_patch.png").stat().st_size > 10_000
     assert not list(out.glob(".*.tmp*"))
     return recs

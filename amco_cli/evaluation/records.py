@@ -164,13 +164,15 @@ def software() -> dict[str, Any]:
         commit = out.stdout.strip() or None
         dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"],
                                cwd=Path(__file__).resolve().parent, capture_output=True, text=True, timeout=5,
-                               check=False).stdout.strip()
+                               check=False).stdout.splitlines()
     except (OSError, subprocess.SubprocessError):  # no git, or not a checkout (an installed wheel)
-        commit, dirty = None, ""
+        commit, dirty = None, []
     versions: dict[str, Any] = {"python": platform.python_version()}
     for name in SOFTWARE_PACKAGES:
         try:
             versions[name] = metadata.version(name)
         except metadata.PackageNotFoundError:
             versions[name] = None
-    return {"commit": commit, "modified": bool(dirty), **versions, "machine": platform.machine()}
+    # the tracked files that differ from the commit (docs edited during a run are not a code change)
+    modified = sorted(line[3:] for line in dirty if len(line) > 3)
+    return {"commit": commit, "modified": modified, **versions, "machine": platform.machine()}

@@ -136,7 +136,9 @@ def _run_text(x: dict[str, Any]) -> str:
     text = f"{x.get('executor')} × {x.get('workers')} ran {x.get('ran', 0)} in {float(x.get('wall_s') or 0):.0f} s"
     sw = x.get("software") or {}
     if sw.get("commit"):
-        text += f" on {sw['commit']}{' (modified)' if sw.get('modified') else ''}"
+        mod = sw.get("modified")
+        n_mod = len(mod) if isinstance(mod, list) else int(bool(mod))
+        text += f" on {sw['commit']}" + (f" ({n_mod} tracked files modified)" if n_mod else "")
     return text + (" (interrupted)" if x.get("interrupted") else "")
 
 
