@@ -9,7 +9,15 @@ import pybullet as p
 import pybullet_data
 import pytest
 from amco_pybullet.locomotion import NOMINAL_FEET, GaitController, liftoff_offsets
-from amco_pybullet.robot import SPOT_ORDER, STAND_Q, TIME_STEP, TORQUE_LIMIT, A1Robot, configure_physics
+from amco_pybullet.robot import (
+    SPOT_ORDER,
+    STAND_Q,
+    TIME_STEP,
+    TORQUE_LIMIT,
+    A1Robot,
+    RobotState,
+    configure_physics,
+)
 
 COMMANDS = {"trot": 0.5, "amble": 0.4, "crawl": 0.2}
 
@@ -246,8 +254,6 @@ def _swing_overlap_after_a_switch(c: GaitController) -> tuple[int, list[tuple[fl
     """Trot at 0.6 m/s for 2 s, then the crawl at 0.2 m/s for 4 s, on a still standing state (the legs' clock and
     phases do not read the state); returns the most legs that swing at once while the crawl's sway is in (duty ≥
     0.75) and the (sync error, frequency change) of every step of the switch."""
-    from amco_pybullet.robot import RobotState
-
     st = RobotState(q=STAND_Q.copy(), base_pos=np.array([0.0, 0.0, 0.27]), foot_contact=np.ones(4, dtype=bool))
     most, steps = 0, []
     for k in range(int(6.0 / c.dt)):

@@ -155,16 +155,19 @@ def episode_record(spec: EpisodeSpec, result: Any, track_every: int, time_limit_
 SOFTWARE_PACKAGES = ("amco", "numpy", "pybullet", "scikit-learn", "torch", "opencv-python-headless")
 
 
+def _git(*args: str) -> str:
+    """stdout of a git command in this package's checkout ('' where it fails)."""
+    out = subprocess.run(["git", *args], cwd=Path(__file__).resolve().parent, capture_output=True, text=True,
+                         timeout=5, check=False)
+    return out.stdout
+
+
 def software() -> dict[str, Any]:
     """The commit and package versions an eval ran on: the same seed can walk differently on another build (RFC's
     random forest did between two machines), so a result names what produced it."""
     try:
-        out = subprocess.run(["git", "rev-parse", "--short=12", "HEAD"], cwd=Path(__file__).resolve().parent,
-                             capture_output=True, text=True, timeout=5, check=False)
-        commit = out.stdout.strip() or None
-        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"],
-                               cwd=Path(__file__).resolve().parent, capture_output=True, text=True, timeout=5,
-                               check=False).stdout.splitlines()
+        commit = _git("rev-parse", "--short=12", "HEAD").strip() or None
+        dirty = _git("status", "--porcelain", "--untracked-files=no").splitlines()
     except (OSError, subprocess.SubprocessError):  # no git, or not a checkout (an installed wheel)
         commit, dirty = None, []
     versions: dict[str, Any] = {"python": platform.python_version()}

@@ -418,7 +418,9 @@ class GaitController:
         e_max = 0.0
         for i in range(4):
             err = (clock - offsets[i] - phase[i] + 0.5) % 1.0 - 0.5
-            e_max = err if err > e_max else (-err if -err > e_max else e_max)
+            a_err = -err if err < 0.0 else err
+            if a_err > e_max:
+                e_max = a_err
             ph = phase[i] + fdt * (1.0 + _clip(sync * err, -0.5, 0.5))
             foot = feet[i]
             if ph >= 1.0:  # lift-off
