@@ -294,3 +294,43 @@ def test_rfc_switches_into_the_crawl_in_deep_mud_and_reaches_the_goal():
         runner.close()
     assert rec["error"] is None and rec["failure"] is None and rec["success"], rec["failure"]
     assert rec["ground"]["deep-mud"]["gait_share"]["crawl"] > 0.2  # it did crawl there
+
+
+def _crawl_across_sand_into_grass(seconds: float) -> tuple[float, float, str | None]:
+    """Crawl at 0.2 m/s from dry sand onto grass (the edge at x = 1 m, the grass's stems off, so only the ground
+    differs); returns (x reached, the largest |roll| in degrees, the failure)."""
+    from amco_pybullet.backend import PybulletBackend
+
+    from amco_cli.app.collect import _heading_hold
+    from amco_cli.core.config import load_config
+    from amco_cli.core.datatypes import Command, Gait
+
+    scenario = {
+        "name": "sand-grass", "bounds": [-3, 12, -4, 4], "base": "sand", "start": [0, 0, 0], "goal": None,
+        "time_limit_s": 1e9, "stuck_s": 100, "obstacles": [],
+        "patches": [{"material": "sand", "rect": [-3, 1.0, -4, 4]},
+                    {"material": "grass", "rect": [1.0, 12, -4, 4], "physics": {"drag": 0.0, "snag": 0.0}}],
+    }
+    b = PybulletBackend(load_config(overrides=["backend.pybullet.camera_hz=0"]))
+    try:
+        o = b.reset(scenario, 1)
+        roll_max, failure = 0.0, None
+        while o.t < seconds and failure is None:
+            o = b.step(Command(0.2, _heading_hold(o), Gait.CRAWL))
+            roll = p.getEulerFromQuaternion(b.robot.read_state().base_quat)[0]
+            roll_max = max(roll_max, abs(math.degrees(roll)))
+            failure = b.truth().failure
+        return float(o.pose[0]), roll_max, failure
+    finally:
+        b.close()
+
+
+@pytest.mark.xfail(strict=True, reason="open defect, docs/scenarios.md: a crawl leaving sand for grass falls")
+def test_crawl_crosses_from_sand_onto_grass():
+    """Hind feet sunk 4–5 cm in sand while the fore feet stand on the grass's firm soil tilt the plane of the stance
+    feet; with every foot target in the trunk frame a landing fore foot is left above the grass, the next leg lifts
+    onto a diagonal, and the crawl rolls over (ProNav and RFC, mech_gait seed 1, x ≈ 13.7 m; here seed 1 of a short
+    course, which fell at 8.1 s). Strict: once the defect is fixed this passes, and the mark must go."""
+    x, roll_max, failure = _crawl_across_sand_into_grass(10.0)
+    assert failure is None and x > 1.6, (failure, x)  # the hind feet are on the grass too
+    assert roll_max < 8.0, roll_max
