@@ -325,12 +325,34 @@ def _crawl_across_sand_into_grass(seconds: float) -> tuple[float, float, str | N
         b.close()
 
 
-@pytest.mark.xfail(strict=True, reason="open defect, docs/scenarios.md: a crawl leaving sand for grass falls")
+def test_the_attitude_term_levels_the_crawl_only():
+    """K_ATT_P_STATIC acts at crawl duty alone: on a trunk pitched 3° the crawl's fore and hind legs change length
+    by K·θ·0.183 m in opposite directions (2 · 0.0524 · 0.183 = 1.92 cm, within 5 %: the leg's length from its knee
+    angle also sees the hip's offsets); the trot's targets do not move."""
+    from amco_pybullet.robot import CALF_LENGTH, THIGH_LENGTH
+
+    th = math.radians(3.0)
+    st = RobotState(q=STAND_Q.copy(), base_pos=np.array([0.0, 0.0, 0.27]), foot_contact=np.ones(4, dtype=bool),
+                    base_quat=np.array([0.0, math.sin(th / 2.0), 0.0, math.cos(th / 2.0)]))
+    knees = {}
+    for gait in ("trot", "crawl"):
+        for k in (0.0, 2.0):
+            c = GaitController()
+            c.K_ATT_P_STATIC = k
+            c.torques(0.0, st, 0.0, 0.0, gait)
+            knees[gait, k] = c.q_des[2::3].copy()
+    assert np.array_equal(knees["trot", 0.0], knees["trot", 2.0])
+    length = {k: np.sqrt(THIGH_LENGTH**2 + CALF_LENGTH**2 + 2 * THIGH_LENGTH * CALF_LENGTH * np.cos(knees["crawl", k]))
+              for k in (0.0, 2.0)}
+    expect = 2.0 * th * NOMINAL_FEET[:, 0]  # fore +, hind −
+    assert length[2.0] - length[0.0] == pytest.approx(expect, rel=0.05)
+
+
 def test_crawl_crosses_from_sand_onto_grass():
     """Hind feet sunk 4–5 cm in sand while the fore feet stand on the grass's firm soil tilt the plane of the stance
     feet; with every foot target in the trunk frame a landing fore foot is left above the grass, the next leg lifts
     onto a diagonal, and the crawl rolls over (ProNav and RFC, mech_gait seed 1, x ≈ 13.7 m; here seed 1 of a short
-    course, which fell at 8.1 s). Strict: once the defect is fixed this passes, and the mark must go."""
+    course, which fell at 8.1 s, before the crawl's proportional attitude term, K_ATT_P_STATIC)."""
     x, roll_max, failure = _crawl_across_sand_into_grass(10.0)
     assert failure is None and x > 1.6, (failure, x)  # the hind feet are on the grass too
     assert roll_max < 8.0, roll_max

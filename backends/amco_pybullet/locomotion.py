@@ -15,7 +15,9 @@ Structure (vectorised over the four legs, order fl, fr, hl, hr):
   differential stride (so that the speed matches the command on soft or draggy ground), bounded by the leg's reach
   (``STRIDE_REACH``; the speed integral stops at the bound), a slow integral removes lateral drift, a roll/pitch-rate
   term (IMU) shortens or lengthens the stance legs, and an integrator holds the trunk
-  height above the stance feet.  Targets in the trunk frame make stiff stance legs level the trunk by themselves.
+  height above the stance feet.  Targets in the trunk frame make stiff stance legs hold the trunk parallel to the
+  stance feet's plane; at crawl duty a proportional roll/pitch term also levels it against gravity, so that a trunk
+  over feet at different depths still lands its swing foot on the ground.
 * Crawl sway.  At crawl duty the trunk sways on sinusoids phase-locked to the legs' own phases (``_sway``), so it
   follows the legs through a gait switch and cancels out in a trot: laterally once a cycle, away from the side whose
   legs swing, and fore-aft twice a cycle, back while a fore leg swings and forward while a hind leg swings, so that
@@ -29,7 +31,8 @@ Structure (vectorised over the four legs, order fl, fr, hl, hr):
   about the whole robot's COM that the sway's acceleration needs, each foot weighted by a load ramp that vanishes
   at touch-down and lift-off (three feet down: the static share of a three-legged stance).  Over the same ramp a
   leaving foot's target rises by ``UNLOAD_DZ``, so that the position-controlled leg gives its load to the others
-  before it lifts.  The same laws for every gait; only the sway is tied to the crawl's duty.
+  before it lifts.  The same laws for every gait; only the sway and the attitude's proportional term are tied to
+  the crawl's duty.
 
 The ``t`` argument of :meth:`GaitController.torques` is accepted for the interface; the controller keeps its own
 clock, advanced by ``control_dt`` per call, which keeps it deterministic.
@@ -107,6 +110,13 @@ class GaitController:
     STRIDE_REACH = 0.15
     # attitude / height (leg-length corrections)
     K_ATT_P = 0.0  # trunk-frame targets already level the trunk through the stiff stance legs
+    # at crawl duty (blended in with the sway's crawl weight): each leg changes length by this gain × the roll / pitch
+    # angle × its lever arm, so that a trunk over stance feet at different depths (hind feet in sand, fore feet on
+    # firm grass) tilts a third of their plane's tilt, θ = α / (1 + K), and a landing foot reaches the ground. Only
+    # in the static gait, where three feet always carry the trunk: in the trot and the amble the same term rocked
+    # the trunk on its two-foot support (falls, or 1.3-3.3× the IMU variance; docs/scenarios.md). 2.0 is an
+    # assumption: 1.5 crossed the sand's edge with 7.9° of roll, 1.0 fell there
+    K_ATT_P_STATIC = 2.0
     K_ATT_I = 0.0
     K_ATT_D = 0.08
     ATT_I_MAX = 0.25
@@ -396,8 +406,9 @@ class GaitController:
         if self.K_ATT_I:
             self.i_att[0] = _clip(self.i_att[0] + self.K_ATT_I * roll * dt, -self.ATT_I_MAX, self.ATT_I_MAX)
             self.i_att[1] = _clip(self.i_att[1] + self.K_ATT_I * pitch * dt, -self.ATT_I_MAX, self.ATT_I_MAX)
-        c_roll = self.K_ATT_P * roll + self.i_att[0] + self.K_ATT_D * rate_f[0]
-        c_pitch = self.K_ATT_P * pitch + self.i_att[1] + self.K_ATT_D * rate_f[1]
+        k_att = self.K_ATT_P + self.K_ATT_P_STATIC * crawl_w
+        c_roll = k_att * roll + self.i_att[0] + self.K_ATT_D * rate_f[0]
+        c_pitch = k_att * pitch + self.i_att[1] + self.K_ATT_D * rate_f[1]
         z0 = -(h_ref + self.i_h)
         lift = self.lift
 
