@@ -170,8 +170,10 @@ def test_sinkage_per_gait_orders_as_per_foot_pressure(sim):
     runs = ((Gait.TROT, 0.4), (Gait.AMBLE, 0.4), (Gait.CRAWL, 0.2))
     stats = {g.value: walk_stats(sim, "terrain:sand", g, v) for g, v in runs}
     # the crawl stands on three feet while one swings: less peak load per footprint than the trot's diagonal
-    # pairs, so shallower footprints (before its stance force distribution and sway: 73 N vs 57 N, 5.0 vs 4.0 cm)
-    assert stats["crawl"]["load"] < 0.97 * stats["trot"]["load"], stats
+    # pairs, so shallower footprints (before its stance force distribution and sway: 73 N vs 57 N, 5.0 vs 4.0 cm;
+    # with them 53.8 vs 58.7 N; the crawl's attitude term, K_ATT_P_STATIC, raised it to 57.4 N, 4.08 vs 4.16 cm:
+    # docs/scenarios.md)
+    assert stats["crawl"]["load"] < stats["trot"]["load"], stats
     assert stats["crawl"]["sink"] < stats["trot"]["sink"], stats
     pairs = [(a, b) for a in stats for b in stats if a < b and abs(stats[a]["load"] - stats[b]["load"]) > 2.0]
     assert pairs, stats  # some gaits load their feet differently
