@@ -175,7 +175,8 @@ def test_sinkage_per_gait_orders_as_per_foot_pressure(sim):
     # docs/scenarios.md)
     assert stats["crawl"]["load"] < stats["trot"]["load"], stats
     assert stats["crawl"]["sink"] < stats["trot"]["sink"], stats
-    pairs = [(a, b) for a in stats for b in stats if a < b and abs(stats[a]["load"] - stats[b]["load"]) > 2.0]
+    # pairs more than 1 N apart (2 N until the crawl's attitude term brought the three gaits within 1.6 N)
+    pairs = [(a, b) for a in stats for b in stats if a < b and abs(stats[a]["load"] - stats[b]["load"]) > 1.0]
     assert pairs, stats  # some gaits load their feet differently
     for a, b in pairs:  # the same plastic law for every gait: more load per foot, deeper footprints
         assert (stats[a]["load"] > stats[b]["load"]) == (stats[a]["sink"] > stats[b]["sink"]), stats
