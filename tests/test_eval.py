@@ -13,7 +13,7 @@ from amco_cli.evaluation import evaluate as ev
 from amco_cli.evaluation import executors
 from amco_cli.evaluation.evaluate import EpisodeLog, EpisodeSpec, EvalPlan, done_keys, read_episodes, run_eval
 from amco_cli.evaluation.findings import findings, scenario_traits
-from amco_cli.evaluation.report import write_all
+from amco_cli.evaluation.report import _seed_list, write_all
 from amco_cli.evaluation.stats import aggregate, results_csv, t_interval, wilson_interval
 
 
@@ -218,6 +218,31 @@ def test_report_words_follow_the_numbers(tmp_path):
     assert "below Inbuilt (10/10)" in s1 and "AMCO's failures: 5 sunk" in s1 and "**disagrees**" in s1
     assert "**10/10 = 100 % [72 %, 100 %]**" in s1  # the best success rate in bold
     assert "Agreement with the paper's shape" in report
+
+
+def test_a_stopped_eval_is_reported_on_the_seeds_every_method_ran(tmp_path):
+    # seeds 0–1 complete, seed 2 has amco only (its ganav episode was running when the eval stopped), 3 not run
+    plan = EvalPlan(["amco", "ganav"], ["flat"], [0, 1, 2, 3])
+    out = tmp_path / "e"
+    out.mkdir()
+    log = EpisodeLog(out / "episodes.jsonl")
+    for r in [rec("amco", "flat", 0, imu=100.0), rec("ganav", "flat", 0, imu=200.0),
+              rec("amco", "flat", 1, imu=110.0), rec("ganav", "flat", 1, imu=210.0, error="RuntimeError: x"),
+              rec("amco", "flat", 2, imu=900.0)]:
+        log.append(r)
+    log.close()
+    rows = {r.method: r for r in write_all(out, plan, [{"executor": "inline", "ran": 5, "wall_s": 3.0}], figures=False)}
+    assert rows["amco"].n == 2 and rows["amco"].metrics["imu_energy_density"].mean == 105.0  # seed 2's 900 left out
+    assert rows["ganav"].n == 1 and rows["ganav"].errors == 1  # an episode that raised still completes its seed
+    report = (out / "report.md").read_text()
+    assert ("the tables are over the 2 of 4 seeds on which every method ran every scenario (seeds 0–1)" in report
+            and "left out of them: 1 record of seed 2 (kept in episodes.jsonl); seed 3 not run" in report)
+    assert len(read_episodes(out / "episodes.jsonl")) == 5  # nothing is removed from the records
+    # a complete eval, or one that has no complete seed yet, says nothing of the kind
+    plan2 = EvalPlan(["amco", "ganav"], ["flat"], [0, 1])
+    write_all(out, plan2, [], figures=False)
+    assert "stopped part-way" not in (out / "report.md").read_text()
+    assert _seed_list([0, 1, 2, 3, 4, 5, 7, 9, 10]) == "0–5, 7, 9–10"
 
 
 def test_results_csv_carries_every_metric_with_its_interval():

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import math
 import re
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -144,7 +145,7 @@ def _run_text(x: dict[str, Any]) -> str:
 
 def render_report(rows: list[Row], plan: EvalPlan, runs: list[dict[str, Any]], figures: dict[str, str],
                   traits: dict[str, Traits], errors: list[dict[str, Any]], time_limit: str,
-                  mechanisms: list[str] | None = None) -> str:
+                  mechanisms: list[str] | None = None, coverage_line: str | None = None) -> str:
     """report.md: how the eval ran, Table II per scenario, the ablations, and the comparison in words."""
     conf = f"{100 * plan.confidence:.0f} %"
     scenarios = _ordered({r.scenario for r in rows}, plan.scenarios)
@@ -159,6 +160,7 @@ def render_report(rows: list[Row], plan: EvalPlan, runs: list[dict[str, Any]], f
         f"- scenarios: {', '.join(Path(s).stem if s.endswith(('.yaml', '.yml')) else s for s in plan.scenarios)}",
         f"- trials: {len(plan.seeds)} (trial i on seed i, the same seeds for every method: "
         f"{', '.join(map(str, plan.seeds[:12]))}{', …' if len(plan.seeds) > 12 else ''})",
+        *([coverage_line] if coverage_line else []),
         f"- episode time limit: {time_limit}",
         f"- overrides: {' '.join(plan.overrides) if plan.overrides else 'none'}"
         + (f"; config files: {', '.join(plan.config_files)}" if plan.config_files else ""),
@@ -253,10 +255,64 @@ def write_figures(out: Path, records: list[dict[str, Any]], plan: EvalPlan,
     return done
 
 
+@dataclass
+class Coverage:
+    """Which of the plan's seeds the tables are over: a stopped eval is reported on the seeds every method ran."""
+
+    complete: list[int]  # every method × scenario recorded (an episode that raised counts: it has its record)
+    partial: list[int]  # some recorded, left out of the tables
+    not_run: list[int]
+    left_out: int  # records of the partial seeds
+
+    def line(self, n_planned: int) -> str | None:
+        """The report's line on what a stopped eval's tables leave out; None when nothing is left out."""
+        if not self.partial or not self.complete:
+            return None
+        text = (f"- **stopped part-way**: the tables are over the {len(self.complete)} of {n_planned} seeds on which "
+                f"every method ran every scenario ({_seeds(self.complete)}), so every method is compared on the "
+                f"same seeds; left out of them: {self.left_out} record{'s' * (self.left_out != 1)} of "
+                f"{_seeds(self.partial)} (kept in episodes.jsonl)")
+        if self.not_run:
+            text += f"; {_seeds(self.not_run)} not run"
+        return text + " (`amco eval scenarios --resume DIR` runs the rest)"
+
+
+def _seed_list(seeds: list[int]) -> str:
+    """"0–5, 7" for [0, 1, 2, 3, 4, 5, 7]: runs of consecutive seeds joined by a dash."""
+    runs: list[list[int]] = []
+    for s in sorted(seeds):
+        if runs and s == runs[-1][-1] + 1:
+            runs[-1].append(s)
+        else:
+            runs.append([s])
+    return ", ".join(str(r[0]) if len(r) == 1 else f"{r[0]}–{r[-1]}" for r in runs)
+
+
+def _seeds(seeds: list[int]) -> str:
+    return ("seed " if len(seeds) == 1 else "seeds ") + _seed_list(seeds)
+
+
+def coverage(records: list[dict[str, Any]], plan: EvalPlan) -> Coverage:
+    """The plan's seeds split into complete (every method × scenario recorded), partial and not run."""
+    have = set(latest_records(records))
+    complete, partial, not_run = [], [], []
+    for seed in plan.seeds:
+        n = sum((m, sc, seed) in have for m in plan.methods for sc in plan.scenarios)
+        (complete if n == len(plan.methods) * len(plan.scenarios) else partial if n else not_run).append(seed)
+    left = sum(1 for k in have if k[2] in set(partial)) if complete else 0
+    return Coverage(complete, partial, not_run, left)
+
+
 def write_all(out: str | Path, plan: EvalPlan, runs: list[dict[str, Any]], figures: bool = True) -> list[Row]:
-    """results.csv, report.md and figures/ of an eval directory, from its episodes.jsonl."""
+    """results.csv, report.md and figures/ of an eval directory, from its episodes.jsonl. A stopped eval is
+    reported over the seeds on which every method ran every scenario (its other records stay in episodes.jsonl):
+    the paper's comparison holds the seeds fixed across methods."""
     out = Path(out)
     records = read_episodes(out / EPISODES)
+    cov = coverage(records, plan)
+    if cov.left_out:
+        dropped = set(cov.partial)
+        records = [r for r in records if int(r["seed"]) not in dropped]
     rows = aggregate(records, plan)
     write_text(out / "results.csv", results_csv(rows))
     traits = {sc: scenario_traits(sc) for sc in {r.scenario for r in rows}}
@@ -269,7 +325,8 @@ def write_all(out: str | Path, plan: EvalPlan, runs: list[dict[str, Any]], figur
         time_limit = ", ".join("the scenario's own" if v is None else f"{v:g} s" for v in limits)
     layouts = {Path(sc).stem: tr.layout for sc, tr in traits.items()}
     mech = mechanism_sections(records, layouts)
-    write_text(out / "report.md", render_report(rows, plan, runs, figs, traits, errors, time_limit, mech))
+    write_text(out / "report.md",
+               render_report(rows, plan, runs, figs, traits, errors, time_limit, mech, cov.line(len(plan.seeds))))
     return rows
 
 
