@@ -42,13 +42,13 @@ def test_ctrl_c_stops_cleanly_and_still_writes_the_outputs(tmp_path):
     out = tmp_path / "run"
     proc = subprocess.Popen(
         [sys.executable, "-c", "from amco_cli.app.cli import main; main()", "navigate", "--scenario", "flat",
-         "--method", "ganav", "--goal", "25,0", "--out", str(out)],
+         "--method", "ganav", "--goal", "25,0", "--frames", "--out", str(out)],
         cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
     )
-    deadline = time.monotonic() + 60  # the run's stage exists once the backend and navigator are being made
-    while time.monotonic() < deadline and not any(tmp_path.glob(".run.*.partial")):
+    deadline = time.monotonic() + 180  # walking once the first cost-map panel is in the run's stage
+    while time.monotonic() < deadline and not any(tmp_path.glob(".run.*.partial/frames/frame_*.png")):
         time.sleep(0.2)
-    time.sleep(6.0)  # the simulator, the segmenter, and a few seconds of walking
+    time.sleep(1.0)
     proc.send_signal(signal.SIGINT)
     stdout, stderr = proc.communicate(timeout=60)
     assert proc.returncode == 130, stderr

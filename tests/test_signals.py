@@ -50,10 +50,11 @@ def test_navigate_stops_and_writes_its_outputs(tmp_path: Path, sig: signal.Signa
     # shutdown after an early goal (there Python has restored the default handler); a method that looks, since
     # a camera-less one (no frames rendered) walks those 40 s in a few seconds of wall time
     proc = _amco("navigate", "--scenario", "flat", "--method", "ganav", "--goal", "25,0", "--time-limit", "120",
-                 "--out", str(out))
-    # the stage exists from the start; the episode is stepping a few seconds later (backend + navigator loaded)
-    _wait_for(lambda: any(tmp_path.glob(".run.*.partial")), 60)
-    time.sleep(6)
+                 "--frames", "--out", str(out))
+    # the episode is stepping once its first cost-map panel is in the stage (a fixed wait was not enough on a
+    # loaded machine: the signal landed while torch was still loading; test_a_signal_while_loading covers that)
+    _wait_for(lambda: any(tmp_path.glob(".run.*.partial/frames/frame_*.png")), 180)
+    time.sleep(1)
     proc.send_signal(sig)
     _, err = proc.communicate(timeout=60)
     assert proc.returncode == 128 + sig, err
@@ -61,6 +62,23 @@ def test_navigate_stops_and_writes_its_outputs(tmp_path: Path, sig: signal.Signa
     assert metrics["failure"] == "interrupted" and metrics["steps"] > 0
     assert "the robot was stopped and the outputs written" in err
     assert not list(tmp_path.glob(".run.*.partial"))
+
+
+def test_a_signal_while_loading_exits_128_plus_it_and_leaves_nothing(tmp_path: Path, monkeypatch):
+    # typer turns a KeyboardInterrupt out of a command into a silent exit 130, whatever the signal
+    from click.testing import CliRunner
+
+    from amco_cli.app.cli import command
+    from amco_cli.planning.navigator import Navigator
+
+    def loading(*args, **kwargs):
+        raise Terminated(signal.SIGTERM)  # what the handler raises while torch and the models load
+
+    monkeypatch.setattr(Navigator, "from_config", staticmethod(loading))
+    out = tmp_path / "run"
+    r = CliRunner().invoke(command(), ["navigate", "--scenario", "flat", "--method", "ganav", "--out", str(out)])
+    assert r.exit_code == 143 and "amco: interrupted (SIGTERM)" in r.stderr, r.output
+    assert not list(tmp_path.glob(".run.*.partial")) and not (out / "metrics.json").exists()
 
 
 def test_eval_ends_its_workers_and_keeps_what_finished(tmp_path: Path):

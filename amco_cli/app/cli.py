@@ -6,6 +6,7 @@ text), each a few lines over a library call; what they share lives in ``app/cons
 
 from __future__ import annotations
 
+import functools
 import sys
 from pathlib import Path
 from typing import Annotated
@@ -535,9 +536,34 @@ def _plugin_commands() -> None:
 _plugin_commands()
 
 
+def _interrupted_text(exc: KeyboardInterrupt) -> str:
+    return "amco: interrupted" + (f" ({exc.args[0]})" if isinstance(exc, Terminated) else "")
+
+
+def _keep_interrupts(command: click.Command) -> click.Command:
+    """Every subcommand exits 128 + the signal on an interrupt that leaves it (130 Ctrl-C, 143 SIGTERM, 129 SIGHUP)
+    and says so: typer turns any KeyboardInterrupt out of a command into a silent exit 130, which hid a SIGTERM
+    that landed while a command was still loading (torch, the models) before its own handler was reached."""
+    callback = command.callback
+    if callback is not None:
+
+        @functools.wraps(callback)
+        def guarded(*args: object, **kwargs: object) -> object:
+            try:
+                return callback(*args, **kwargs)
+            except KeyboardInterrupt as exc:
+                err_console.print(_interrupted_text(exc), highlight=False)
+                raise typer.Exit(interrupt_exit_code(exc)) from None
+
+        command.callback = guarded
+    for sub in getattr(command, "commands", {}).values():
+        _keep_interrupts(sub)
+    return command
+
+
 def command() -> click.Command:
     """The click command behind ``amco`` (what main() runs; tests may invoke it with CliRunner)."""
-    return tidy_help(typer.main.get_command(app))
+    return _keep_interrupts(tidy_help(typer.main.get_command(app)))
 
 
 def main() -> None:
@@ -553,9 +579,8 @@ def main() -> None:
         err_console.print(f"[red]amco: error:[/red] {escape(where + (exc.strerror or str(exc)))}", highlight=False,
                           soft_wrap=True)
         sys.exit(1)
-    except KeyboardInterrupt as exc:
-        why = f" ({exc.args[0]})" if isinstance(exc, Terminated) else ""
-        err_console.print(f"amco: interrupted{why}", highlight=False)
+    except KeyboardInterrupt as exc:  # outside a subcommand (while click parses the arguments)
+        err_console.print(_interrupted_text(exc), highlight=False)
         sys.exit(interrupt_exit_code(exc))
 
 
