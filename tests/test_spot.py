@@ -740,12 +740,15 @@ def test_wrong_logins_are_locked_out(emulator, make_backend):
             seen.append(type(exc))
     wall = time.monotonic() - t0
     assert seen.count(InvalidLoginError) <= 10 and seen.count(TemporarilyLockedOutError) >= 90, (wall, seen[:8])
+    # a fresh 3 s lockout for the checks below: the one the loop left may end within milliseconds, and on a loaded
+    # machine making the backend took longer than that (the backend then logged in and nothing raised)
+    emulator._locked_until = time.monotonic() + 3.0
     with pytest.raises(TemporarilyLockedOutError):
         auth.auth(USER, PASSWORD)  # locked out: the right password too
     with pytest.raises(RobotError, match=r"locked logins out after too many wrong passwords") as err:
         make_backend(emulator).reset()
     assert PASSWORD not in str(err.value)
-    time.sleep(1.1)  # the second lockout (doubled) has passed
+    time.sleep(max(0.0, emulator._locked_until - time.monotonic()) + 0.1)  # the lockout has passed
     assert auth.auth(USER, PASSWORD)
     print(f"\n100 wrong logins in {wall:.2f} s: {seen.count(InvalidLoginError)} checked, the rest locked out")
 
