@@ -299,8 +299,8 @@ def coverage(records: list[dict[str, Any]], plan: EvalPlan) -> Coverage:
     for seed in plan.seeds:
         n = sum((m, sc, seed) in have for m in plan.methods for sc in plan.scenarios)
         (complete if n == len(plan.methods) * len(plan.scenarios) else partial if n else not_run).append(seed)
-    left = sum(1 for k in have if k[2] in set(partial)) if complete else 0
-    return Coverage(complete, partial, not_run, left)
+    dropped = set(partial) if complete else set()
+    return Coverage(complete, partial, not_run, sum(1 for k in have if k[2] in dropped))
 
 
 def write_all(out: str | Path, plan: EvalPlan, runs: list[dict[str, Any]], figures: bool = True) -> list[Row]:
