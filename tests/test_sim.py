@@ -121,6 +121,19 @@ def test_patch_in_view_is_labelled_and_dark_lowers_brightness(sim):
     assert dark < 0.3 * bright
 
 
+def test_the_world_leaves_no_files_behind_and_still_renders_its_textures(sim):
+    cam = PinholeCamera.from_config(load_config().perception.camera)
+    obs = sim.reset(scenario([{"material": "grass", "rect": [2.0, 4.0, -1.0, 1.0]}]), 0)
+    assert not sim.world.tmp.exists()  # removed once built: a worker killed by a signal leaves nothing in /tmp
+    for _ in range(10):
+        obs = sim.step(Command.stop())  # frames rendered after the files went
+    u, v, _ = cam.project_ground(np.array([3.0, 1.2]), np.array([0.0, 0.0]))
+    grass, concrete = (obs.rgb[int(b) - 6:int(b) + 6, int(a) - 6:int(a) + 6].reshape(-1, 3).astype(float)
+                       for a, b in zip(u, v, strict=True))
+    assert grass.std(axis=0).max() > 2.0  # textured, not a flat colour
+    assert np.abs(grass.mean(axis=0) - concrete.mean(axis=0)).max() > 20.0
+
+
 def test_pole_is_seen_by_lidar_and_walking_into_it_collides(sim):
     obs = sim.reset(scenario(obstacles=[{"kind": "pole", "at": [2.0, 0.0], "radius": 0.1}]), 0)
     ahead = int(np.argmin(np.abs(obs.range_angles)))

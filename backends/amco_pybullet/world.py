@@ -217,6 +217,9 @@ class World:
         self._textures: dict[str, int] = {}
         self._build_ground()
         self._build_obstacles()
+        # Bullet has read every mesh and texture by now: remove them at once, so that an eval worker ended by a
+        # signal (which runs no finalizer) leaves nothing in the temp folder.
+        self._tmp.cleanup()
 
     # ---- building ----------------------------------------------------------------------------
     def _soil_row(self, region: Region) -> np.ndarray:
@@ -394,5 +397,5 @@ class World:
         return lut
 
     def close(self) -> None:
-        """Remove temporary texture and mesh files."""
+        """Remove the temporary texture and mesh files if the build stopped before it did."""
         self._tmp.cleanup()
