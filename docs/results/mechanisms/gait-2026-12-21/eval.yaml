@@ -71,3 +71,25 @@ runs:
   ran: 34
   errors: 0
   interrupted: true
+- started: '2026-12-21T19:25:45'
+  executor: process
+  workers: 2
+  address: null
+  to_run: 14
+  skipped: 56
+  software:
+    commit: 2bdc4fbc3fdc
+    modified: []
+    python: 3.11.7
+    amco: 0.1.0
+    numpy: 2.4.6
+    pybullet: 3.2.7
+    scikit-learn: 1.9.1
+    torch: 2.13.0+cpu
+    opencv-python-headless: 5.1.0.95
+    machine: x86_64
+  finished: '2026-12-21T19:40:41'
+  wall_s: 895.6
+  ran: 14
+  errors: 0
+  interrupted: false
