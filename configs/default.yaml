@@ -79,6 +79,12 @@ planner:                     # eq. 7–9
   grid_cell_m: 0.1           # ours: the planner's robot-centred ground grid of the coupled cost: cell size (m) ...
   grid_size_m: 12.0          # ... side (m), rolling with the robot; cells keep their cost after leaving the view
   view_range_m: 6.0          # ours: ground cells farther than this are not written from the image (too few pixels)
+  route: grid                # ours (issue 28): grid = a minimum-cost route over the ground grid, whose look-ahead
+                             # point the DWA aims at (Nav2's planner/controller split); none = the DWA alone
+  route_cell_m: 0.2          # ours: the route's cells (the ground grid's, coarsened; block mean of known cells)
+  route_lookahead_m: 2.0     # ours: the DWA aims this far along the route (past the 1.5 m its arcs reach)
+  route_hysteresis: 0.05     # ours: a new route replaces the old one only if cheaper by this fraction
+  route_hz: 10.0             # ours: replans per second (the camera's rate)
 
 method:                      # paper §V-B; presets in configs/methods/
   name: amco
@@ -117,6 +123,7 @@ eval:                        # amco eval scenarios (docs/eval.md)
   scenarios: [scenario1, scenario2, scenario3, scenario4]
   trials: 10                 # trial i runs seed i, the same seeds for every method
   quick_trials: 1            # --quick: a smoke test that still reaches goals: this many trials of ...
-  quick_methods: [amco, ganav, inbuilt]   # ... these methods, with every scenario's own time limit
+  quick_methods: [amco, ganav, inbuilt]   # ... these methods, with every scenario's own time limit, on ...
+  quick_scenarios: [scenario1, scenario3] # ... soil and hidden wet sand; dusk light (≤ 5 min on 2 cores)
   track_every: 5             # episodes.jsonl keeps every 5th control step of the path (for the figures)
   confidence: 0.95           # level of the confidence intervals in results.csv and report.md

@@ -298,3 +298,19 @@ def test_ground_truth_is_pooled_per_region_and_explains_a_disagreement():
     assert f["AMCO has the lowest IMU energy density"].verdict.startswith("disagrees")
     assert "on wet-sand: AMCO 20.0 s, 75 % trot, sinkage 3.0 cm, slip 0.15 m/s vs GA-Nav 8.0 s" in ours
     assert ground_table(aggregate([rec("amco", "x", 0)])) is None  # no truth (a robot, a log): no table
+
+
+def test_cpu_time_is_carried_beside_wall_time():
+    import csv
+    import io
+
+    from amco_cli.evaluation.report import _cpu_line
+
+    recs = [{**rec("amco", "flat", s), "wall_s": 30.0, "cpu_s": 12.0 + 2 * s} for s in range(3)]  # CPU 12, 14, 16
+    rows = aggregate(recs)
+    (r,) = list(csv.DictReader(io.StringIO(results_csv(rows))))
+    assert float(r["wall_s_mean"]) == 30.0 and float(r["cpu_s_mean"]) == 14.0
+    assert "cpu_s_mean" not in {k for k in r if k.startswith("cpu_s_") and k != "cpu_s_mean"}  # not a metric
+    assert _cpu_line(rows) == ("- episode time: 90 s wall, 42 s CPU in the workers (wall / CPU 2.14: above 1 an "
+                               "episode waited for a core, as on a shared or oversubscribed host)")
+    assert _cpu_line(aggregate([rec("amco", "flat", 0)])) is None  # records from before: no line

@@ -52,13 +52,32 @@ def test_episode_metrics_has_the_fields_of_metrics_json():
         "success": False,
         "failure": "stuck",
         "normalized_trajectory_length": 0.5,
+        "normalized_trajectory_length_cycle": 0.5,
         "imu_energy_density": 0.0,
         "imu_energy_per_metre": 0.0,
         "vibration_cost": 0.0,
         "vibration_cost_trot_reference": 0.0,
         "duration_s": 1.0,
         "path_length_m": 1.0,
+        "path_length_cycle_m": 1.0,
     }
+
+
+def test_the_cycle_averaged_path_drops_the_sway_by_hand():
+    from amco_cli.runtime.metrics import cycle_averaged, normalized_trajectory_length_cycle
+
+    # 10 m at 0.2 m/s, 50 Hz, swaying ±3 cm sideways at the crawl's 1 Hz: the raw track is longer than 10 m
+    t = np.arange(0.0, 50.0 + 1e-9, 0.02)
+    xy = np.stack([0.2 * t, 0.03 * np.sin(2 * np.pi * t)], axis=1)
+    ep = Episode(t, xy, None, np.zeros((len(t), 4)), (0.0, 0.0), (10.0, 0.0), True)
+    assert normalized_trajectory_length(ep) > 1.05  # the sway counted as path (0.12 m sideways a cycle)
+    assert normalized_trajectory_length_cycle(ep) == pytest.approx(1.0, abs=0.003)
+    smooth = cycle_averaged(t, xy)
+    np.testing.assert_allclose([smooth[0], smooth[-1]], [xy[0], xy[-1]], atol=1e-12)  # the ends stay
+    # by hand, 5 samples at 1 s apart with a 2 s window: the middle averages 3, its neighbours 3, the ends 1
+    t5 = np.arange(5.0)
+    xy5 = np.array([[0.0, 0.0], [1.0, 3.0], [2.0, 0.0], [3.0, 3.0], [4.0, 0.0]])
+    np.testing.assert_allclose(cycle_averaged(t5, xy5), [[0, 0], [1, 1], [2, 2], [3, 1], [4, 0]])
 
 
 def test_imu_energy_per_metre_and_vibration_against_the_walked_gaits_own_range_by_hand():

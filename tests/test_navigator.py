@@ -120,3 +120,24 @@ def test_mapped_frames_feed_the_ground_grid_and_a_blind_step_keeps_it(cfg):
     d2 = nav.act(old, (10.0, 1.0))
     assert not d2.new_frame and d2.xi == 0.0
     assert nav.ground.at_world(4.0, 1.0) == pytest.approx(ahead)
+
+
+@pytest.mark.parametrize("route", ["grid", "none"])
+def test_the_dwa_aims_at_the_routes_look_ahead_point(route):
+    """planner.route: grid aims the DWA at the route's look-ahead point, round a costly patch on the straight line;
+    none aims it at the goal itself (the DWA alone, as before issue 28)."""
+    cfg = load_config([ROOT / "configs" / "methods" / "inbuilt.yaml"], [f"planner.route={route}"])
+    nav = Navigator.from_config(cfg, 0.02)
+    # what a looking method's maps would have written: concrete at 29.7, a 3 × 2 m patch at 97.5 on the line
+    nav.ground.fill_world(lambda x, y: np.where((x >= 1.5) & (x < 4.5) & (np.abs(y) < 1.0), 97.5, 29.7))
+    z = np.zeros(12)
+    obs = Observation(1.0, z, z, z, np.ones(4, dtype=bool), 5.0, 48.0, (0.0, 0.0, 0.0))
+    d = nav.act(obs, (5.8, 0.0))
+    if route == "none":
+        assert d.route is None and d.target == (5.8, 0.0)
+        return
+    assert d.route is not None and d.route.reaches_goal
+    assert np.abs(d.route.xy[:, 1]).max() > 1.0  # round the patch
+    tx, ty = d.target
+    assert math.hypot(tx, ty) == pytest.approx(cfg.planner.route_lookahead_m, abs=0.15) and abs(ty) > 0.3
+    assert d.distance_to_goal == pytest.approx(5.8)  # the episode's own distance, not the look-ahead's

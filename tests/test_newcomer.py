@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import sys
+from pathlib import Path
 
 import pytest
 
@@ -44,7 +45,7 @@ def test_record_without_its_extra_is_one_line(monkeypatch, capsys, needy, tmp_pa
     code, _, err = _run_main(monkeypatch, capsys, "navigate", "--scenario", "flat", "--record",
                              str(tmp_path / "x.needy"), "--out", str(tmp_path / "r"))
     assert code == 2 and "Traceback" not in err and err.count("\n") == 1, err
-    assert "needs amco_no_such_module: pip install 'amco[needy]'" in err
+    assert "needs amco_no_such_module (not installed): pip install 'amco[needy]'" in err
     assert not (tmp_path / "r").exists()
 
 
@@ -55,6 +56,31 @@ def test_backends_lists_what_is_missing(monkeypatch, capsys, needy):
     row = next(line for line in out.splitlines() if "needy" in line)
     assert "needs pip install 'amco[needy]'" in row
     assert "available" in next(line for line in out.splitlines() if "pybullet" in line)
+
+
+@pytest.fixture()
+def broken_rosbags(monkeypatch, tmp_path):
+    """rosbags present but failing to import, as a mismatched install does (issue 30: a 40-line traceback)."""
+    import importlib
+
+    fake = tmp_path / "site" / "rosbags"
+    fake.mkdir(parents=True)
+    (fake / "__init__.py").write_text("raise ImportError('libzstd.so.1: cannot open shared object file')\n")
+    for name in [m for m in sys.modules if m == "rosbags" or m.startswith("rosbags.")]:
+        monkeypatch.delitem(sys.modules, name)
+    monkeypatch.syspath_prepend(str(tmp_path / "site"))
+    importlib.invalidate_caches()
+
+
+def test_a_broken_extra_is_one_line_with_the_install_hint(monkeypatch, capsys, broken_rosbags, tmp_path):
+    code, _, err = _run_main(monkeypatch, capsys, "navigate", "--scenario", "flat", "--record",
+                             str(tmp_path / "x.mcap"), "--out", str(tmp_path / "r"))
+    assert code == 2 and "Traceback" not in err and err.count("\n") == 1, err
+    assert "rosbags (fails to import (ImportError: libzstd.so.1" in err and "pip install 'amco[replay]'" in err, err
+    assert not (tmp_path / "r").exists()
+    code, _, err = _run_main(monkeypatch, capsys, "navigate", "--backend", "replay", "--set",
+                             f"backend.replay.path={tmp_path / 'x.mcap'}", "--out", str(tmp_path / "r"))
+    assert code == 2 and err.count("\n") == 1 and "pip install 'amco[replay]'" in err, err
 
 
 def test_eval_with_a_missing_executor_creates_nothing(monkeypatch, capsys, tmp_path):
@@ -147,3 +173,28 @@ def test_missing_input_paths_are_usage_errors(monkeypatch, capsys, tmp_path):
         args = base + extra if extra[0] == "--proprio" else ["costmaps", "--images", str(SAMPLE_SCENES / "rgb"), *extra]
         code, _, err = _run_main(monkeypatch, capsys, *args, "--out", str(tmp_path / "o"))
         assert code == 2 and "nope" in err, err
+
+
+def test_shipped_sample_paths_resolve_from_any_folder(monkeypatch, tmp_path):
+    from amco_cli.core.resources import project_root, shipped_input
+
+    monkeypatch.chdir(tmp_path)
+    assert shipped_input("datasets/sample_scenes/rgb") == project_root() / "datasets" / "sample_scenes" / "rgb"
+    assert shipped_input("datasets/no_such_folder") == Path("datasets/no_such_folder")  # the error names it
+    assert shipped_input("elsewhere/rgb") == Path("elsewhere/rgb")
+    (tmp_path / "datasets" / "sample_scenes" / "rgb").mkdir(parents=True)  # the user's own folder wins
+    assert shipped_input("datasets/sample_scenes/rgb") == Path("datasets/sample_scenes/rgb")
+
+
+def test_a_table_into_a_pipe_is_not_wrapped(capsys):
+    from rich.table import Table
+
+    from amco_cli.app.cli import _print_table
+
+    table = Table(title="wide")
+    for c in range(8):
+        table.add_column(f"column {c} with a long name")
+    table.add_row(*[f"value {c} also long" for c in range(8)])
+    _print_table(table)
+    lines = capsys.readouterr().out.splitlines()
+    assert len(lines) == 6 and "column 7 with a long name" in lines[2], lines  # title, 3 rules, header, row

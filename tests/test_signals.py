@@ -64,10 +64,8 @@ def test_navigate_stops_and_writes_its_outputs(tmp_path: Path, sig: signal.Signa
     assert not list(tmp_path.glob(".run.*.partial"))
 
 
-def test_a_signal_while_loading_exits_128_plus_it_and_leaves_nothing(tmp_path: Path, monkeypatch):
+def test_a_signal_while_loading_exits_128_plus_it_and_leaves_nothing(tmp_path: Path, monkeypatch, capsys):
     # typer turns a KeyboardInterrupt out of a command into a silent exit 130, whatever the signal
-    from click.testing import CliRunner
-
     from amco_cli.app.cli import command
     from amco_cli.planning.navigator import Navigator
 
@@ -76,8 +74,10 @@ def test_a_signal_while_loading_exits_128_plus_it_and_leaves_nothing(tmp_path: P
 
     monkeypatch.setattr(Navigator, "from_config", staticmethod(loading))
     out = tmp_path / "run"
-    r = CliRunner().invoke(command(), ["navigate", "--scenario", "flat", "--method", "ganav", "--out", str(out)])
-    assert r.exit_code == 143 and "amco: interrupted (SIGTERM)" in r.stderr, r.output
+    code = command().main(["navigate", "--scenario", "flat", "--method", "ganav", "--out", str(out)], prog_name="amco",
+                          standalone_mode=False)
+    err = capsys.readouterr().err
+    assert code == 143 and "amco: interrupted (SIGTERM)" in err, err
     assert not list(tmp_path.glob(".run.*.partial")) and not (out / "metrics.json").exists()
 
 

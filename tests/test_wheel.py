@@ -122,11 +122,21 @@ def test_navigate(installed: Installed) -> None:
     _no_checkout_paths(out / "config.yaml")
 
 
-def test_costmaps_on_the_shipped_sample_walk(installed: Installed) -> None:
+def _readme_costmaps_line() -> list[str]:
+    """The README's own cost-map command on the shipped sample walk, as a user copies it."""
+    import shlex
+
+    (line,) = [ln for ln in (ROOT / "README.md").read_text().splitlines()
+               if ln.startswith("amco costmaps --images datasets/sample_scenes/")]
+    return shlex.split(line)[1:]
+
+
+def test_the_readmes_costmaps_line_runs_from_any_folder(installed: Installed) -> None:
     walk = installed.resources / "datasets" / "sample_scenes"
     out = installed.cwd / "costmaps"
-    proc = installed.run("costmaps", "--images", str(walk / "rgb"), "--labels", str(walk / "labels"), "--proprio",
-                         str(walk / "proprio.csv"), "--no-panels", "--out", str(out))
+    args = _readme_costmaps_line()
+    assert "datasets/sample_scenes/rgb" in args  # relative: resolved to the shipped data, not to the cwd
+    proc = installed.run(*args, "--no-panels", "--out", str(out))
     assert proc.returncode == 0, proc.stderr
     rows = list(csv.DictReader((out / "summary.csv").open()))
     assert len(rows) == len(list((walk / "rgb").glob("*.png"))) > 0
@@ -143,3 +153,10 @@ def test_eval_scenarios_quick(installed: Installed) -> None:
     assert rec["error"] is None and rec["method"] == "inbuilt" and rec["scenario"] == "flat"
     assert (out / "report.md").is_file() and (out / "results.csv").is_file()
     _no_checkout_paths(out / "config.yaml", out / "eval.yaml")
+
+
+def test_paths_names_the_installed_data(installed: Installed) -> None:
+    proc = installed.run("paths")
+    assert proc.returncode == 0, proc.stderr
+    assert f"resources: {installed.resources} (the installed package)" in proc.stdout
+    assert f"datasets/  {installed.resources / 'datasets'}" in proc.stdout

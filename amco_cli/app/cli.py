@@ -11,17 +11,18 @@ import sys
 from pathlib import Path
 from typing import Annotated
 
-import click
 import typer
 from rich.console import Console
 from rich.markup import escape
 from rich.progress import Progress
 from rich.table import Table
+from typer.core import TyperGroup
 
 from amco_cli.app.console import install_signal_handlers, names, progress_bar, shipped, tidy_help
 from amco_cli.core.config import Config, load_config
 from amco_cli.core.errors import AmcoError, Terminated, UsageError, interrupt_exit_code
 from amco_cli.core.plugins import plugin
+from amco_cli.core.resources import shipped_input
 
 app = typer.Typer(
     name="amco",
@@ -69,12 +70,38 @@ SCENARIOS = shipped("scenarios")
 METHODS = shipped("methods")
 
 
+def _print_table(table: Table) -> None:
+    """A table at its natural width: on a terminal within its columns, into a file or pipe never wrapped at 80."""
+    if console.is_terminal:
+        console.print(table)
+        return
+    from rich.measure import Measurement
+
+    natural = Measurement.get(console, console.options.update_width(10_000), table).maximum
+    width, console.width = console.width, max(console.width, natural)
+    try:
+        console.print(table)
+    finally:
+        console.width = width
+
+
 def _progress() -> Progress:
     return progress_bar(err_console)
 
 
 def _config(config: Path | None, overrides: list[str] | None) -> Config:
-    return load_config(config, overrides or [])
+    return load_config(shipped_input(config) if config is not None else None, overrides or [])
+
+
+@app.command("paths")
+def paths_cmd() -> None:
+    """Where AMCO's shipped configs, models and sample data are (relative paths under them resolve there)."""
+    from amco_cli.core.resources import SHIPPED_DIRS, project_root, root_source
+
+    root = project_root()
+    console.print(f"resources: {root} ({root_source()})", highlight=False, soft_wrap=True)
+    for name in SHIPPED_DIRS:
+        console.print(f"{name + '/':10s} {root / name}", highlight=False, soft_wrap=True)
 
 
 @app.command("backends")
@@ -88,7 +115,7 @@ def backends_cmd(config: ConfigOpt = None, set_: SetOpt = None) -> None:
         table.add_column(col)
     for b in list_backends():  # escaped: a status such as "needs pip install 'amco[spot]'" is not markup
         table.add_row(*(escape(v) for v in (b.name, b.target, b.description, b.status)))
-    console.print(table)
+    _print_table(table)
 
 
 @app.command("fit-ellipses")
@@ -103,14 +130,14 @@ def fit_ellipses_cmd(
     from amco_cli.app.jobs import area_table, fit_ellipses
 
     cfg = _config(config, set_)
-    model = fit_ellipses(list(data), out, cfg, force=force)
+    model = fit_ellipses([shipped_input(d) for d in data], out, cfg, force=force)
     table = Table(title=f"Ellipse areas ({model.confidence:.0%} confidence; * = best gait)")
     table.add_column("terrain")
     for g in ("trot", "crawl", "amble"):
         table.add_column(g, justify="right")
     for row in area_table(model):
         table.add_row(*row)
-    console.print(table)
+    _print_table(table)
     evr = model.explained_variance_ratio
     console.print(f"PCA explains {evr[0]:.1%} + {evr[1]:.1%} of the standardized variance")
     console.print(f"wrote {out} and {out.with_suffix('.png')}")
@@ -145,7 +172,9 @@ def costmaps_cmd(
 
     try:
         run = build_costmaps(
-            images, cfg, labels, segmenter, ellipses, proprio, out, label_format, skip_bad, not no_panels, report
+            shipped_input(images), cfg, labels and shipped_input(labels), segmenter,
+            ellipses and shipped_input(ellipses), proprio and shipped_input(proprio), out, label_format, skip_bad,
+            not no_panels, report,
         )
     finally:
         prog.stop()
@@ -285,13 +314,14 @@ def train_seg_cmd(
         def report(done: float, total: float) -> None:
             prog.update(task, completed=done, total=total)
 
-        rep = train_segmenter(list(data), out, epochs, cfg.run.seed if seed is None else seed, progress=report,
+        rep = train_segmenter([shipped_input(d) for d in data], out, epochs, cfg.run.seed if seed is None else seed,
+                              progress=report,
                               force=force)
     table = Table(title=f"Held-out IoU (mIoU {rep.miou:.3f}, pixel accuracy {rep.pixel_accuracy:.3f})")
     for name in rep.iou:
         table.add_column(name, justify="right")
     table.add_row(*["-" if v is None else f"{v:.3f}" for v in rep.iou.values()])
-    console.print(table)
+    _print_table(table)
     console.print(f"wrote {out / 'last.pt'} and {out / 'best.pt'}")
 
 
@@ -323,7 +353,7 @@ def train_blur_cmd(
             prog.update(task, completed=st.epoch, item=f"val MAE {st.val_mae:.1f}, ρ {st.val_spearman:.3f}")
 
         rep = train_blur(
-            list(images),
+            [shipped_input(i) for i in images],
             out,
             arch,
             epochs,
@@ -424,7 +454,7 @@ def navigate_cmd(
         f"{m['final_distance_m']:.2f} m from the goal; wall {r.wall_s:.1f} s)"
     )
     console.print(f"wrote {run.run_dir}")
-    if isinstance(r.exception, KeyboardInterrupt):  # click would turn it into a bare "Aborted!"
+    if isinstance(r.exception, KeyboardInterrupt):  # typer would turn it into a bare "Aborted!"
         err_console.print("amco: interrupted: the robot was stopped and the outputs written")
         raise typer.Exit(interrupt_exit_code(r.exception))
     if r.exception is not None:  # outputs are written; now say what stopped the run (exit 3 for the robot)
@@ -514,7 +544,7 @@ def eval_scenarios_cmd(
         for r in (r for r in run.rows if r.scenario == sc):
             table.add_row(label(r.method), fmt_success(r), fmt_stat(r.ntl), fmt_stat(r.imu), fmt_stat(r.vib),
                           failures_text(r) + (f"; {r.errors} raised" if r.errors else ""))
-        console.print(table)
+        _print_table(table)
     msg = f"{run.ran} episodes in {run.wall_s:.0f} s"
     if run.skipped:
         msg += f" ({run.skipped} already recorded)"
@@ -540,7 +570,7 @@ def _interrupted_text(exc: KeyboardInterrupt) -> str:
     return "amco: interrupted" + (f" ({exc.args[0]})" if isinstance(exc, Terminated) else "")
 
 
-def _keep_interrupts(command: click.Command) -> click.Command:
+def _keep_interrupts(command: TyperGroup) -> TyperGroup:
     """Every subcommand exits 128 + the signal on an interrupt that leaves it (130 Ctrl-C, 143 SIGTERM, 129 SIGHUP)
     and says so: typer turns any KeyboardInterrupt out of a command into a silent exit 130, which hid a SIGTERM
     that landed while a command was still loading (torch, the models) before its own handler was reached."""
@@ -561,8 +591,8 @@ def _keep_interrupts(command: click.Command) -> click.Command:
     return command
 
 
-def command() -> click.Command:
-    """The click command behind ``amco`` (what main() runs; tests may invoke it with CliRunner)."""
+def command() -> TyperGroup:
+    """The command group behind ``amco``: what main() runs; tests call its ``main(args, standalone_mode=False)``."""
     return _keep_interrupts(tidy_help(typer.main.get_command(app)))
 
 
@@ -579,7 +609,7 @@ def main() -> None:
         err_console.print(f"[red]amco: error:[/red] {escape(where + (exc.strerror or str(exc)))}", highlight=False,
                           soft_wrap=True)
         sys.exit(1)
-    except KeyboardInterrupt as exc:  # outside a subcommand (while click parses the arguments)
+    except KeyboardInterrupt as exc:  # outside a subcommand (while the arguments are parsed)
         err_console.print(_interrupted_text(exc), highlight=False)
         sys.exit(interrupt_exit_code(exc))
 

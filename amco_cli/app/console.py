@@ -6,11 +6,16 @@ from __future__ import annotations
 import signal
 import time
 
-import click
+import typer
 from rich.console import Console
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 
 from amco_cli.core.errors import Terminated
+
+#: The command and parameter types of typer's own command-line parser (typer ships its own copy of click, so
+#: the ``click`` package is not a dependency and its classes are not these).
+Command = typer.core.TyperCommand | typer.core.TyperGroup
+Parameter = typer.core.TyperOption | typer.core.TyperArgument
 
 
 class LineProgress(Progress):
@@ -86,7 +91,7 @@ def install_signal_handlers() -> None:
 _METAVARS = {"int": "N", "float": "NUM", "str": "TEXT", "path": "PATH", "bool": ""}
 
 
-def _tidy_option(param: click.Parameter) -> click.Parameter:
+def _tidy_option(param: Parameter) -> Parameter:
     if param.param_type_name == "option":  # typer's options are not click.Option subclasses
         if getattr(param, "is_flag", False) or getattr(param, "count", False):
             label = ""
@@ -101,13 +106,13 @@ def _tidy_option(param: click.Parameter) -> click.Parameter:
     return param
 
 
-def tidy_help(command: click.Command) -> click.Command:
+def tidy_help(command: Command) -> Command:
     """Flags without a ``<bool>`` placeholder and one placeholder style for values, in every subcommand."""
     for param in command.params:
         _tidy_option(param)
     make_help = command.get_help_option
 
-    def get_help_option(ctx: click.Context, make_help=make_help) -> click.Option | None:
+    def get_help_option(ctx: typer.Context, make_help=make_help) -> typer.core.TyperOption | None:
         opt = make_help(ctx)
         return _tidy_option(opt) if opt is not None else None  # type: ignore[return-value]
 

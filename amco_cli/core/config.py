@@ -148,6 +148,11 @@ class PlannerConfig:
     grid_cell_m: float
     grid_size_m: float
     view_range_m: float
+    route: str = "grid"
+    route_cell_m: float = 0.2
+    route_lookahead_m: float = 2.0
+    route_hysteresis: float = 0.05
+    route_hz: float = 10.0
 
 
 @dataclass
@@ -234,6 +239,7 @@ class EvalConfig:
     trials: int
     quick_trials: int
     quick_methods: list[str]
+    quick_scenarios: list[str]
     track_every: int
     confidence: float
 
@@ -438,6 +444,8 @@ METHOD_GAITS = ("map", "pca", "rfc", "trot", "crawl", "amble")
 
 #: The cost-map layers a method may enable (``method.maps``): amco_cli/mapping/layers.py.
 MAP_LAYERS = ("general", "history", "proprio")
+#: planner.route: a minimum-cost route over the ground grid (the DWA follows its look-ahead point), or the DWA alone
+ROUTE_MODES = ("grid", "none")
 
 
 def _check(cfg: Config) -> None:
@@ -470,6 +478,12 @@ def _check(cfg: Config) -> None:
     need(pl.heading_weight >= 0, "planner.heading_weight", "metres per radian >= 0")
     need(0 < pl.grid_cell_m < pl.grid_size_m, "planner.grid_cell_m", "a cell size in (0, grid_size_m)")
     need(pl.view_range_m > 0, "planner.view_range_m", "a distance > 0")
+    need(pl.route in ROUTE_MODES, "planner.route", "one of " + ", ".join(ROUTE_MODES))
+    need(pl.grid_cell_m <= pl.route_cell_m < pl.grid_size_m / 4, "planner.route_cell_m",
+         "a cell size in [grid_cell_m, grid_size_m / 4)")
+    need(pl.route_lookahead_m > 0, "planner.route_lookahead_m", "a distance > 0")
+    need(0.0 <= pl.route_hysteresis < 1.0, "planner.route_hysteresis", "a fraction in [0, 1)")
+    need(pl.route_hz > 0, "planner.route_hz", "replans per second > 0")
     need(p.proprio_map.range_m > 0, "perception.proprio_map.range_m", "a distance > 0")
     need(cfg.method.gait in METHOD_GAITS, "method.gait", "one of " + ", ".join(METHOD_GAITS))
     for i, name in enumerate(cfg.method.maps):

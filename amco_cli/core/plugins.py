@@ -96,16 +96,30 @@ def plugin(name: str) -> BackendPlugin:
     raise UsageError(f"unknown backend {name!r} (installed: {known})")
 
 
+def requirement_problems(p: BackendPlugin) -> dict[str, str]:
+    """The modules a plugin needs that do not import here, each with why: not installed, or installed but
+    failing to import (a broken or mismatched extra raises ImportError from inside the package)."""
+    return {m: why for m in p.requires if (why := import_problem(m)) is not None}
+
+
+def import_problem(module: str) -> str | None:
+    """None when ``module`` imports; else "not installed" or "fails to import (ImportError: ...)", one line."""
+    try:
+        if importlib.util.find_spec(module) is None:
+            return "not installed"
+    except (ImportError, ValueError):
+        return "not installed"
+    try:
+        importlib.import_module(module)
+    except ImportError as exc:  # present but broken: a missing shared library, a mismatched dependency
+        first = (str(exc).strip().splitlines() or [""])[0]
+        return f"fails to import ({type(exc).__name__}: {first})"
+    return None
+
+
 def missing_requirements(p: BackendPlugin) -> list[str]:
-    """The modules a plugin needs that do not import here."""
-    out = []
-    for module in p.requires:
-        try:
-            if importlib.util.find_spec(module) is None:
-                out.append(module)
-        except (ImportError, ValueError):
-            out.append(module)
-    return out
+    """The modules a plugin needs that do not import here (missing or broken)."""
+    return list(requirement_problems(p))
 
 
 def install_hint(p: BackendPlugin) -> str:
@@ -114,11 +128,16 @@ def install_hint(p: BackendPlugin) -> str:
     return f"pip install '{what}'"
 
 
+def _needs(p: BackendPlugin, problems: dict[str, str]) -> str:
+    """'rosbags (not installed): pip install ...' — what is wrong with each module, and the fix."""
+    return ", ".join(f"{m} ({why})" for m, why in problems.items()) + f": {install_hint(p)}"
+
+
 def check_requirements(p: BackendPlugin) -> None:
-    """UsageError naming the pip command when a plugin's dependencies are missing."""
-    missing = missing_requirements(p)
-    if missing:
-        raise UsageError(f"the {p.name} backend needs {', '.join(missing)}: {install_hint(p)}")
+    """UsageError naming the pip command when a plugin's dependencies are missing or broken."""
+    problems = requirement_problems(p)
+    if problems:
+        raise UsageError(f"the {p.name} backend needs {_needs(p, problems)}")
 
 
 def defaults(p: BackendPlugin) -> dict[str, Any]:
@@ -193,7 +212,7 @@ def recorder_factory(path: Path) -> Callable[[Path, Config], Recorder]:
         known = ", ".join(sorted(offers)) or "none installed"
         raise UsageError(f"--record {path}: no recorder for '{suffix}' files (known: {known})")
     p = offers[suffix]
-    missing = missing_requirements(p)
-    if missing:
-        raise UsageError(f"--record {path} needs {', '.join(missing)}: {install_hint(p)}")
+    problems = requirement_problems(p)
+    if problems:
+        raise UsageError(f"--record {path} needs {_needs(p, problems)}")
     return p.recorders[suffix]

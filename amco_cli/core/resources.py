@@ -54,9 +54,38 @@ def project_root() -> Path:
     return root
 
 
+def root_source() -> str:
+    """Which rule found :func:`project_root`: ``$AMCO_HOME``, the checkout, or the installed package."""
+    if os.environ.get("AMCO_HOME"):
+        return "$AMCO_HOME"
+    return "the checkout" if _checkout() is not None else "the installed package"
+
+
 def resource(relative: str | Path) -> Path:
     """A path relative to the resource root; absolute paths and existing relative paths pass through."""
     p = Path(relative).expanduser()
     if p.is_absolute() or p.exists():
         return p
     return project_root() / p
+
+
+#: The resource root's folders that a user's relative input path may name (``datasets/sample_scenes/rgb``).
+SHIPPED_DIRS = ("configs", "datasets", "models")
+
+
+def shipped_input(path: str | Path) -> Path:
+    """An input path as the user gave it, or the shipped file it names when it is not in the current folder.
+
+    ``datasets/sample_scenes/rgb`` means the folder in the current directory when there is one; otherwise, and
+    only for paths under ``configs/``, ``datasets/`` or ``models/``, the one shipped in the resource root, so the
+    README's commands run from any folder on an installed wheel. Anything else is returned unchanged, so an
+    error still names the path that was typed.
+    """
+    p = Path(path).expanduser()
+    if p.is_absolute() or p.exists() or not p.parts or p.parts[0] not in SHIPPED_DIRS:
+        return p
+    try:
+        candidate = project_root() / p
+    except UsageError:
+        return p
+    return candidate if candidate.exists() else p

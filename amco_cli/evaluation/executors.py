@@ -7,7 +7,6 @@ dies is recorded with the error and a fresh worker takes the next one.
 from __future__ import annotations
 
 import contextlib
-import importlib.util
 import os
 import signal
 import time
@@ -19,7 +18,7 @@ from typing import Any
 
 from amco_cli.core.config import load_config, method_config_path
 from amco_cli.core.errors import UsageError
-from amco_cli.core.plugins import load_backend
+from amco_cli.core.plugins import import_problem, load_backend
 from amco_cli.evaluation.plan import EVAL_BACKEND, EpisodeSpec, EvalPlan
 from amco_cli.evaluation.records import _worker_name, episode_record, error_record
 
@@ -39,8 +38,8 @@ def check_executor(executor: str) -> None:
     """UsageError before anything is created when an executor is unknown or its package is missing."""
     if executor not in EXECUTORS:
         raise UsageError(f"--executor {executor!r}: expected one of {', '.join(EXECUTORS)}")
-    if executor == "ray" and importlib.util.find_spec("ray") is None:
-        raise UsageError("--executor ray needs Ray: pip install 'amco[ray]'")
+    if executor == "ray" and (why := import_problem("ray")) is not None:
+        raise UsageError(f"--executor ray needs Ray ({why}): pip install 'amco[ray]'")
 
 
 def limit_threads() -> None:

@@ -84,11 +84,15 @@ class CostmapPanels:
 
     One figure is built once and reused: each frame only swaps the images, the cell values and the
     title, which is several times faster than a new figure per frame (``amco costmaps`` on hundreds of
-    frames, ``amco navigate --frames``). Colour bars are fixed at 0–255 (C_h: ±255).
+    frames, ``amco navigate --frames``). Colour bars are fixed: C_g and C_p 0–255, C_h ±255, and C_c 0–510,
+    since eq. 6 (ξ·(C_g + C_h) + C_p, with C_g + C_h clipped to 0–255) is not clipped itself.
     """
 
-    MAPS = (("C_g general knowledge", "jet", 0.0), ("C_h history", "RdBu_r", -COST_MAX),
-            ("C_p proprioception", "jet", 0.0), ("C_c coupled", "jet", 0.0))
+    #: (title, colour map, lowest, highest value of the colour bar) of each map.
+    MAPS = (("C_g general knowledge (0–255)", "jet", 0.0, COST_MAX),
+            ("C_h history (±255)", "RdBu_r", -COST_MAX, COST_MAX),
+            ("C_p proprioception (0–255)", "jet", 0.0, COST_MAX),
+            ("C_c coupled (0–510, eq. 6 unclipped)", "jet", 0.0, 2 * COST_MAX))
     CELL_PX = 24  # each map cell is drawn as a 24 × 24 px block with its value written in it (OpenCV)
 
     def __init__(self) -> None:
@@ -112,11 +116,11 @@ class CostmapPanels:
                        frameon=False)
         self.map_ims, self.mappables = [], []
         h, w = grid_shape[0] * self.CELL_PX, grid_shape[1] * self.CELL_PX
-        for ax, (title, cmap, vmin) in zip(axes[2:], self.MAPS, strict=True):
-            mappable = plt.cm.ScalarMappable(matplotlib.colors.Normalize(vmin, COST_MAX), plt.get_cmap(cmap))
+        for ax, (title, cmap, vmin, vmax) in zip(axes[2:], self.MAPS, strict=True):
+            mappable = plt.cm.ScalarMappable(matplotlib.colors.Normalize(vmin, vmax), plt.get_cmap(cmap))
             bar = fig.colorbar(mappable, ax=ax, fraction=0.046, pad=0.02)
             bar.ax.tick_params(labelsize=6)
-            ax.set_title(f"{title} (0–255)" if vmin == 0 else f"{title} (±255)", fontsize=9)
+            ax.set_title(title, fontsize=9)
             self.map_ims.append(ax.imshow(np.zeros((h, w, 3), dtype=np.uint8), interpolation="nearest"))
             self.mappables.append(mappable)
         for ax in axes:
@@ -236,8 +240,10 @@ def _draw_ground(ax: plt.Axes, scenario: object, colors: dict | None = None, lab
     handles: list = [Rectangle((0, 0), 1, 1, fc=c, ec="0.25", lw=0.6, label=m) for m, c in looks.items()]
     if hidden_any:
         handles.append(Rectangle((0, 0), 1, 1, fc="white", ec="0.25", hatch="//", label="behaves unlike its look"))
-    handles += [Line2D([], [], marker="o", ls="", mfc=c, mec="black", ms=8, label=OBSTACLE_STYLE.get(k, ("", k))[1])
-                for k, c in kinds.items()]
+    for k, c in kinds.items():  # "bush" the obstacle beside "bush" the ground: one legend name each
+        name = OBSTACLE_STYLE.get(k, ("", k))[1]
+        name = f"{name} (obstacle)" if name in looks else name
+        handles.append(Line2D([], [], marker="o", ls="", mfc=c, mec="black", ms=8, label=name))
     handles.append(Line2D([], [], marker="o", ls="", mfc="white", mec="black", ms=7, label="start"))
     if goal is not None:
         handles.append(Line2D([], [], marker="*", ls="", mfc="gold", mec="black", ms=12, label="goal"))
@@ -262,9 +268,12 @@ def _draw_track(ax: plt.Axes, track: Track, linewidth: float = 2.0, style: str =
         ax.plot([xy[-1, 0]], [xy[-1, 1]], "rx", ms=9, mew=2)
 
 
-def _gait_handles() -> list:
-    handles = [Line2D([], [], color=GAIT_COLORS[g], lw=2.5, label=f"path: {g.value}") for g in GAITS]
-    handles.append(Line2D([], [], color="r", marker="x", ls="", mew=2, label="failed here"))
+def _gait_handles(tracks: list[Track]) -> list:
+    """Legend entries for the gaits the tracks walk, and "failed here" only when one of them failed."""
+    walked = {Gait.parse(g) if g else Gait.TROT for t in tracks if len(t.xy) >= 2 for g in t.gaits}
+    handles = [Line2D([], [], color=GAIT_COLORS[g], lw=2.5, label=f"path: {g.value}") for g in GAITS if g in walked]
+    if any(t.failed for t in tracks):
+        handles.append(Line2D([], [], color="r", marker="x", ls="", mew=2, label="failed here"))
     return handles
 
 
@@ -287,7 +296,7 @@ def plot_trajectory(scenario: object | None, track: Track, path: str | Path, tit
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
     ax.set_title(title, fontsize=10)
-    ax.legend(handles=handles + _gait_handles(), loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8,
+    ax.legend(handles=handles + _gait_handles([track]), loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8,
               frameon=False)
     _save(fig, path, dpi=100)
 
@@ -324,9 +333,11 @@ def plot_method_tracks(scenario: object | None, tracks: dict[str, list[Track]], 
             ax.autoscale()
         ax.set_aspect("equal")
         ax.tick_params(labelsize=7)
+        ax.set_xlabel("x (m)", fontsize=7)
+        ax.set_ylabel("y (m)", fontsize=7)
         ok = sum(not t.failed for t in tracks[name])
         ax.set_title(f"{name}: {ok}/{len(tracks[name])} reached the goal", fontsize=9)
-    handles = ground + _gait_handles()
+    handles = ground + _gait_handles([t for ts in tracks.values() for t in ts])
     fig.legend(handles=handles, loc="outside lower center", ncol=min(len(handles), 6), fontsize=8, frameon=False)
     fig.suptitle(title, fontsize=11)
     _save(fig, path, dpi=80)

@@ -118,10 +118,11 @@ def make_plan(
         raise UsageError("config key 'eval.track_every': expected an integer >= 1")
     if not 0.0 < ev.confidence < 1.0:
         raise UsageError("config key 'eval.confidence': expected a value in (0, 1)")
-    # --quick cuts trials and methods, never the episodes' time limits: a crawl still has time to arrive
+    # --quick cuts trials, methods and scenarios, never the episodes' time limits: a crawl still has time to arrive
     plan = EvalPlan(
         methods=_split(methods) or list(ev.quick_methods if quick else ev.methods),
-        scenarios=[_abs_scenario(s) for s in (_split(scenarios) or list(ev.scenarios))],
+        scenarios=[_abs_scenario(s) for s in
+                   (_split(scenarios) or list(ev.quick_scenarios if quick else ev.scenarios))],
         seeds=list(range(n)),
         overrides=user,
         config_files=files,

@@ -62,9 +62,9 @@ class EpisodeLog:
 
 
 #: Fields of a record that are numbers (or null) wherever they appear.
-NUMERIC_FIELDS = ("normalized_trajectory_length", "imu_energy_density", "imu_energy_per_metre", "vibration_cost",
-                  "vibration_cost_trot_reference", "duration_s", "path_length_m", "final_distance_m", "wall_s",
-                  "xi_mean")
+NUMERIC_FIELDS = ("normalized_trajectory_length", "normalized_trajectory_length_cycle", "imu_energy_density",
+                  "imu_energy_per_metre", "vibration_cost", "vibration_cost_trot_reference", "duration_s",
+                  "path_length_m", "path_length_cycle_m", "final_distance_m", "wall_s", "cpu_s", "xi_mean")
 
 
 def check_record(rec: dict[str, Any], where: str) -> None:

@@ -143,6 +143,17 @@ def _run_text(x: dict[str, Any]) -> str:
     return text + (" (interrupted)" if x.get("interrupted") else "")
 
 
+def _cpu_line(rows: list[Row]) -> str | None:
+    """The episodes' wall time against their workers' CPU time (None for records from before issue 31)."""
+    pairs = [(r.wall_s * (r.n + r.errors), r.cpu_s * (r.n + r.errors)) for r in rows
+             if math.isfinite(r.wall_s) and math.isfinite(r.cpu_s)]
+    wall, cpu = sum(w for w, _ in pairs), sum(c for _, c in pairs)
+    if not pairs or cpu <= 0:
+        return None
+    return (f"- episode time: {wall:.0f} s wall, {cpu:.0f} s CPU in the workers (wall / CPU {wall / cpu:.2f}: above 1 "
+            "an episode waited for a core, as on a shared or oversubscribed host)")
+
+
 def render_report(rows: list[Row], plan: EvalPlan, runs: list[dict[str, Any]], figures: dict[str, str],
                   traits: dict[str, Traits], errors: list[dict[str, Any]], time_limit: str,
                   mechanisms: list[str] | None = None, coverage_line: str | None = None) -> str:
@@ -167,6 +178,7 @@ def render_report(rows: list[Row], plan: EvalPlan, runs: list[dict[str, Any]], f
         f"- episodes recorded: {n_eps} ({sum(r.errors for r in rows)} raised); runs: "
         + "; ".join(_run_text(x) for x in runs)
         + f"; {wall:.0f} s wall in all",
+        *([_cpu_line(rows)] if _cpu_line(rows) else []),
         "",
         f"Success rate with its {conf} Wilson interval; normalized trajectory length over every trial; IMU energy "
         f"density, vibration cost and time to goal over the successful trials only, as mean ± half-width of the "

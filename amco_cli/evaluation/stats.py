@@ -139,6 +139,7 @@ class Row:
     gaits: dict[str, float]  # share of the recorded path in each gait, all valid trials
     xi_mean: float
     wall_s: float  # mean wall-clock seconds per episode
+    cpu_s: float = math.nan  # mean CPU seconds per episode (the worker process's; NaN in records before issue 31)
     time_limit_s: float | None = None  # the episodes' limit (None: the scenario's own)
     #: per region of ground (a simulator's truth, runtime/ground.py), all valid trials: "s" (mean seconds per
     #: trial), "sinkage_m", "slip_mps" and "gait_share" (time-weighted over the trials)
@@ -174,7 +175,7 @@ class Row:
 SUCCESS_ONLY = ("imu_energy_density", "imu_energy_per_metre", "vibration_cost", "vibration_cost_trot_reference",
                 "duration_s")
 #: Numbers in a record that are bookkeeping, not metrics of the episode.
-NOT_METRICS = ("seed", "wall_s", "time_limit_s", "steps", "frames", "xi_mean")
+NOT_METRICS = ("seed", "wall_s", "cpu_s", "time_limit_s", "steps", "frames", "xi_mean")
 
 
 def metric_names(records: list[dict[str, Any]]) -> list[str]:
@@ -266,6 +267,7 @@ def aggregate(
             xis = [x for x in xis if math.isfinite(x)]
             walls = [_num(r, "wall_s") for r in group]
             walls = [w for w in walls if math.isfinite(w)]
+            cpus = [c for c in (_num(r, "cpu_s") for r in group) if math.isfinite(c)]
             limits = [_num(r, "time_limit_s") for r in valid]
             limits = [x for x in limits if math.isfinite(x)]
             rows.append(Row(
@@ -275,6 +277,7 @@ def aggregate(
                 failures=failures, gaits=gaits,
                 xi_mean=float(np.mean(xis)) if xis else math.nan,
                 wall_s=float(np.mean(walls)) if walls else math.nan,
+                cpu_s=float(np.mean(cpus)) if cpus else math.nan,
                 time_limit_s=max(limits) if limits else None,
                 ground=ground_of(valid),
             ))
@@ -296,7 +299,7 @@ def results_csv(rows: list[Row]) -> str:
         header += [f"{s}_{x}" for x in ("mean", "ci_low", "ci_high", "n")]
     header += [f"failures_{f}" for f in (*FAILURES, "other")]
     header += [f"gait_share_{g}" for g in GAIT_NAMES]
-    header += ["xi_mean", "wall_s_mean"]
+    header += ["xi_mean", "wall_s_mean", "cpu_s_mean"]
     w.writerow(header)
     for r in rows:
         line: list[Any] = [r.scenario, r.method, r.n, r.errors, r.successes, _g(r.rate), _g(r.success_low),
@@ -306,7 +309,7 @@ def results_csv(rows: list[Row]) -> str:
             line += [_g(st.mean), _g(st.low), _g(st.high), st.n]
         line += [r.failures[f] for f in (*FAILURES, "other")]
         line += [_g(r.gaits[g]) for g in GAIT_NAMES]
-        line += [_g(r.xi_mean), _g(r.wall_s)]
+        line += [_g(r.xi_mean), _g(r.wall_s), _g(r.cpu_s)]
         w.writerow(line)
     return buf.getvalue()
 

@@ -25,7 +25,8 @@ from amco_cli.perception.segmentation import Segmenter, make_segmenter
 from amco_cli.perception.terrain_memory import TerrainMemory
 from amco_cli.planning.gaits import GaitInput, GaitPolicy, first_gait, make_gait_policy
 from amco_cli.planning.pipeline import FramePipeline
-from amco_cli.planning.planner import DwaPlanner, GroundView, obstacle_points
+from amco_cli.planning.planner import ROBOT_RADIUS, DwaPlanner, GroundView, obstacle_points
+from amco_cli.planning.route import Route, RoutePlanner
 
 
 @dataclass
@@ -39,6 +40,8 @@ class Decision:
     distance_to_goal: float
     new_frame: bool = False  # a camera frame was segmented and mapped in this step
     labels: np.ndarray | None = None  # that frame's segmentation
+    route: Route | None = None  # the route the DWA follows (planner.route: grid), odometry frame
+    target: tuple[float, float] | None = None  # the point of it the DWA aimed at (odometry frame)
 
 
 def uses_vision(cfg: Config) -> bool:
@@ -73,6 +76,10 @@ class Navigator:
         self.planner = DwaPlanner(cfg.planner)
         pl = cfg.planner
         self.ground = GroundGrid(pl.grid_cell_m, pl.grid_size_m, pl.view_range_m)
+        # the route layer over the same grid (Nav2's planner server; the DWA is its controller): planner.route
+        self.router = (RoutePlanner(pl.route_cell_m, pl.beta_sur / pl.beta_goal, ROBOT_RADIUS, pl.route_hysteresis)
+                       if pl.route == "grid" else None)
+        self._next_route_t = -math.inf
         self.period = step_period
         n = max(2, int(round(model.window_s / step_period)))
         self.signals: deque[np.ndarray] = deque(maxlen=n)
@@ -165,18 +172,38 @@ class Navigator:
             self.pipeline.feel(obs.t, s, self.gait, self.poses[len(self.poses) // 2])
             new_frame, labels = self._look(obs, s)
         self.gait = self._choose_gait(obs.t, features)
-        dx, dy = goal[0] - x, goal[1] - y
-        c, sn = math.cos(yaw), math.sin(yaw)
-        goal_r = (c * dx + sn * dy, -sn * dx + c * dy)
         # beams at the sensor's maximum hit nothing; without that number every finite range is an obstacle
         ranges, range_max = obs.ranges, float(obs.extra.get("range_max", math.inf))  # type: ignore[arg-type]
         if self.cfg.method.obstacles == "stereo" and "stereo_ranges" in obs.extra:  # a backend without it: ranges
             ranges, range_max = obs.extra["stereo_ranges"], float(obs.extra["stereo_range_max"])  # type: ignore[arg-type]
         obstacles = obstacle_points(ranges, obs.range_angles, range_max)
+        target, route = self._target(obs, goal, obstacles)
+        dx, dy = target[0] - x, target[1] - y
+        c, sn = math.cos(yaw), math.sin(yaw)
+        goal_r = (c * dx + sn * dy, -sn * dx + c * dy)
         surface = None
         if self.cfg.method.surface:
             surface = GroundView(self.ground, obs.pose, self.mapper.proprio_near(s), self.mapper.scales.range_m)
         plan = self.planner.plan(goal_r, self.command.v, self.command.omega, self.gait, period, obstacles, surface)
         self.command = Command(plan.v, plan.omega, self.gait)
         xi = self.maps.xi if (self.vision and self.maps is not None) else math.nan
-        return Decision(self.command, xi, s, self.maps, math.hypot(dx, dy), new_frame, labels)
+        distance = math.hypot(goal[0] - x, goal[1] - y)
+        return Decision(self.command, xi, s, self.maps, distance, new_frame, labels, route, target)
+
+    def _target(self, obs: Observation, goal: tuple[float, float],
+                obstacles: np.ndarray) -> tuple[tuple[float, float], Route | None]:
+        """Where the DWA aims (odometry frame): the goal itself (planner.route: none, or the goal nearer than the
+        look-ahead), else the look-ahead point of the route, replanned at planner.route_hz."""
+        if self.router is None:
+            return goal, None
+        pl = self.cfg.planner
+        x, y, _ = obs.pose
+        if math.hypot(goal[0] - x, goal[1] - y) <= pl.route_lookahead_m:
+            return goal, self.router.route
+        if obs.t >= self._next_route_t or self.router.route is None:
+            self.router.plan(self.ground, obs.pose, goal, obstacles)
+            self._next_route_t = obs.t + 1.0 / pl.route_hz
+        route = self.router.route
+        if route is None or not math.isfinite(route.cost) or len(route.xy) < 2:
+            return goal, route  # no way through the grid: the DWA alone, as without a route
+        return route.lookahead(x, y, pl.route_lookahead_m), route

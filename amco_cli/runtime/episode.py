@@ -75,6 +75,8 @@ class EpisodeResult:
     stale_stops: int = 0
     ground: dict[str, dict[str, object]] | None = None  # per region, from a simulator's truth (runtime/ground.py)
     exception: BaseException | None = field(default=None, repr=False)
+    #: CPU seconds of this process (all its threads) over the episode: beside wall_s it shows a shared or slow host
+    cpu_s: float = math.nan
 
 
 def _nan(value: object) -> float:
@@ -95,7 +97,7 @@ def run_episode(
     recorder: Recorder | None = None,
 ) -> EpisodeResult:
     """Run one episode. ``goal=None`` takes the goal of the backend's scenario (simulators)."""
-    wall0 = time.monotonic()
+    wall0, cpu0 = time.monotonic(), time.process_time()
     # a method without vision reads no images: the simulator need not render them (unless they are recorded)
     obs = backend.reset(scenario, seed, {"camera": bool(navigator.vision or recorder is not None)})
     info = backend.scenario_info()
@@ -202,4 +204,5 @@ def run_episode(
     metrics["stale_stops"] = stale_stops
     return EpisodeResult(goal, start, success, failure, error, steps, frames, metrics,
                          time.monotonic() - wall0, stale_stops,
-                         ground.summary(ep.imu_accel, ep.xy) if ground else None, exc_out)
+                         ground.summary(ep.imu_accel, ep.xy) if ground else None, exc_out,
+                         time.process_time() - cpu0)

@@ -39,6 +39,33 @@ def normalized_trajectory_length(ep: Episode) -> float:
     return path_length(ep.xy) / d if d > 0 else math.nan
 
 
+#: s: the trunk's position is averaged over this centred window before the path is measured on it: a whole number
+#: of cycles of every gait (trot 2.5 Hz: 5, amble 2 Hz: 4, crawl 1 Hz: 2), so the trunk's sway within a gait cycle
+#: is not counted as path (a crawl straight across `flat` read 1.11 on the raw track, the trot 0.97)
+CYCLE_WINDOW_S = 2.0
+
+
+def cycle_averaged(t: np.ndarray, xy: np.ndarray, window_s: float = CYCLE_WINDOW_S) -> np.ndarray:
+    """The track averaged over a centred window of ``window_s``, shrunk symmetrically near the ends (so the first
+    and last points stay the start and the end); vectorized with cumulative sums."""
+    t, xy = np.asarray(t, dtype=float), np.asarray(xy, dtype=float)
+    n = len(t)
+    if n < 3:
+        return xy.copy()
+    i = np.arange(n)
+    lo = np.searchsorted(t, t - 0.5 * window_s, side="left")
+    hi = np.searchsorted(t, t + 0.5 * window_s, side="right") - 1
+    half = np.minimum(np.minimum(i - lo, hi - i), np.minimum(i, n - 1 - i))
+    cs = np.vstack([np.zeros((1, 2)), np.cumsum(xy, axis=0)])
+    return (cs[i + half + 1] - cs[i - half]) / (2 * half + 1)[:, None]
+
+
+def normalized_trajectory_length_cycle(ep: Episode) -> float:
+    """The normalized trajectory length measured on the cycle-averaged track (:func:`cycle_averaged`)."""
+    d = math.hypot(ep.goal[0] - ep.start[0], ep.goal[1] - ep.start[1])
+    return path_length(cycle_averaged(ep.t, ep.xy)) / d if d > 0 else math.nan
+
+
 def imu_energy_density(accel: np.ndarray | None) -> float:
     """E_total = Σ_n a_x² + Σ_n a_y² + Σ_n a_z² over the trajectory (Try et al.).
 
@@ -114,10 +141,12 @@ def episode_metrics(
         "success": bool(ep.success),
         "failure": ep.failure,
         "normalized_trajectory_length": normalized_trajectory_length(ep),
+        "normalized_trajectory_length_cycle": normalized_trajectory_length_cycle(ep),
         "imu_energy_density": imu_energy_density(ep.imu_accel),
         "imu_energy_per_metre": imu_energy_per_metre(ep.imu_accel, ep.xy),
         "vibration_cost": vibration_cost(ep.hip, lo, hi),
         "vibration_cost_trot_reference": vibration_cost(ep.hip, ref_min, ref_max),
         "duration_s": float(ep.t[-1] - ep.t[0]) if len(ep.t) > 1 else 0.0,
         "path_length_m": path_length(ep.xy),
+        "path_length_cycle_m": path_length(cycle_averaged(ep.t, ep.xy)),
     }

@@ -182,8 +182,11 @@ class PybulletBackend(BackendBase):
         self.t = 0.0
         self.sim_t = 0.0
         self.command = Command.stop()
-        self._rates: deque[np.ndarray] = deque(maxlen=max(1, int(pb.max_exposure_s / self.dt)))
-        self._vels: deque[np.ndarray] = deque(maxlen=max(1, int(pb.max_exposure_s / self.dt)))
+        #: the trunk's (quaternion, angular, linear velocity) of the last exposure time's physics steps, rotated into
+        #: the body frame only when a frame is rendered (what the motion blur reads); none kept without a camera
+        self._motion: deque[tuple[np.ndarray, np.ndarray, np.ndarray]] = deque(
+            maxlen=max(1, int(pb.max_exposure_s / self.dt)))
+        self._keep_motion = self._render and pb.camera_hz > 0
         self._vel_hist: deque[np.ndarray] = deque(maxlen=5)
         self._progress: deque[tuple[float, float, float, float]] = deque()
         self._sunk_since: float | None = None
@@ -193,9 +196,11 @@ class PybulletBackend(BackendBase):
         self._next_stereo_t = 0.0
         self._power_acc = 0.0
         self._power_n = 0
+        self._state = self.robot.read_state()
+        stop = Command.stop()
         for _ in range(int(SETTLE_S / self.dt)):
-            self._physics_step(Command.stop())
-        st = self.robot.read_state()
+            self._physics_step(stop, stop.gait.value)
+        st = self._state
         dz = self.camera_model.mount_height - float(st.base_pos[2])
         self.camera = BodyCamera(cid, self.camera_model, dz, seed, self.renderer)
         self.sim_t = 0.0
@@ -210,27 +215,30 @@ class PybulletBackend(BackendBase):
 
         command = LIMITS.clip(command)  # the hard limits hold whatever the planner was configured to
         self.command = command
+        gait = Gait(command.gait).value
         for _ in range(self.substeps):
-            self._physics_step(command)
+            self._physics_step(command, gait)
         self.t += self.substeps * self.dt
-        st = self.robot.read_state()
+        st = self._state
         self._check_failures(st)
         return self._observe(st)
 
-    def _physics_step(self, command: Command) -> None:
+    def _physics_step(self, command: Command, gait: str) -> None:
+        """One physics step: torques from the state read after the last one, the soil's forces, Bullet's step,
+        then the state read once for every consumer (controller, soil, sensors, failures, truth)."""
         robot = self.robot
-        st = robot.read_state()
-        tau = self.controller.torques(self.sim_t, st, float(command.v), float(command.omega), Gait(command.gait).value)
+        st = self._state
+        tau = self.controller.torques(self.sim_t, st, float(command.v), float(command.omega), gait)
         applied = robot.apply_torques(tau)
         self._apply_soil(st)
         p.stepSimulation(physicsClientId=self.client)
         self.sim_t += self.dt
         self._power_acc += self.power.power(applied, st.dq)
         self._power_n += 1
-        r = rotation(st.base_quat)
-        self._rates.append(r.T @ st.base_ang_vel)
-        self._vels.append(r.T @ st.base_lin_vel)
-        self._vel_hist.append(st.base_lin_vel.copy())
+        if self._keep_motion:
+            self._motion.append((st.base_quat, st.base_ang_vel, st.base_lin_vel))
+        self._vel_hist.append(st.base_lin_vel)  # a state's arrays are its own: no copy needed
+        self._state = robot.read_state()
 
     def _apply_soil(self, st: RobotState) -> None:
         """The foot-soil law under the toes, the stems' snag on a swinging toe and the drag of stems, water
@@ -238,18 +246,19 @@ class PybulletBackend(BackendBase):
         w, robot, cid = self.world, self.robot, self.client
         if not w.any_soil:  # rigid ground everywhere (flat, rocks): the soil has nothing to do
             return
-        prm = w.soil_at(st.foot_pos[:, 0], st.foot_pos[:, 1])
-        toe, leg = self.soil.step(st.foot_pos, st.foot_vel, prm)
-        robot.extra_contact = self.soil.contact
+        pos, vel = st.foot_pos.tolist(), st.foot_vel.tolist()
+        toe, leg = self.soil.step_rows(pos, vel, w.soil_rows(pos))
+        robot.extra_contact = self.soil.contact_list()
         apply, body, frame = p.applyExternalForce, robot.body_id, p.WORLD_FRAME
-        for k in np.flatnonzero(np.abs(toe).sum(axis=1) > 0.0):
-            at = st.foot_pos[k].copy()
-            at[2] -= TOE_RADIUS
-            apply(body, robot.foot_links[k], toe[k].tolist(), at.tolist(), frame, physicsClientId=cid)
-        for k in np.flatnonzero(np.abs(leg).sum(axis=1) > 0.0):
-            at = st.foot_pos[k].copy()
-            at[2] += 0.1  # along the lower leg, above the toe
-            apply(body, robot.lower_leg_links[k], leg[k].tolist(), at.tolist(), frame, physicsClientId=cid)
+        for k in range(len(pos)):
+            f = toe[k]
+            if f[0] or f[1] or f[2]:  # (any non-zero component, as |f|₁ > 0)
+                x, y, z = pos[k]
+                apply(body, robot.foot_links[k], f, (x, y, z - TOE_RADIUS), frame, physicsClientId=cid)
+            f = leg[k]
+            if f[0] or f[1] or f[2]:
+                x, y, z = pos[k]
+                apply(body, robot.lower_leg_links[k], f, (x, y, z + 0.1), frame, physicsClientId=cid)  # above the toe
 
     # ---- sensing -----------------------------------------------------------------------------
     def _observe(self, st: RobotState) -> Observation:
@@ -258,8 +267,7 @@ class PybulletBackend(BackendBase):
         true_ranges, hit_ids = self.lidar.cast(st.base_pos, yaw, self.world.obstacle_ids)
         if self._render and pb.camera_hz > 0 and self.t + 1e-9 >= self._next_frame_t:
             lux = self.scenario.lighting.at(float(st.base_pos[0]))
-            rates = np.array(self._rates) if self._rates else np.zeros((1, 3))
-            vels = np.array(self._vels) if self._vels else np.zeros((1, 3))
+            rates, vels = self._body_motion()
             self.frame = self.camera.render(
                 self.t, st.base_pos, st.base_quat, rates, vels, lux, pb.max_exposure_s, self.lut
             )
@@ -303,15 +311,26 @@ class PybulletBackend(BackendBase):
             },
         )
 
+    def _body_motion(self) -> tuple[np.ndarray, np.ndarray]:
+        """Body-frame angular and linear velocities over the last exposure time (the camera's motion blur)."""
+        if not self._motion:
+            return np.zeros((1, 3)), np.zeros((1, 3))
+        rates, vels = [], []
+        for quat, ang, lin in self._motion:
+            r = rotation(quat)
+            rates.append(r.T @ ang)
+            vels.append(r.T @ lin)
+        return np.array(rates), np.array(vels)
+
     def _check_failures(self, st: RobotState) -> None:
         f = self._flags
         roll, pitch = roll_pitch_of(st.base_quat)
         if st.base_pos[2] < FALL_HEIGHT or max(abs(roll), abs(pitch)) > math.radians(FALL_TILT_DEG):
             f["fallen"] = True
-        for ob in self.world.obstacle_ids:
-            if p.getContactPoints(bodyA=self.robot.body_id, bodyB=ob, physicsClientId=self.client):
-                f["collided"] = True
-                break
+        obstacles = self.world.obstacle_ids  # one query for the robot's contacts, not one per obstacle
+        if obstacles and any(cp[2] in obstacles
+                             for cp in p.getContactPoints(bodyA=self.robot.body_id, physicsClientId=self.client)):
+            f["collided"] = True
         depth = -float(np.mean(st.foot_pos[:, 2]))
         if depth > self.cfg.backend.pybullet.sink_depth_m:
             self._sunk_since = self.t if self._sunk_since is None else self._sunk_since
@@ -347,7 +366,7 @@ class PybulletBackend(BackendBase):
 
     def truth(self) -> Truth:
         """The simulator's ground truth now (never for a method)."""
-        st = self.robot.read_state()
+        st = self._state
         region: Region = self.world.region_at(float(st.base_pos[0]), float(st.base_pos[1]))
         slip = np.where(st.foot_contact, np.hypot(st.foot_vel[:, 0], st.foot_vel[:, 1]), 0.0)
         return Truth(

@@ -110,7 +110,7 @@ class A1Robot:
         )
         self._tau = np.zeros(12)
         #: foot contacts that Bullet does not see (the soil law's, set by the backend each step)
-        self.extra_contact = np.zeros(4, dtype=bool)
+        self.extra_contact = [False] * 4
         self.reset(start_pos, start_yaw)
 
     # ------------------------------------------------------------------ control
@@ -139,33 +139,29 @@ class A1Robot:
 
     # ------------------------------------------------------------------ state
     def read_state(self) -> RobotState:
-        c = self.client
-        js = p.getJointStates(self.body_id, self.joint_ids, physicsClientId=c)
-        q = np.fromiter((s[0] for s in js), float, 12)
-        dq = np.fromiter((s[1] for s in js), float, 12)
-        pos, quat = p.getBasePositionAndOrientation(self.body_id, physicsClientId=c)
-        lin, ang = p.getBaseVelocity(self.body_id, physicsClientId=c)
-        ls = p.getLinkStates(
-            self.body_id, self.foot_links, computeLinkVelocity=1, computeForwardKinematics=1, physicsClientId=c
-        )
-        foot_pos = np.array([s[4] for s in ls])
-        foot_vel = np.array([s[6] for s in ls])
-        contact = self.extra_contact.copy()
-        for cp in p.getContactPoints(bodyA=self.body_id, physicsClientId=c):
-            if cp[2] == self.body_id:  # self-contact does not count
-                continue
-            i = self._foot_index.get(cp[3])
-            if i is not None:
-                contact[i] = True
+        """The state now, from five batched PyBullet calls (once per physics step: every consumer shares it)."""
+        c, body = self.client, self.body_id
+        js = p.getJointStates(body, self.joint_ids, physicsClientId=c)
+        pos, quat = p.getBasePositionAndOrientation(body, physicsClientId=c)
+        lin, ang = p.getBaseVelocity(body, physicsClientId=c)
+        ls = p.getLinkStates(body, self.foot_links, computeLinkVelocity=1, computeForwardKinematics=1,
+                             physicsClientId=c)
+        contact = list(self.extra_contact)
+        index = self._foot_index
+        for cp in p.getContactPoints(bodyA=body, physicsClientId=c):
+            if cp[2] != body:  # self-contact does not count
+                i = index.get(cp[3])
+                if i is not None:
+                    contact[i] = True
         return RobotState(
-            q=q,
-            dq=dq,
-            tau=self._tau.copy(),
+            q=np.array([s[0] for s in js]),
+            dq=np.array([s[1] for s in js]),
+            tau=self._tau,  # apply_torques makes a new array each step: nothing writes into it
             base_pos=np.array(pos),
             base_quat=np.array(quat),
             base_lin_vel=np.array(lin),
             base_ang_vel=np.array(ang),
-            foot_contact=contact,
-            foot_pos=foot_pos,
-            foot_vel=foot_vel,
+            foot_contact=np.array(contact),
+            foot_pos=np.array([s[4] for s in ls]),
+            foot_vel=np.array([s[6] for s in ls]),
         )

@@ -420,7 +420,7 @@ class Lidar:
         hits = p.rayTestBatch(starts.tolist(), ends.tolist(), physicsClientId=self.client)
         ids = np.array([h[0] for h in hits], dtype=np.int64)
         frac = np.array([h[2] for h in hits], dtype=float)
-        obstacle = np.isin(ids, list(obstacle_ids))
+        obstacle = np.array([h[0] in obstacle_ids for h in hits], dtype=bool)  # (np.isin: ~90 µs a scan)
         ranges = np.where(obstacle, self.start_r + frac * (self.max_range - self.start_r), np.inf)
         return ranges, np.where(obstacle, ids, -1)
 

@@ -79,7 +79,13 @@ def bekker_sinkage(force: np.ndarray | float, keq: float, n: float, area: float)
 
 
 class FootSoil:
-    """The soil under the four toes: plastic memory, shear anchors, forces of the last step."""
+    """The soil under the four toes: plastic memory, shear anchors, forces of the last step.
+
+    The law runs on plain floats, one toe at a time (``step_rows``): on four toes numpy's per-call overhead was
+    most of its cost, 500 times a second. It is the same arithmetic, operation for operation, as the vectorised
+    form it replaced (kept in tests/soil_reference.py and checked against it bit for bit on random steps). The
+    state is read as arrays through the properties below.
+    """
 
     def __init__(self, n_feet: int = 4, radius: float = TOE_RADIUS) -> None:
         self.n = n_feet
@@ -90,106 +96,165 @@ class FootSoil:
     def reset(self) -> None:
         """Forget every footprint."""
         n = self.n
-        self.s_max = np.zeros(n)  # deepest sinkage of each toe's current footprint (m)
-        self.f_el = np.zeros(n)  # elastic-plastic soil force under each toe (N), before damping
-        self.s_prev = np.zeros(n)  # sinkage in the last step (m)
-        self.peak = np.zeros(n)  # largest soil force of each toe's current footprint (N)
+        self._s_max = [0.0] * n  # deepest sinkage of each toe's current footprint (m)
+        self._f_el = [0.0] * n  # elastic-plastic soil force under each toe (N), before damping
+        self._s_prev = [0.0] * n  # sinkage in the last step (m)
+        self._peak = [0.0] * n  # largest soil force of each toe's current footprint (N)
         #: (peak soil force N, deepest sinkage m) of every finished footprint, the latest FOOTPRINTS_KEPT
         self.footprints: deque[tuple[float, float]] = deque(maxlen=FOOTPRINTS_KEPT)
-        self.print_xy = np.full((n, 2), np.inf)  # where the footprint is
-        self.shear = np.zeros((n, 2))  # shear resistance the soil has built up under each toe (N, along its shear)
-        self.prev_xy = np.zeros((n, 2))
-        self.loaded = np.zeros(n, dtype=bool)  # the soil carried the toe in the last step
-        self.sinkage = np.zeros(n)  # toe bottom below the undisturbed surface (m), soft ground only
-        self.normal = np.zeros(n)  # soil normal force on each toe in the last step (N)
-        self.soft = np.zeros(n, dtype=bool)
+        self._print_xy = [(math.inf, math.inf)] * n  # where the footprint is
+        self._shear = [(0.0, 0.0)] * n  # shear resistance the soil has built up under each toe (N, along its shear)
+        self._prev_xy = [(0.0, 0.0)] * n
+        self._loaded = [False] * n  # the soil carried the toe in the last step
+        self._sinkage = [0.0] * n  # toe bottom below the undisturbed surface (m), soft ground only
+        self._normal = [0.0] * n  # soil normal force on each toe in the last step (N)
+        self._soft = [False] * n
+        self._zero = [(0.0, 0.0, 0.0)] * n
+
+    # the state as arrays (the backend's truth, tests, tools/probe_terrain.py)
+    @property
+    def sinkage(self) -> np.ndarray:
+        """Toe bottom below the undisturbed surface (m), soft ground only, per toe."""
+        return np.array(self._sinkage)
+
+    @property
+    def normal(self) -> np.ndarray:
+        """Soil normal force on each toe in the last step (N)."""
+        return np.array(self._normal)
+
+    @property
+    def loaded(self) -> np.ndarray:
+        """Toes the soil carried in the last step (any force)."""
+        return np.array(self._loaded, dtype=bool)
+
+    @property
+    def soft(self) -> np.ndarray:
+        """Toes over soft ground in the last step."""
+        return np.array(self._soft, dtype=bool)
+
+    @property
+    def contact(self) -> np.ndarray:
+        """Toes the soil carried in the last step (sets the foot-contact flags)."""
+        return np.array([f > CONTACT_N for f in self._normal], dtype=bool)
+
+    def contact_list(self) -> list[bool]:
+        """:attr:`contact` as a list (the backend's per-step read)."""
+        return [f > CONTACT_N for f in self._normal]
 
     def step(self, pos: np.ndarray, vel: np.ndarray, prm: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Forces for one physics step: (4, 3) on the toes and (4, 3) on the lower legs, world frame.
 
         ``pos``, ``vel``: toe-sphere centres and their velocities (4, 3); ``prm``: the region parameter rows
         under each toe (4, N_COLS)."""
-        b, area = self.b, self.area
-        if not prm[:, (SOFT, DRAG, SNAG)].any():  # rigid ground under every toe: nothing to compute
-            if self.loaded.any() or self.sinkage.any():
-                self.loaded[:] = False
-                self.normal[:] = 0.0
-                self.sinkage[:] = 0.0
-                self.soft[:] = False
-            zero = np.zeros((self.n, 3))
-            return zero, zero
-        cols = prm.T  # parameter columns as rows (views)
-        soft = cols[SOFT] > 0.0
-        zb = pos[:, 2] - b  # toe bottom; every soil surface is at z = 0
-        s = -zb
-        xy = pos[:, :2]
-        vxy = vel[:, :2]
-        loaded = self.loaded
-        s_max = self.s_max
-        # new footprint: an unloaded toe that moved more than b sideways (or left soft ground)
-        d = xy - self.print_xy
-        new = ~loaded & (((d * d).sum(axis=1) > b * b) | ~soft)
-        if new.any():
-            done = new & (self.peak > 0.0)
-            for i in np.flatnonzero(done):  # a footprint ends: keep its peak load and deepest sinkage
-                self.footprints.append((float(self.peak[i]), float(s_max[i])))
-            self.peak[new] = 0.0
-            s_max[new] = 0.0
-            self.f_el[new] = 0.0
-            self.print_xy[new] = xy[new]
-        # elastic-plastic return mapping: an elastic trial F + K_e·dz, capped by Bekker's virgin curve F_v(z),
-        # so loading follows Bekker, unloading and reloading the elastic line, and a foot in a new footprint
-        # below the surface (a trench) is pressed only when it moves down
-        zl = cols[SLIN]
-        sp = np.maximum(s, 0.0)
-        f_v = (cols[KEQ] * area) * np.where(sp > zl, sp ** cols[N], zl ** cols[N] * sp / zl)
-        inside = soft & (s > 0.0)
-        f_el = np.minimum(self.f_el + K_ELASTIC * (sp - np.maximum(self.s_prev, 0.0)), f_v)
-        f_el = np.maximum(f_el, 0.0) * inside
-        self.f_el = f_el
-        self.s_prev = s
-        self.s_max = np.where(inside, np.maximum(s_max, s), s_max)
-        fn = np.maximum(f_el - DAMPING * vel[:, 2], 0.0) * (f_el > 0.0)
-        contact = fn > 0.0
-        self.peak = np.maximum(self.peak, fn)
-        self.print_xy[contact] = xy[contact]  # a loaded foot that slides drags its footprint along
-        # Janosi-Hanamoto shear, incremental: dS = (τ_max·A − |S|)/K · dx while the shear grows (exactly
-        # τ = τ_max·(1 − exp(−j/K)) for a monotonic displacement j), a stiff elastic line when it reverses,
-        # |S| ≤ τ_max·A (beyond that the soil fails and the foot slips)
-        tau_a = cols[C] * area + fn * cols[TANPHI]
-        was = (contact & loaded)[:, None]
-        dx = (xy - self.prev_xy) * was
-        sh = self.shear * was
-        smag = np.sqrt((sh * sh).sum(axis=1))
-        k_t = np.where((dx * sh).sum(axis=1) >= 0.0, np.maximum(tau_a - smag, 0.0) / cols[K], K_SHEAR_ELASTIC)
-        sh = sh + k_t[:, None] * dx
-        smag = np.sqrt((sh * sh).sum(axis=1))
-        sh = sh * (np.minimum(1.0, tau_a / np.maximum(smag, 1e-9)) * contact)[:, None]
-        self.shear = sh
-        self.prev_xy = xy.copy()
-        toe = np.empty((self.n, 3))
-        toe[:, :2] = -sh - (SHEAR_DAMPING * contact)[:, None] * vxy
-        toe[:, 2] = fn
-        # snag: a foot not carried by the soil, swinging below the stem tops
-        h, snag = cols[DRAG_H], cols[SNAG]
-        swinging = ~contact & (snag > 0.0) & (zb < h)
-        if swinging.any():
-            frac = np.minimum(np.maximum(1.0 - np.maximum(zb, 0.0) / np.maximum(h, 1e-6), 0.0), 1.0)
-            sp = np.sqrt((vxy * vxy).sum(axis=1))
-            toe[:, :2] -= (snag * frac * swinging / (sp + SNAG_V0))[:, None] * vxy
-        # drag of stems, water or mud on the lower leg, by how deep the leg is inside it
-        leg = np.zeros((self.n, 3))
-        drag = cols[DRAG]
-        if drag.any():
-            depth = np.minimum(np.maximum(h - zb, 0.0), LEG_IN_CANOPY_MAX)  # (np.clip's wrapper: ~2 µs a call)
-            leg[:, :2] = -(drag * depth)[:, None] * vxy
-        self.loaded = contact
-        self.normal = fn
-        self.soft = soft
-        self.sinkage = np.maximum(s, 0.0) * soft
-        return toe, leg
+        toe, leg = self.step_rows(np.asarray(pos, dtype=float).tolist(), np.asarray(vel, dtype=float).tolist(),
+                                  np.asarray(prm, dtype=float).tolist())
+        return np.array(toe, dtype=float).reshape(self.n, 3), np.array(leg, dtype=float).reshape(self.n, 3)
 
-    @property
-    def contact(self) -> np.ndarray:
-        """Toes the soil carried in the last step (sets the foot-contact flags)."""
-        return self.normal > CONTACT_N
+    def step_rows(self, pos: list, vel: list, prm: list) -> tuple[list, list]:
+        """:meth:`step` on plain rows: ``pos``, ``vel`` one (x, y, z) per toe, ``prm`` one parameter row per toe;
+        returns one (fx, fy, fz) per toe for the toes and for the lower legs."""
+        n, b, area = self.n, self.b, self.area
+        if not any(r[SOFT] or r[DRAG] or r[SNAG] for r in prm):  # rigid ground under every toe: nothing to do
+            if any(self._loaded) or any(self._sinkage):
+                self._loaded = [False] * n
+                self._normal = [0.0] * n
+                self._sinkage = [0.0] * n
+                self._soft = [False] * n
+            return self._zero, self._zero
+        bb = b * b
+        footprints = self.footprints
+        s_max_l, f_el_l, s_prev_l, peak_l = self._s_max, self._f_el, self._s_prev, self._peak
+        print_l, shear_l, prev_l, loaded_l = self._print_xy, self._shear, self._prev_xy, self._loaded
+        toe_out, leg_out = [None] * n, [None] * n
+        s_max_n, f_el_n, peak_n = [0.0] * n, [0.0] * n, [0.0] * n
+        print_n, shear_n, loaded_n = [None] * n, [None] * n, [False] * n
+        sink_n, normal_n, soft_n = [0.0] * n, [0.0] * n, [False] * n
+        for i in range(n):
+            r = prm[i]
+            x, y, z = pos[i]
+            vx, vy, vz = vel[i]
+            soft = r[SOFT] > 0.0
+            zb = z - b  # toe bottom; every soil surface is at z = 0
+            s = -zb
+            loaded = loaded_l[i]
+            s_max, f_el0, peak = s_max_l[i], f_el_l[i], peak_l[i]
+            px, py = print_l[i]
+            # new footprint: an unloaded toe that moved more than b sideways (or left soft ground)
+            dpx, dpy = x - px, y - py
+            if not loaded and (dpx * dpx + dpy * dpy > bb or not soft):
+                if peak > 0.0:  # a footprint ends: keep its peak load and deepest sinkage
+                    footprints.append((peak, s_max))
+                peak = s_max = f_el0 = 0.0
+                px, py = x, y
+            # elastic-plastic return mapping: an elastic trial F + K_e·dz, capped by Bekker's virgin curve F_v(z),
+            # so loading follows Bekker, unloading and reloading the elastic line, and a foot in a new footprint
+            # below the surface (a trench) is pressed only when it moves down
+            zl, ex = r[SLIN], r[N]
+            sp = s if s >= 0.0 else 0.0
+            f_v = (r[KEQ] * area) * (sp**ex if sp > zl else zl**ex * sp / zl)
+            inside = soft and s > 0.0
+            sp0 = s_prev_l[i]
+            trial = f_el0 + K_ELASTIC * (sp - (sp0 if sp0 >= 0.0 else 0.0))
+            f_el = trial if trial <= f_v else f_v
+            f_el = (f_el if f_el >= 0.0 else 0.0) * inside
+            f_el_n[i] = f_el
+            s_max_n[i] = (s_max if s_max >= s else s) if inside else s_max
+            fd = f_el - DAMPING * vz
+            fn = (fd if fd >= 0.0 else 0.0) * (f_el > 0.0)
+            contact = fn > 0.0
+            peak_n[i] = peak if peak >= fn else fn
+            print_n[i] = (x, y) if contact else (px, py)  # a loaded foot that slides drags its footprint along
+            # Janosi-Hanamoto shear, incremental: dS = (τ_max·A − |S|)/K · dx while the shear grows (exactly
+            # τ = τ_max·(1 − exp(−j/K)) for a monotonic displacement j), a stiff elastic line when it reverses,
+            # |S| ≤ τ_max·A (beyond that the soil fails and the foot slips)
+            tau_a = r[C] * area + fn * r[TANPHI]
+            was = contact and loaded
+            qx, qy = prev_l[i]
+            dx, dy = (x - qx) * was, (y - qy) * was
+            hx, hy = shear_l[i]
+            hx, hy = hx * was, hy * was
+            smag = math.sqrt(hx * hx + hy * hy)
+            if dx * hx + dy * hy >= 0.0:
+                gap = tau_a - smag
+                k_t = (gap if gap >= 0.0 else 0.0) / r[K]
+            else:
+                k_t = K_SHEAR_ELASTIC
+            hx, hy = hx + k_t * dx, hy + k_t * dy
+            smag = math.sqrt(hx * hx + hy * hy)
+            lim = tau_a / (smag if smag >= 1e-9 else 1e-9)
+            cap = (1.0 if 1.0 <= lim else lim) * contact
+            hx, hy = hx * cap, hy * cap
+            shear_n[i] = (hx, hy)
+            damp = SHEAR_DAMPING * contact
+            tx, ty = -hx - damp * vx, -hy - damp * vy
+            # snag: a foot not carried by the soil, swinging below the stem tops
+            h, snag = r[DRAG_H], r[SNAG]
+            if not contact and snag > 0.0 and zb < h:
+                zp = zb if zb >= 0.0 else 0.0
+                frac = 1.0 - zp / (h if h >= 1e-6 else 1e-6)
+                frac = frac if frac >= 0.0 else 0.0
+                frac = frac if frac <= 1.0 else 1.0
+                speed = math.sqrt(vx * vx + vy * vy)
+                g = snag * frac * 1.0 / (speed + SNAG_V0)
+                tx, ty = tx - g * vx, ty - g * vy
+            toe_out[i] = (tx, ty, fn)
+            # drag of stems, water or mud on the lower leg, by how deep the leg is inside it
+            drag = r[DRAG]
+            if drag:
+                depth = h - zb
+                depth = depth if depth >= 0.0 else 0.0
+                depth = depth if depth <= LEG_IN_CANOPY_MAX else LEG_IN_CANOPY_MAX
+                k_d = drag * depth
+                leg_out[i] = (-k_d * vx, -k_d * vy, 0.0)
+            else:
+                leg_out[i] = (0.0, 0.0, 0.0)
+            loaded_n[i] = contact
+            normal_n[i] = fn
+            soft_n[i] = soft
+            sink_n[i] = sp * soft
+        self._s_max, self._f_el, self._peak = s_max_n, f_el_n, peak_n
+        self._s_prev = [-(pos[i][2] - b) for i in range(n)]
+        self._print_xy, self._shear = print_n, shear_n
+        self._prev_xy = [(pos[i][0], pos[i][1]) for i in range(n)]
+        self._loaded, self._normal, self._soft, self._sinkage = loaded_n, normal_n, soft_n, sink_n
+        return toe_out, leg_out

@@ -187,7 +187,11 @@ class World:
         rng = np.random.default_rng([seed, 7919])
         sc = scenario
         base = library[sc.base]
-        self.regions: list[Region] = [Region(0, "base", base.name, base.name, base.label, _jitter(base.physics, rng))]
+        # the ground outside every patch is named by its material, as the figures draw it ("concrete"), unless a
+        # patch already has that name
+        base_name = base.name if base.name not in {p.name for p in sc.patches} else f"{base.name} (base)"
+        self.regions: list[Region] = [Region(0, base_name, base.name, base.name, base.label,
+                                             _jitter(base.physics, rng))]
         for i, patch in enumerate(sc.patches, start=1):
             mat = library[patch.material]
             look = patch.look or patch.material
@@ -211,6 +215,9 @@ class World:
         self.region_soil = np.vstack([self._soil_row(r) for r in self.regions])
         #: some region has a soil, a canopy or a snag (else the foot-soil law has nothing to do)
         self.any_soil = bool(self.region_soil[:, [sl.SOFT, sl.DRAG, sl.SNAG]].any())
+        # the same, as plain rows and lists, for the per-physics-step lookups of soil_rows
+        self._soil_rows = self.region_soil.tolist()
+        self._grid_rows = grid.tolist()
         self.body_label: dict[int, int] = {}
         self.ground_ids: set[int] = set()
         self.obstacle_ids: set[int] = set()
@@ -379,6 +386,22 @@ class World:
         i = np.minimum(np.maximum(((np.asarray(x) - x0) / c).astype(int), 0), self.nx - 1)
         j = np.minimum(np.maximum(((np.asarray(y) - y0) / c).astype(int), 0), self.ny - 1)
         return self.grid[i, j]
+
+    def soil_rows(self, points: list) -> list[list[float]]:
+        """:meth:`soil_at` for a few (x, y, …) points as plain rows: the per-physics-step lookup under the toes
+        (the same cell rule as region_index, in floats: numpy's per-call overhead was most of its cost)."""
+        x0, _, y0, _ = self.scenario.bounds
+        c = self.scenario.cell_m
+        nx, ny, grid, rows = self.nx - 1, self.ny - 1, self._grid_rows, self._soil_rows
+        out = []
+        for pt in points:
+            fx, fy = (pt[0] - x0) / c, (pt[1] - y0) / c
+            i = int(fx) if fx == fx else 0  # (NaN: numpy's cast gives the most negative int, clipped to 0)
+            j = int(fy) if fy == fy else 0
+            i = 0 if i < 0 else nx if i > nx else i
+            j = 0 if j < 0 else ny if j > ny else j
+            out.append(rows[grid[i][j]])
+        return out
 
     def soil_at(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
         """Rows of the foot-soil law's parameters (soil.N_COLS) at world points."""

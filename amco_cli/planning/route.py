@@ -1,0 +1,212 @@
+"""The route layer (Nav2's planner server, under the DWA's controller): a minimum-cost route over the
+robot-centred ground grid, whose look-ahead point is the goal the DWA aims at.
+
+The DWA prices *arcs* (the mean cost along a constant-curvature path a few metres long) against a distance-to-goal
+term; nothing prices a *route*, so a costly patch on the straight line was crossed however costly it was
+(docs/results/mechanisms/). Here a route's cost is its length plus the cost it crosses, integrated over length, in
+the DWA's own exchange rate (docs/method.md "Routes"): a metre of ground of vision cost ``c`` costs
+``1 + (β3/β1)·c`` metres (β1 prices the goal distance, β3 the mean surface cost), so a patch is walked around when
+the cost it adds exceeds the detour's length at the cost of the ground beside it.
+
+- The grid is the planner's ground grid (``mapping/ground_grid.py``: ξ·clip(C_g + C_h) back-projected with memory)
+  coarsened to ``route_cell_m`` (block mean of the known cells). C_p is not on the route: it is what the robot feels
+  *now*, faded with the distance from the robot, the same for every route leaving the robot's cell.
+- A cell never seen costs the mean of the known cells (the DWA's own rule for unseen ground: it neither attracts
+  nor repels); with nothing seen, every cell costs the same and the route is the straight line. The paper's
+  U = 127 was the other candidate: in a ξ-weighted grid it lies above most seen ground (concrete ≈ 30·ξ, mud ≈
+  97.5·ξ), so a route would keep to seen ground, mud included, rather than to an unseen bypass.
+- Obstacle points (lidar, robot frame) block every cell within the robot radius of them.
+- Beyond the grid the ground is unknown: a goal outside it is reached from the grid's boundary cell that minimizes
+  the route's cost to that cell plus the straight line on to the goal at the unseen-ground cost per metre.
+- Shortest paths: scipy's Dijkstra (``scipy.sparse.csgraph``) on the 8-connected cell graph, each move costing its
+  length times the mean of its two cells' per-metre costs (the rule of skimage's MCP_Geometric).
+- Hysteresis: the previous route, re-priced on the new grid, is kept unless the new one is cheaper by
+  ``hysteresis`` (a fraction), so two bypasses of equal cost do not alternate frame by frame.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.sparse import csr_matrix
+from scipy.sparse.csgraph import dijkstra
+
+from amco_cli.mapping.ground_grid import GroundGrid
+
+#: the 8 neighbour moves (di, dj) and their lengths in cells
+_MOVES = [(di, dj) for di in (-1, 0, 1) for dj in (-1, 0, 1) if (di, dj) != (0, 0)]
+_LENGTHS = np.array([math.hypot(di, dj) for di, dj in _MOVES])
+
+
+@dataclass(frozen=True)
+class Route:
+    """A route in the odometry frame: cell centres from the robot's cell to the exit (or goal) cell, its cost
+    (metre-equivalents, the grid part plus the straight line beyond), and whether it ends at the goal."""
+
+    xy: np.ndarray  # (K, 2) world points
+    cost: float
+    reaches_goal: bool
+
+    def lookahead(self, x: float, y: float, distance: float) -> tuple[float, float]:
+        """The point ``distance`` metres along the route from its point nearest to (x, y) (its end if shorter)."""
+        pts = self.xy
+        if len(pts) == 1:
+            return float(pts[0, 0]), float(pts[0, 1])
+        k = int(np.argmin(np.hypot(pts[:, 0] - x, pts[:, 1] - y)))
+        seg = np.hypot(np.diff(pts[k:, 0]), np.diff(pts[k:, 1]))
+        if not len(seg):
+            return float(pts[-1, 0]), float(pts[-1, 1])
+        along = np.concatenate([[0.0], np.cumsum(seg)])
+        if distance >= along[-1]:
+            return float(pts[-1, 0]), float(pts[-1, 1])
+        i = int(np.searchsorted(along, distance, side="right")) - 1
+        f = (distance - along[i]) / max(seg[i], 1e-12)
+        a, b = pts[k + i], pts[k + i + 1]
+        return float(a[0] + f * (b[0] - a[0])), float(a[1] + f * (b[1] - a[1]))
+
+
+class RoutePlanner:
+    """Minimum-cost routes over a :class:`GroundGrid`, with hysteresis between replans."""
+
+    def __init__(self, cell_m: float = 0.2, per_cost: float = 0.05 / 2.4, robot_radius: float = 0.35,
+                 hysteresis: float = 0.05) -> None:
+        self.cell = float(cell_m)
+        self.per_cost = float(per_cost)  # metres of route per cost unit per metre: β3 / β1
+        self.radius = float(robot_radius)
+        self.hysteresis = float(hysteresis)
+        self.route: Route | None = None
+        self._edges: dict[int, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
+
+    # ---- the cell graph ------------------------------------------------------------------------------
+    def _edge_list(self, m: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(from, to, length in cells) of every 8-neighbour move of an m × m grid (built once per size)."""
+        if m not in self._edges:
+            i, j = np.meshgrid(np.arange(m), np.arange(m), indexing="ij")
+            src, dst, length = [], [], []
+            for (di, dj), ln in zip(_MOVES, _LENGTHS, strict=True):
+                ok = (i + di >= 0) & (i + di < m) & (j + dj >= 0) & (j + dj < m)
+                src.append((i * m + j)[ok])
+                dst.append(((i + di) * m + (j + dj))[ok])
+                length.append(np.full(int(ok.sum()), ln))
+            self._edges[m] = (np.concatenate(src), np.concatenate(dst), np.concatenate(length))
+        return self._edges[m]
+
+    def costs(self, grid: GroundGrid, obstacles_world: np.ndarray | None = None) -> tuple[np.ndarray, float, int,
+                                                                                          float, tuple[float, float]]:
+        """Per-metre cost of every route cell (inf: blocked), the unseen-ground cost per metre, the route grid's
+        size in cells, its cell size (m) and the world position of its cell (0, 0)'s corner."""
+        k = max(1, int(round(self.cell / grid.cell)))
+        m, size = grid.n // k, grid.cell * k
+        vals = grid.values[: m * k, : m * k].reshape(m, k, m, k)
+        known = np.isfinite(vals)
+        count = known.sum(axis=(1, 3))
+        total = np.where(known, vals, 0.0).sum(axis=(1, 3))
+        prior = float(total.sum() / count.sum()) if count.sum() else 0.0
+        cell_cost = np.where(count > 0, total / np.maximum(count, 1), prior)
+        per_m = 1.0 + self.per_cost * np.maximum(cell_cost, 0.0)
+        corner = (grid.origin[0] * grid.cell, grid.origin[1] * grid.cell)
+        if obstacles_world is not None and len(obstacles_world):
+            cx = corner[0] + (np.arange(m) + 0.5) * size
+            cy = corner[1] + (np.arange(m) + 0.5) * size
+            reach = self.radius + 0.5 * size  # a cell whose centre is within half a cell of the radius
+            for ox, oy in obstacles_world:
+                ix = np.flatnonzero(np.abs(cx - ox) <= reach)
+                iy = np.flatnonzero(np.abs(cy - oy) <= reach)
+                if len(ix) and len(iy):
+                    d = np.hypot(cx[ix, None] - ox, cy[None, iy] - oy)
+                    sub = per_m[np.ix_(ix, iy)]
+                    sub[d <= reach] = np.inf
+                    per_m[np.ix_(ix, iy)] = sub
+        return per_m, 1.0 + self.per_cost * max(prior, 0.0), m, size, corner
+
+    # ---- planning ----------------------------------------------------------------------------------------
+    def plan(self, grid: GroundGrid, pose: tuple[float, float, float], goal: tuple[float, float],
+             obstacles_robot: np.ndarray | None = None) -> Route:
+        """The route from the robot to the goal on the grid now (the previous one kept unless beaten by the
+        hysteresis margin or blocked); ``obstacles_robot`` are (M, 2) points in the robot frame."""
+        x, y, yaw = pose
+        grid.recentre(x, y)
+        obstacles = None
+        if obstacles_robot is not None and len(obstacles_robot):
+            c, s = math.cos(yaw), math.sin(yaw)
+            ox, oy = obstacles_robot[:, 0], obstacles_robot[:, 1]
+            obstacles = np.stack([x + c * ox - s * oy, y + s * ox + c * oy], axis=1)
+        per_m, prior_m, m, size, corner = self.costs(grid, obstacles)
+        start = self._cell_of(x, y, corner, size, m)
+        if start is None:  # (the grid is centred on the robot: never)
+            return self._store(Route(np.array([[goal[0], goal[1]]]), math.inf, True))
+        if not np.isfinite(per_m[start]):  # an obstacle within the radius of the robot's own cell: leave it
+            per_m[start] = prior_m
+        src, dst, length = self._edge_list(m)
+        flat = per_m.ravel()
+        w = length * size * 0.5 * (flat[src] + flat[dst])
+        ok = np.isfinite(w)
+        graph = csr_matrix((w[ok], (src[ok], dst[ok])), shape=(m * m, m * m))
+        s_idx = start[0] * m + start[1]
+        dist, pred = dijkstra(graph, directed=True, indices=s_idx, return_predecessors=True)
+        centres = corner[0] + (np.arange(m) + 0.5) * size, corner[1] + (np.arange(m) + 0.5) * size
+        gcell = self._cell_of(goal[0], goal[1], corner, size, m)
+        if gcell is not None and np.isfinite(dist[gcell[0] * m + gcell[1]]):
+            end, beyond, reaches = gcell[0] * m + gcell[1], 0.0, True
+        else:
+            ring = self._ring(m)
+            cx, cy = centres[0][ring // m], centres[1][ring % m]
+            total = dist[ring] + prior_m * np.hypot(goal[0] - cx, goal[1] - cy)
+            if not np.isfinite(total).any():
+                return self._store(Route(np.array([[x, y]]), math.inf, False))
+            best = int(np.argmin(total))
+            end, beyond, reaches = int(ring[best]), float(total[best] - dist[ring[best]]), False
+        cells = [end]
+        while cells[-1] != s_idx and pred[cells[-1]] >= 0:
+            cells.append(int(pred[cells[-1]]))
+        cells.reverse()
+        idx = np.array(cells)
+        xy = np.stack([centres[0][idx // m], centres[1][idx % m]], axis=1)
+        xy[0] = (x, y)  # from the robot itself, not its cell's centre
+        if reaches:
+            xy[-1] = goal
+        new = Route(xy, float(dist[end]) + beyond, reaches)
+        old = self.route
+        if old is not None and len(old.xy) > 1:
+            again = self.price(old, per_m, prior_m, corner, size, m, (x, y), goal)
+            if math.isfinite(again) and new.cost >= (1.0 - self.hysteresis) * again:
+                return self._store(Route(self._from_robot(old.xy, x, y), again, old.reaches_goal))
+        return self._store(new)
+
+    def price(self, route: Route, per_m: np.ndarray, prior_m: float, corner: tuple[float, float], size: float,
+              m: int, robot: tuple[float, float], goal: tuple[float, float]) -> float:
+        """A route's cost on the grid now, from the robot on, by the rule Dijkstra priced it with: each segment's
+        length times the mean per-metre cost of the cells at its two ends (inf if one is blocked), plus the
+        straight line from its end to the goal at the unseen cost."""
+        pts = self._from_robot(route.xy, *robot)
+        i = np.floor((pts[:, 0] - corner[0]) / size).astype(int)
+        j = np.floor((pts[:, 1] - corner[1]) / size).astype(int)
+        inside = (i >= 0) & (i < m) & (j >= 0) & (j < m)
+        c = np.where(inside, per_m[np.clip(i, 0, m - 1), np.clip(j, 0, m - 1)], prior_m)
+        seg = np.hypot(np.diff(pts[:, 0]), np.diff(pts[:, 1]))
+        end = pts[-1]
+        return float((seg * 0.5 * (c[1:] + c[:-1])).sum() + prior_m * math.hypot(goal[0] - end[0], goal[1] - end[1]))
+
+    def _store(self, route: Route) -> Route:
+        self.route = route
+        return route
+
+    @staticmethod
+    def _from_robot(xy: np.ndarray, x: float, y: float) -> np.ndarray:
+        """The route from its point nearest the robot on, starting at the robot."""
+        k = int(np.argmin(np.hypot(xy[:, 0] - x, xy[:, 1] - y)))
+        rest = xy[k + 1:] if k + 1 < len(xy) else xy[-1:]
+        return np.vstack([[x, y], rest])
+
+    @staticmethod
+    def _cell_of(x: float, y: float, corner: tuple[float, float], size: float, m: int) -> tuple[int, int] | None:
+        i, j = math.floor((x - corner[0]) / size), math.floor((y - corner[1]) / size)
+        return (i, j) if 0 <= i < m and 0 <= j < m else None
+
+    @staticmethod
+    def _ring(m: int) -> np.ndarray:
+        """Flat indices of the grid's boundary cells."""
+        i, j = np.meshgrid(np.arange(m), np.arange(m), indexing="ij")
+        return ((i * m + j)[(i == 0) | (j == 0) | (i == m - 1) | (j == m - 1)]).astype(np.intp)

@@ -1,0 +1,126 @@
+"""The route layer on the planner alone (issue 28): minimum-cost routes over the ground grid, priced in the DWA's
+exchange rate (1 + (β3/β1)·cost metres per metre), with hysteresis. No simulator."""
+
+from __future__ import annotations
+
+import math
+import time
+
+import numpy as np
+import pytest
+
+from amco_cli.mapping.ground_grid import GroundGrid
+from amco_cli.planning.route import RoutePlanner
+
+PER_COST = 0.05 / 2.4  # β3 / β1, the paper's weights
+
+
+def field(patch_cost: float, base: float = 29.7, rect=(1.5, 4.5, -1.0, 1.0), unseen=None) -> GroundGrid:
+    """A 12 m grid around the origin: ``base`` everywhere, ``patch_cost`` in ``rect``; ``unseen(x, y)`` → NaN."""
+    g = GroundGrid(0.1, 12.0, 6.0)
+    x0, x1, y0, y1 = rect
+
+    def value(x, y):
+        v = np.where((x >= x0) & (x < x1) & (y >= y0) & (y < y1), patch_cost, base)
+        return np.where(unseen(x, y), np.nan, v) if unseen is not None else v
+
+    g.fill_world(value)
+    return g
+
+
+def inside(route, rect=(1.5, 4.5, -1.0, 1.0)) -> float:
+    """Metres of the route inside ``rect`` (sampled every 1 cm)."""
+    pts = route.xy
+    seg = np.hypot(np.diff(pts[:, 0]), np.diff(pts[:, 1]))
+    total = 0.0
+    for a, b, ln in zip(pts[:-1], pts[1:], seg, strict=True):
+        n = max(1, int(ln / 0.01))
+        f = (np.arange(n) + 0.5) / n
+        x, y = a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1])
+        total += ln * float(((x >= rect[0]) & (x < rect[1]) & (y >= rect[2]) & (y < rect[3])).mean())
+    return total
+
+
+def test_a_costly_patch_on_the_straight_line_is_walked_around():
+    # crossing 3 m at 97.5 instead of 29.7 adds 3·67.8·β3/β1 = 4.24 m; the bypass (≈ 1.1 m longer at 29.7, ×1.62)
+    # adds ≈ 1.8 m: walk around
+    r = RoutePlanner(0.2, PER_COST).plan(field(97.5), (0.0, 0.0, 0.0), (5.8, 0.0))
+    assert r.reaches_goal and inside(r) < 0.05, inside(r)
+    assert np.abs(r.xy[:, 1]).max() > 1.0  # it left the straight line, to one side of the patch
+    assert r.xy[-1].tolist() == [5.8, 0.0]
+
+
+def test_a_patch_not_worth_the_detour_is_crossed():
+    # at 40 the crossing adds 3·10.3·β3/β1 = 0.64 m, less than the bypass's ≈ 1.8 m
+    r = RoutePlanner(0.2, PER_COST).plan(field(40.0), (0.0, 0.0, 0.0), (5.8, 0.0))
+    assert inside(r) > 2.9 and np.abs(r.xy[:, 1]).max() < 0.2
+
+
+def test_a_uniform_field_gives_the_straight_line():
+    r = RoutePlanner(0.2, PER_COST).plan(field(29.7), (0.0, 0.0, 0.0), (5.8, 0.0))
+    assert np.abs(r.xy[:, 1]).max() < 0.11  # within the route cells' half width
+    length = float(np.hypot(np.diff(r.xy[:, 0]), np.diff(r.xy[:, 1])).sum())
+    assert length == pytest.approx(5.8, rel=0.02)  # (route cells' centres are 0.1 m off the line)
+    assert r.cost == pytest.approx(5.8 * (1 + PER_COST * 29.7), rel=0.02)  # metre-equivalents
+
+
+def test_a_goal_beyond_the_grid_is_reached_through_its_edge():
+    planner = RoutePlanner(0.2, PER_COST)
+    r = planner.plan(field(29.7), (0.0, 0.0, 0.0), (30.0, 2.0))
+    assert not r.reaches_goal
+    end = r.xy[-1]
+    assert end[0] > 5.5 and abs(end[1] - 6.0 * 2.0 / 30.0) < 0.4  # leaves the grid towards the goal
+    assert r.lookahead(0.0, 0.0, 1.5)[0] == pytest.approx(1.5, abs=0.1)
+    # a 2 m thick band of costly ground across the way out (crossing it adds 2·225·β3/β1 = 9.4 m): the route
+    # leaves the grid round its end, not through it
+    wall = field(255.0, rect=(3.0, 5.0, -6.0, 4.0))
+    r = RoutePlanner(0.2, PER_COST).plan(wall, (0.0, 0.0, 0.0), (30.0, 0.0))
+    assert inside(r, (3.0, 5.0, -6.0, 4.0)) < 0.05 and r.xy[:, 1].max() > 4.0
+
+
+def test_two_equal_bypasses_do_not_flip_flop():
+    rng = np.random.default_rng(0)
+
+    def sides(memory: bool) -> list[int]:
+        planner = RoutePlanner(0.2, PER_COST, hysteresis=0.05)
+        out = []
+        for _ in range(30):  # a patch symmetric about the robot's line (y = 0.1, a route cell's centre), replanned
+            g = field(97.5, rect=(1.5, 4.5, -0.9, 1.1))  # with a little noise on every cell
+            g.values = g.values + rng.normal(0.0, 1.0, g.values.shape)
+            if not memory:
+                planner.route = None  # every replan from scratch
+            r = planner.plan(g, (0.0, 0.0, 0.0), (5.9, 0.1))  # (the robot's route cell is centred at y = 0.1)
+            out.append(int(np.sign(r.xy[np.argmax(np.abs(r.xy[:, 1] - 0.1)), 1] - 0.1)))
+        return out
+
+    held = sides(memory=True)
+    assert len(set(held)) == 1, held
+    assert len(set(sides(memory=False))) == 2  # without it the noise alone flips the bypass
+
+
+def test_a_route_through_unseen_ground_prices_it_at_the_mean_of_the_seen():
+    # only the patch and a strip behind the robot are seen: unseen ground costs their mean (≈ 63), below the patch
+    g = field(97.5, unseen=lambda x, y: ~((x < 0.0) | ((x >= 1.5) & (x < 4.5) & (np.abs(y) < 1.0))))
+    r = RoutePlanner(0.2, PER_COST).plan(g, (0.0, 0.0, 0.0), (5.8, 0.0))
+    assert inside(r) < 0.05 and r.reaches_goal
+    # nothing seen at all: every cell alike, the straight line
+    blank = GroundGrid(0.1, 12.0, 6.0)
+    r = RoutePlanner(0.2, PER_COST).plan(blank, (0.0, 0.0, 0.0), (5.8, 0.0))
+    assert np.abs(r.xy[:, 1]).max() < 0.11
+
+
+def test_obstacles_block_their_cells_and_the_route_keeps_the_radius():
+    obstacles = np.array([[2.5, y] for y in np.arange(-0.6, 0.61, 0.1)])  # a lidar-seen wall across the line
+    r = RoutePlanner(0.2, PER_COST, robot_radius=0.35).plan(field(29.7), (0.0, 0.0, 0.0), (5.8, 0.0), obstacles)
+    d = np.hypot(r.xy[:, None, 0] - obstacles[None, :, 0], r.xy[:, None, 1] - obstacles[None, :, 1]).min()
+    assert d > 0.35 and r.reaches_goal
+
+
+def test_a_replan_on_the_12_m_grid_is_fast():
+    planner, g = RoutePlanner(0.2, PER_COST), field(97.5)
+    planner.plan(g, (0.0, 0.0, 0.0), (30.0, 0.0))
+    t0 = time.perf_counter()
+    for _ in range(5):
+        planner.plan(g, (0.0, 0.0, 0.0), (30.0, 0.0))
+    assert (time.perf_counter() - t0) / 5 < 0.05  # a loose bound against a pathology; benchmarks/ has the figure
+    assert math.isfinite(planner.route.cost)
