@@ -128,8 +128,26 @@ def main() -> None:
             f"J = {p.cost:.4f} / {j:.4f}"
         )
         print(f"  vectorized {vec * 1e3:.2f} ms | per-sample loop {loop * 1e3:.1f} ms | {loop / vec:.0f}× faster")
+    bench_route(grid, pose, scenes["sparse (one obstacle ahead)"], ang, args.repeat)
     if not args.no_navigator:
         bench_navigator()
+
+
+def bench_route(grid: GroundGrid, pose: tuple[float, float, float], ranges: np.ndarray, ang: np.ndarray,
+                repeat: int) -> None:
+    """One replan of the route layer (planning/route.py) on the 12 m ground grid, every cell known."""
+    from amco_cli.planning.route import RoutePlanner
+
+    cfg = load_config()
+    pl = cfg.planner
+    obstacles = np.stack([ranges * np.cos(ang), ranges * np.sin(ang)], axis=1)[ranges < 6.0]
+    router = RoutePlanner(pl.route_cell_m, pl.beta_sur / pl.beta_goal)
+    m = grid.n // round(pl.route_cell_m / grid.cell)
+    for where, goal in (("goal inside the grid", (5.0, 2.0)), ("goal beyond the grid", (30.0, 3.0))):
+        t = timeit(lambda goal=goal: router.plan(grid, pose, goal, obstacles), max(1, repeat // 5))
+        r = router.route
+        print(f"route replan, {m} × {m} cells of {pl.route_cell_m:g} m, {len(obstacles)} obstacle points, {where}: "
+              f"{t * 1e3:.2f} ms (target ≤ 3 ms; {len(r.xy)} route points, cost {r.cost:.1f} m-equivalents)")
 
 
 class LabelsOf:
@@ -170,6 +188,9 @@ def bench_navigator() -> None:
         "amco, no networks (label masks, Haar ξ)": (cfg, LabelsOf(labels), plain),
         "amco, segmenter + blur network": (
             cfg, make_segmenter(str(resource(cfg.perception.segmenter))), estimator_from_config(r)),
+        "amco, segmenter + blur network, planner.route=none": (
+            load_config(overrides=["planner.route=none"]), make_segmenter(str(resource(cfg.perception.segmenter))),
+            estimator_from_config(r)),
     }
     print(f"navigator on {len(readings)} recorded observations ({frames} camera frames), one thread")
     for name, (c, seg, rel) in variants.items():

@@ -15,6 +15,9 @@ from amco_cli.perception.separation import separation
 
 from .conftest import run_amco
 
+#: one pytest-xdist worker runs this module: its module fixtures are built once
+pytestmark = pytest.mark.xdist_group("collect")
+
 MATERIALS = ["concrete", "sand", "rocks", "grass"]
 
 

@@ -16,6 +16,9 @@ import yaml
 from .conftest import ROOT, run_amco
 from .test_cli import one_line_error
 
+#: one pytest-xdist worker runs this module: its module fixtures are built once
+pytestmark = pytest.mark.xdist_group("eval_cli")
+
 TINY = ["eval", "scenarios", "--methods", "inbuilt,amco", "--scenarios", "two_patch", "--trials", "1", "--quick",
         "--set", "episode.time_limit_s=3", "--workers", "2"]
 

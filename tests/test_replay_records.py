@@ -29,13 +29,13 @@ from .conftest import ROOT
 COURSE = ROOT / "tests" / "data" / "replay_course.yaml"
 STORED = ROOT / "tests" / "data" / "replay_records.json"
 #: case: (method, simulated seconds, overrides). Camera-less (inbuilt), proprioception only (pronav), vision + both
-#: networks (amco), each with the DWA alone (planner.route: none, the planner before issue 28, whose records were
-#: stored before the speed-ups of issue 31); and AMCO on the route layer (the default since issue 28).
+#: networks (amco), each with the DWA alone (planner.route: none, the default and the planner before issue 28: these
+#: records were stored before the speed-ups of issue 31); and AMCO on the route layer (planner.route: grid).
 CASES = {
     "inbuilt": ("inbuilt", 4.0, ["planner.route=none"]),
     "pronav": ("pronav", 4.0, ["planner.route=none"]),
     "amco": ("amco", 3.0, ["planner.route=none"]),
-    "amco-route": ("amco", 3.0, []),
+    "amco-route": ("amco", 3.0, ["planner.route=grid"]),
 }
 #: what depends on the machine's speed, not on the simulation
 WALL_KEYS = ("wall_s", "cpu_s")

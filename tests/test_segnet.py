@@ -29,6 +29,9 @@ from amco_cli.perception.segnet import (
 
 from .conftest import ROOT, SAMPLE_SCENES
 
+#: one pytest-xdist worker runs this module: its module fixtures are built once
+pytestmark = pytest.mark.xdist_group("segnet")
+
 torch.set_num_threads(1)
 DEFAULT_SEG = ROOT / "models" / "seg" / "default.pt"
 TINY_HW = (32, 48)

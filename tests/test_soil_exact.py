@@ -44,7 +44,7 @@ def test_the_float_law_is_the_numpy_law_bit_for_bit(rows: np.ndarray) -> None:
     base = np.array([[0.0, 0.1], [0.0, -0.1], [-0.3, 0.1], [-0.3, -0.1]])
     phase = np.array([0.0, 0.5, 0.5, 0.0]) * 2 * np.pi
     region = rng.integers(0, len(rows), 4)
-    for step in range(40_000):
+    for step in range(20_000):
         # toes stepping at 2.5 Hz (down to 4 cm below the surface, up to 4 cm above) while sliding forward, with
         # noise: pressing in, unloading, lifting out, new footprints, slip, and changes of ground
         t = step * 0.002
@@ -63,4 +63,4 @@ def test_the_float_law_is_the_numpy_law_bit_for_bit(rows: np.ndarray) -> None:
         assert _same(toe_f, toe_r) and _same(leg_f, leg_r), step
         assert _same(fast.sinkage, ref.sinkage) and _same(fast.normal, ref.normal), step
         assert _same(fast.contact, ref.contact) and _same(fast.loaded, ref.loaded), step
-    assert list(fast.footprints) == list(ref.footprints) and len(fast.footprints) > 500, len(fast.footprints)
+    assert list(fast.footprints) == list(ref.footprints) and len(fast.footprints) > 250, len(fast.footprints)

@@ -25,7 +25,8 @@ import pytest
 
 from .conftest import ROOT
 
-pytestmark = pytest.mark.wheel
+#: one pytest-xdist worker runs this module: the wheel is built and installed once
+pytestmark = [pytest.mark.wheel, pytest.mark.xdist_group("wheel")]
 
 #: What a copy of the checkout leaves out (builds, caches, run outputs).
 IGNORE = shutil.ignore_patterns(".git", "build", "dist", "*.egg-info", "__pycache__", "*.pyc", ".*_cache",

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Install AMCO as a user does and run it: a fresh venv, torch at its pin first (the local CPU wheel), then
-# `pip install .` with dependency resolution and no extras, then `amco --version`, a 3-second simulated
+# the wheel built and installed with dependency resolution and no extras, then `amco --version`, a 3-second simulated
 # episode and the README's cost-map line, each from an empty folder outside the checkout.
 # Part of .ci/run; it catches an import that no dependency declares (issue 30: typer 0.29 stopped bringing click,
 # and `.[dev]` hid it because ray brings it). Usage: bash tools/check_user_install.sh [VENV_DIR]
@@ -18,7 +18,9 @@ export PIP_DISABLE_PIP_VERSION_CHECK=1
 src="$work/src"
 mkdir "$src"
 git -C "$repo" ls-files -z --cached --others --exclude-standard | (cd "$repo" && xargs -0 cp --parents -t "$src" 2>/dev/null || true)
-"$py" -m pip install -q "$src"
+"$py" -m pip wheel -q --no-deps -w "$work/dist" "$src"  # the wheel a user is given (build isolation, from PyPI)
+wheel="$(ls "$work"/dist/amco-*.whl)"
+"$py" -m pip install -q "$wheel"  # with dependency resolution, no extras
 installed=$((SECONDS - start))
 amco="$venv_dir/bin/amco"
 cd "$work" && mkdir elsewhere && cd elsewhere

@@ -148,7 +148,7 @@ class PlannerConfig:
     grid_cell_m: float
     grid_size_m: float
     view_range_m: float
-    route: str = "grid"
+    route: str = "none"
     route_cell_m: float = 0.2
     route_lookahead_m: float = 2.0
     route_hysteresis: float = 0.05

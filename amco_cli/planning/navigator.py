@@ -79,7 +79,10 @@ class Navigator:
         # the route layer over the same grid (Nav2's planner server; the DWA is its controller): planner.route
         self.router = (RoutePlanner(pl.route_cell_m, pl.beta_sur / pl.beta_goal, ROBOT_RADIUS, pl.route_hysteresis)
                        if pl.route == "grid" else None)
-        self._next_route_t = -math.inf
+        #: control steps between route replans (planner.route_hz), counted, not timed: a replay's timestamps differ
+        #: from the simulator's in the last bit, and a replan one step later is another route
+        self._route_every = max(1, round(1.0 / (pl.route_hz * step_period)))
+        self._route_age = self._route_every
         self.period = step_period
         n = max(2, int(round(model.window_s / step_period)))
         self.signals: deque[np.ndarray] = deque(maxlen=n)
@@ -200,9 +203,10 @@ class Navigator:
         x, y, _ = obs.pose
         if math.hypot(goal[0] - x, goal[1] - y) <= pl.route_lookahead_m:
             return goal, self.router.route
-        if obs.t >= self._next_route_t or self.router.route is None:
+        self._route_age += 1
+        if self._route_age >= self._route_every or self.router.route is None:
             self.router.plan(self.ground, obs.pose, goal, obstacles)
-            self._next_route_t = obs.t + 1.0 / pl.route_hz
+            self._route_age = 0
         route = self.router.route
         if route is None or not math.isfinite(route.cost) or len(route.xy) < 2:
             return goal, route  # no way through the grid: the DWA alone, as without a route

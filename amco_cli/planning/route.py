@@ -20,12 +20,15 @@ the cost it adds exceeds the detour's length at the cost of the ground beside it
   the route's cost to that cell plus the straight line on to the goal at the unseen-ground cost per metre.
 - Shortest paths: scipy's Dijkstra (``scipy.sparse.csgraph``) on the 8-connected cell graph, each move costing its
   length times the mean of its two cells' per-metre costs (the rule of skimage's MCP_Geometric).
-- Hysteresis: the previous route, re-priced on the new grid, is kept unless the new one is cheaper by
-  ``hysteresis`` (a fraction), so two bypasses of equal cost do not alternate frame by frame.
+- Hysteresis: the search prices the previous route's cells ``hysteresis`` (a fraction) cheaper, so a new route
+  replaces it only when cheaper by about that margin, and two bypasses of equal cost do not alternate frame by
+  frame; the route's reported cost is without the discount. (Re-pricing the old route instead kept a stale exit:
+  its straight line on to the goal, priced at the unseen cost, ran through mud seen since.)
 """
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 
@@ -140,6 +143,10 @@ class RoutePlanner:
         if not np.isfinite(per_m[start]):  # an obstacle within the radius of the robot's own cell: leave it
             per_m[start] = prior_m
         src, dst, length = self._edge_list(m)
+        priced = per_m.copy()  # the costs a route is reported in; the search's carry the hysteresis
+        if self.route is not None and self.hysteresis > 0.0 and len(self.route.xy) > 1:
+            keep = self._cells_along(self._from_robot(self.route.xy, x, y), corner, size, m)
+            per_m[keep] *= 1.0 - self.hysteresis  # the previous route's cells are cheaper by the margin
         flat = per_m.ravel()
         w = length * size * 0.5 * (flat[src] + flat[dst])
         ok = np.isfinite(w)
@@ -167,27 +174,33 @@ class RoutePlanner:
         xy[0] = (x, y)  # from the robot itself, not its cell's centre
         if reaches:
             xy[-1] = goal
-        new = Route(xy, float(dist[end]) + beyond, reaches)
-        old = self.route
-        if old is not None and len(old.xy) > 1:
-            again = self.price(old, per_m, prior_m, corner, size, m, (x, y), goal)
-            if math.isfinite(again) and new.cost >= (1.0 - self.hysteresis) * again:
-                return self._store(Route(self._from_robot(old.xy, x, y), again, old.reaches_goal))
-        return self._store(new)
+        return self._store(Route(xy, self.price(xy, priced, prior_m, corner, size, m) + beyond, reaches))
 
-    def price(self, route: Route, per_m: np.ndarray, prior_m: float, corner: tuple[float, float], size: float,
-              m: int, robot: tuple[float, float], goal: tuple[float, float]) -> float:
-        """A route's cost on the grid now, from the robot on, by the rule Dijkstra priced it with: each segment's
-        length times the mean per-metre cost of the cells at its two ends (inf if one is blocked), plus the
-        straight line from its end to the goal at the unseen cost."""
-        pts = self._from_robot(route.xy, *robot)
+    def price(self, pts: np.ndarray, per_m: np.ndarray, prior_m: float, corner: tuple[float, float], size: float,
+              m: int) -> float:
+        """A polyline's cost on the grid by the rule Dijkstra prices moves with: each segment's length times the
+        mean per-metre cost of the cells at its two ends (inf if one is blocked; the unseen cost outside)."""
         i = np.floor((pts[:, 0] - corner[0]) / size).astype(int)
         j = np.floor((pts[:, 1] - corner[1]) / size).astype(int)
         inside = (i >= 0) & (i < m) & (j >= 0) & (j < m)
         c = np.where(inside, per_m[np.clip(i, 0, m - 1), np.clip(j, 0, m - 1)], prior_m)
         seg = np.hypot(np.diff(pts[:, 0]), np.diff(pts[:, 1]))
-        end = pts[-1]
-        return float((seg * 0.5 * (c[1:] + c[:-1])).sum() + prior_m * math.hypot(goal[0] - end[0], goal[1] - end[1]))
+        return float((seg * 0.5 * (c[1:] + c[:-1])).sum())
+
+    def _cells_along(self, pts: np.ndarray, corner: tuple[float, float], size: float,
+                     m: int) -> tuple[np.ndarray, np.ndarray]:
+        """The grid cells a polyline passes through (sampled at a quarter cell), as index arrays."""
+        seg = np.hypot(np.diff(pts[:, 0]), np.diff(pts[:, 1]))
+        steps = np.maximum(1, np.ceil(seg / (0.25 * size))).astype(int)
+        k = np.repeat(np.arange(len(seg)), steps)  # the segment of every sample
+        f = np.arange(len(k)) - np.repeat(np.cumsum(steps) - steps, steps)  # its index within the segment
+        f = f / steps[k]
+        xs = np.append(pts[k, 0] + f * (pts[k + 1, 0] - pts[k, 0]), pts[-1, 0])
+        ys = np.append(pts[k, 1] + f * (pts[k + 1, 1] - pts[k, 1]), pts[-1, 1])
+        i = np.floor((xs - corner[0]) / size).astype(int)
+        j = np.floor((ys - corner[1]) / size).astype(int)
+        ok = (i >= 0) & (i < m) & (j >= 0) & (j < m)
+        return i[ok], j[ok]
 
     def _store(self, route: Route) -> Route:
         self.route = route
@@ -206,6 +219,7 @@ class RoutePlanner:
         return (i, j) if 0 <= i < m and 0 <= j < m else None
 
     @staticmethod
+    @functools.cache
     def _ring(m: int) -> np.ndarray:
         """Flat indices of the grid's boundary cells."""
         i, j = np.meshgrid(np.arange(m), np.arange(m), indexing="ij")
