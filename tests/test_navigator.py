@@ -141,3 +141,28 @@ def test_the_dwa_aims_at_the_routes_look_ahead_point(route):
     tx, ty = d.target
     assert math.hypot(tx, ty) == pytest.approx(cfg.planner.route_lookahead_m, abs=0.15) and abs(ty) > 0.3
     assert d.distance_to_goal == pytest.approx(5.8)  # the episode's own distance, not the look-ahead's
+
+
+def test_the_route_prices_every_seen_cell_at_the_present_history_and_xi(monkeypatch):
+    """Cells seen at different times are priced alike: C_g and the label shares as seen, H_τ and ξ of now."""
+    from amco_cli.core.terrain import NUM_LABELS, Label
+
+    cfg = load_config([ROOT / "configs" / "methods" / "amco.yaml"], ["planner.route=grid"])
+    nav = Navigator(cfg, Navigator.from_config(load_config([ROOT / "configs" / "methods" / "inbuilt.yaml"]),
+                                               0.02).model, lambda rgb: None, None, 0.02)
+    g = nav.ground
+    n = g.n
+    g.channels["c_g"] = np.full((n, n), 30.0)
+    g.channels["c_g"][: n // 2] = np.nan  # never seen
+    shares = np.zeros((n, n, NUM_LABELS))
+    shares[..., int(Label.STABLE)] = 1.0
+    g.channels["shares"] = shares
+    h = np.zeros(NUM_LABELS)
+    h[int(Label.STABLE)] = 40.0
+    monkeypatch.setattr(nav.mapper.history, "per_terrain", lambda t: h)
+    nav.maps = type("M", (), {"xi": 0.5})()
+    got = nav._route_costs(10.0)
+    assert np.isnan(got[: n // 2]).all()
+    np.testing.assert_allclose(got[n // 2:], 0.5 * (30.0 + 40.0))  # ξ·clip(C_g + C_h): one price for the terrain
+    h[int(Label.STABLE)] = 300.0  # clipped at 255 before ξ, as eq. 6
+    np.testing.assert_allclose(nav._route_costs(11.0)[n // 2:], 0.5 * 255.0)

@@ -34,6 +34,9 @@ class GroundGrid:
         idx = (np.arange(self.n) + 0.5) * self.cell
         self._off_x, self._off_y = np.meshgrid(idx, idx, indexing="ij")  # cell centres relative to the origin
         self._cams: dict[tuple[int, int], PinholeCamera] = {}
+        #: more image-grid quantities written to the same cells by :meth:`update` (``extra``), each (n, n) or
+        #: (n, n, K), NaN where never written: what the route layer re-prices at plan time
+        self.channels: dict[str, np.ndarray] = {}
 
     # ---- geometry ---------------------------------------------------------------------------------
     def centres(self) -> tuple[np.ndarray, np.ndarray]:
@@ -46,15 +49,19 @@ class GroundGrid:
         dx, dy = new[0] - self.origin[0], new[1] - self.origin[1]
         if dx == 0 and dy == 0:
             return
-        out = np.full_like(self.values, np.nan)
+        self.values = self._rolled(self.values, dx, dy)
+        self.channels = {k: self._rolled(v, dx, dy) for k, v in self.channels.items()}
+        self.origin = new
+
+    def _rolled(self, a: np.ndarray, dx: int, dy: int) -> np.ndarray:
+        out = np.full_like(a, np.nan)
         if abs(dx) < self.n and abs(dy) < self.n:
             src_x = slice(max(dx, 0), self.n + min(dx, 0))
             dst_x = slice(max(-dx, 0), self.n + min(-dx, 0))
             src_y = slice(max(dy, 0), self.n + min(dy, 0))
             dst_y = slice(max(-dy, 0), self.n + min(-dy, 0))
-            out[dst_x, dst_y] = self.values[src_x, src_y]
-        self.values = out
-        self.origin = new
+            out[dst_x, dst_y] = a[src_x, src_y]
+        return out
 
     def _robot_frame(self, pose: tuple[float, float, float]) -> tuple[np.ndarray, np.ndarray]:
         wx, wy = self.centres()
@@ -66,11 +73,12 @@ class GroundGrid:
     # ---- writing ----------------------------------------------------------------------------------
     def update(
         self, pose: tuple[float, float, float], image_map: np.ndarray, image_hw: tuple[int, int],
-        camera: PinholeCamera, n: int,
+        camera: PinholeCamera, n: int, extra: dict[str, np.ndarray] | None = None,
     ) -> int:
         """Back-project one frame's image-grid map (cells of n×n px of an ``image_hw`` image) onto the
         ground at the robot's pose: each grid cell in view within ``view_range`` takes the value of the
-        image cell its centre projects into. Returns the number of ground cells written."""
+        image cell its centre projects into; so does each ``extra`` image-grid array (gh, gw[, K]) in
+        :attr:`channels`. Returns the number of ground cells written."""
         self.recentre(pose[0], pose[1])
         cam = self._cams.get(image_hw)
         if cam is None:
@@ -84,6 +92,12 @@ class GroundGrid:
         inside = front & (i >= 0) & (i < gh) & (j >= 0) & (j < gw)
         sel = np.flatnonzero(near.ravel())[inside]
         self.values.ravel()[sel] = image_map[i[inside], j[inside]]
+        for name, arr in (extra or {}).items():
+            tail = arr.shape[2:]
+            ch = self.channels.get(name)
+            if ch is None or ch.shape[2:] != tail:
+                ch = self.channels[name] = np.full((self.n, self.n, *tail), np.nan)
+            ch.reshape(self.n * self.n, *tail)[sel] = arr[i[inside], j[inside]]
         return int(inside.sum())
 
     def fill_world(self, value_at: Callable[[np.ndarray, np.ndarray], np.ndarray]) -> None:

@@ -15,7 +15,7 @@ import numpy as np
 from amco_cli.core.config import Config
 from amco_cli.core.datatypes import Command, Gait, Observation
 from amco_cli.core.resources import resource
-from amco_cli.mapping.costmaps import CostMapper, CostMapResult
+from amco_cli.mapping.costmaps import COST_MAX, CostMapper, CostMapResult, cell_label_counts
 from amco_cli.mapping.ground_grid import GroundGrid
 from amco_cli.perception.camera import PinholeCamera
 from amco_cli.perception.features import observation_signals, window_stats
@@ -140,7 +140,11 @@ class Navigator:
             m, labels = self.pipeline.frame(obs.rgb, obs.t, s, self.gait, pose=obs.pose)
             self.maps = m
             if self.cfg.method.surface:  # the image's share of eq. 6 onto the planner's ground grid
-                self.ground.update(obs.pose, m.c_c - m.c_p, labels.shape[:2], self.camera, self.cfg.perception.grid_n)
+                n = self.cfg.perception.grid_n
+                extra = None
+                if self.router is not None:  # what the route re-prices at plan time: C_g and the label shares
+                    extra = {"c_g": m.c_g, "shares": cell_label_counts(labels, n) / float(n * n)}
+                self.ground.update(obs.pose, m.c_c - m.c_p, labels.shape[:2], self.camera, n, extra)
             return True, labels
         if not fresh:
             shape = (self.camera.height, self.camera.width) if obs.rgb is None else obs.rgb.shape[:2]
@@ -193,6 +197,23 @@ class Navigator:
         distance = math.hypot(goal[0] - x, goal[1] - y)
         return Decision(self.command, xi, s, self.maps, distance, new_frame, labels, route, target)
 
+    def _route_costs(self, t: float) -> np.ndarray | None:
+        """The ground grid's vision cost as of now, cell by cell: ξ·clip(C_g + C_h, 0, 255) with each cell's C_g and
+        label shares as last seen, but the history H_τ and ξ of the present, so that cells seen at different times
+        are priced alike (the grid's own values keep each cell's cost from when it was seen: AMCO's history rose on
+        concrete as it walked, and the route followed the older, cheaper cells beside the line). None: nothing
+        written (a method that does not look), the grid's values."""
+        g = self.ground
+        c_g, shares = g.channels.get("c_g"), g.channels.get("shares")
+        if c_g is None or shares is None:
+            return None
+        maps = self.cfg.method.maps
+        vision = c_g if "general" in maps else np.where(np.isnan(c_g), np.nan, 0.0)
+        if "history" in maps:
+            vision = vision + shares @ self.mapper.history.per_terrain(t)
+        xi = self.maps.xi if self.maps is not None else 1.0
+        return xi * np.clip(vision, 0.0, COST_MAX)
+
     def _target(self, obs: Observation, goal: tuple[float, float],
                 obstacles: np.ndarray) -> tuple[tuple[float, float], Route | None]:
         """Where the DWA aims (odometry frame): the goal itself (planner.route: none, or the goal nearer than the
@@ -205,7 +226,8 @@ class Navigator:
             return goal, self.router.route
         self._route_age += 1
         if self._route_age >= self._route_every or self.router.route is None:
-            self.router.plan(self.ground, obs.pose, goal, obstacles)
+            self.ground.recentre(x, y)  # the costs below are laid out on the grid as the route will read it
+            self.router.plan(self.ground, obs.pose, goal, obstacles, self._route_costs(obs.t))
             self._route_age = 0
         route = self.router.route
         if route is None or not math.isfinite(route.cost) or len(route.xy) < 2:

@@ -96,13 +96,14 @@ class RoutePlanner:
             self._edges[m] = (np.concatenate(src), np.concatenate(dst), np.concatenate(length))
         return self._edges[m]
 
-    def costs(self, grid: GroundGrid, obstacles_world: np.ndarray | None = None) -> tuple[np.ndarray, float, int,
-                                                                                          float, tuple[float, float]]:
+    def costs(self, grid: GroundGrid, obstacles_world: np.ndarray | None = None,
+              values: np.ndarray | None = None) -> tuple[np.ndarray, float, int, float, tuple[float, float]]:
         """Per-metre cost of every route cell (inf: blocked), the unseen-ground cost per metre, the route grid's
-        size in cells, its cell size (m) and the world position of its cell (0, 0)'s corner."""
+        size in cells, its cell size (m) and the world position of its cell (0, 0)'s corner. ``values``: the
+        grid's cells priced by the caller (NaN unknown), else the grid's own values."""
         k = max(1, int(round(self.cell / grid.cell)))
         m, size = grid.n // k, grid.cell * k
-        vals = grid.values[: m * k, : m * k].reshape(m, k, m, k)
+        vals = (grid.values if values is None else values)[: m * k, : m * k].reshape(m, k, m, k)
         known = np.isfinite(vals)
         count = known.sum(axis=(1, 3))
         total = np.where(known, vals, 0.0).sum(axis=(1, 3))
@@ -126,9 +127,10 @@ class RoutePlanner:
 
     # ---- planning ----------------------------------------------------------------------------------------
     def plan(self, grid: GroundGrid, pose: tuple[float, float, float], goal: tuple[float, float],
-             obstacles_robot: np.ndarray | None = None) -> Route:
-        """The route from the robot to the goal on the grid now (the previous one kept unless beaten by the
-        hysteresis margin or blocked); ``obstacles_robot`` are (M, 2) points in the robot frame."""
+             obstacles_robot: np.ndarray | None = None, values: np.ndarray | None = None) -> Route:
+        """The route from the robot to the goal on the grid now (the previous route's cells discounted by the
+        hysteresis); ``obstacles_robot`` are (M, 2) points in the robot frame; ``values`` the grid's cells priced
+        by the caller (aligned with the grid after its recentring on the robot), else its own values."""
         x, y, yaw = pose
         grid.recentre(x, y)
         obstacles = None
@@ -136,7 +138,7 @@ class RoutePlanner:
             c, s = math.cos(yaw), math.sin(yaw)
             ox, oy = obstacles_robot[:, 0], obstacles_robot[:, 1]
             obstacles = np.stack([x + c * ox - s * oy, y + s * ox + c * oy], axis=1)
-        per_m, prior_m, m, size, corner = self.costs(grid, obstacles)
+        per_m, prior_m, m, size, corner = self.costs(grid, obstacles, values)
         start = self._cell_of(x, y, corner, size, m)
         if start is None:  # (the grid is centred on the robot: never)
             return self._store(Route(np.array([[goal[0], goal[1]]]), math.inf, True))
