@@ -58,7 +58,7 @@ def test_wrong_type_names_key_and_expected_type():
         load_config(overrides=["perception.grid_n=abc"])
     with pytest.raises(UsageError, match=r"'perception.rescale_units': expected bool"):
         load_config(overrides=["perception.rescale_units=3"])
-    with pytest.raises(UsageError, match=r"'perception.grid_n': expected an integer >= 1"):
+    with pytest.raises(UsageError, match=r"'perception.grid_n': expected a value in \[1, 512\] px, got 0"):
         load_config(overrides=["perception.grid_n=0"])
 
 

@@ -31,7 +31,7 @@ from amco_spot.emulator import IMAGE_SOURCE, SpotEmulator
 from amco_cli import load_backend
 from amco_cli.core.config import load_config
 from amco_cli.core.datatypes import Command, Gait
-from amco_cli.core.errors import RobotError, UsageError
+from amco_cli.core.errors import DataError, RobotError, UsageError
 
 from .conftest import ROOT
 from .test_cli import one_line_error
@@ -184,6 +184,17 @@ def test_missing_credentials_are_a_usage_error(emulator, make_backend, monkeypat
     monkeypatch.delenv("BOSDYN_CLIENT_PASSWORD")
     with pytest.raises(UsageError, match="BOSDYN_CLIENT_PASSWORD"):
         make_backend(emulator).reset()
+
+
+def test_a_ca_file_that_is_not_pem_is_one_line_naming_it(emulator, make_backend, tmp_path):
+    """Not "cannot reach Spot … check hostname / port" after gRPC's log noise: the file is named before connecting."""
+    bad = tmp_path / "ca.der"
+    bad.write_bytes(b"\x30\x82\x01\x0a" + bytes(64))
+    with pytest.raises(DataError) as err:
+        make_backend(emulator, bad).reset()
+    msg = str(err.value)
+    assert "\n" not in msg and str(bad) in msg and "DER" in msg, msg
+    assert not emulator._tokens
 
 
 def test_certificate_not_trusted(emulator, make_backend, tmp_path):

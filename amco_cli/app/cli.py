@@ -210,11 +210,12 @@ def collect_cmd(
     set_: SetOpt = None,
 ) -> None:
     """Record labelled proprio logs (the format fit-ellipses reads) on single-terrain courses."""
-    from amco_cli.app.collect import collect_proprio, proprio_log_path
+    from amco_cli.app.collect import check_seconds, collect_proprio, proprio_log_path
     from amco_cli.core.datatypes import Gait
     from amco_cli.core.files import refuse_existing
     from amco_cli.planning.planner import navigation_speed
 
+    check_seconds(seconds)  # before any walk: NaN would log nothing and still exit 0
     cfg = _config(config, set_)
     terrain = names(terrain)
     try:
@@ -255,15 +256,19 @@ def collect_images_cmd(
     seed: Annotated[
         int | None, typer.Option("--seed", help="Seed of the first scenario's walk (+1 for each next).")
     ] = None,
-    every: Annotated[float, typer.Option("--every", help="Keep a frame at most every this many seconds.")] = 0.0,
+    every: Annotated[
+        float, typer.Option("--every", help="Keep a frame at most every this many seconds (0: every frame).")
+    ] = 0.0,
     features_only: FeaturesOnlyOpt = False,
     config: ConfigOpt = None,
     set_: SetOpt = None,
 ) -> None:
     """Write (RGB, label) pairs and the walk's proprio log from simulator walks."""
-    from amco_cli.app.collect import collect_images
+    from amco_cli.app.collect import check_every, check_seconds, collect_images
     from amco_cli.core.files import make_run_dir, unlock_run_dir, write_text
 
+    check_seconds(seconds)  # before the run directory is made
+    check_every(every)
     cfg = _config(config, set_)
     scenario = names(scenario)
     twice = sorted({n for n in scenario if scenario.count(n) > 1})

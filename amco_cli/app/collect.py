@@ -70,8 +70,7 @@ def collect_proprio(
 
     ``columns``: only these signals (e.g. the feature signals), for small logs; default every one.
     """
-    if seconds <= 0:
-        raise UsageError("--seconds must be positive")
+    check_seconds(seconds)
     if not isinstance(backend, GroundTruth):
         raise UsageError("data collection needs a simulator backend (one with truth())")
     path = proprio_log_path(out_dir, terrain, gait, seed)
@@ -105,6 +104,18 @@ def collect_proprio(
     return path
 
 
+def check_seconds(seconds: float) -> None:
+    """``--seconds``: a finite number of seconds > 0 (NaN would log nothing and still exit 0)."""
+    if not (math.isfinite(seconds) and seconds > 0):
+        raise UsageError(f"--seconds {seconds}: expected a finite number of seconds > 0")
+
+
+def check_every(every_s: float) -> None:
+    """``--every``: 0 (the default) keeps every camera frame; a positive finite number thins them out."""
+    if not (math.isfinite(every_s) and every_s >= 0):
+        raise UsageError(f"--every {every_s}: expected seconds >= 0 (0: keep every frame)")
+
+
 def proprio_log_path(out_dir: str | Path, terrain: str, gait: Gait, seed: int) -> Path:
     """Where ``collect`` writes the log of one (terrain, gait, seed)."""
     return Path(out_dir) / f"{terrain}_{gait.value}_s{seed}.csv"
@@ -125,6 +136,8 @@ def collect_images(
     Layout: ``rgb/<t>.png``, ``labels/<t>.png`` (AMCO ids), ``rgb/timestamps.csv``, and
     ``proprio.csv``: the walk's proprio log at the step rate, with the true terrain and the gait.
     """
+    check_seconds(seconds)
+    check_every(every_s)
     if not isinstance(backend, GroundTruth):
         raise UsageError("collect-images needs a simulator backend (one with truth())")
     out = Path(out_dir)

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import csv
 import io
+import math
+import os
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -29,7 +31,7 @@ from amco_cli.core.resources import resource
 from amco_cli.core.terrain import TERRAIN_TYPES, Label, colorize, parse_terrain
 from amco_cli.evaluation.figures import CostmapPanels, plot_ellipses
 from amco_cli.mapping.costmaps import CostMapResult
-from amco_cli.perception.features import read_log, window_at
+from amco_cli.perception.features import check_header, read_csv_rows, read_log, window_at
 from amco_cli.perception.proprio import EllipseModel, collect_windows, log_files
 from amco_cli.perception.reliability import estimator_from_config
 from amco_cli.perception.segmentation import find_label_file, make_segmenter, read_labels
@@ -67,9 +69,38 @@ def fit_ellipses(data: list[str | Path], out: str | Path, cfg: Config, force: bo
             m = (windows.terrain == int(terrain)) & (windows.gait == gait.value)
             if m.any():
                 points[(terrain, gait)] = p[m]
-    model.save(out)
-    plot_ellipses(model, out.with_suffix(".png"), points)
+    _write_model_and_figure(model, out, points)
     return model
+
+
+def _write_model_and_figure(model: EllipseModel, out: Path, points: dict) -> None:
+    """Write the model and its figure into a stage beside ``out``, then move both into place: a write that
+    fails (a full disk) is a DataError naming the file and leaves neither, so a rerun is not refused."""
+    figure = out.with_suffix(".png")
+    try:
+        stage = new_stage(out)
+    except OSError as exc:
+        raise DataError(f"{out}: cannot write beside it ({exc.strerror or exc})") from None
+    try:
+        _write_or_fail(out, lambda: model.save(stage / out.name))
+        _write_or_fail(figure, lambda: plot_ellipses(model, stage / figure.name, points))
+        # the figure first: a model on disk (what a rerun refuses to replace) always has its figure beside it
+        _write_or_fail(figure, lambda: os.replace(stage / figure.name, figure))
+        try:
+            _write_or_fail(out, lambda: os.replace(stage / out.name, out))
+        except DataError:
+            figure.unlink(missing_ok=True)
+            raise
+    finally:
+        discard_stage(stage, out)
+
+
+def _write_or_fail(path: Path, write: Callable[[], object]) -> None:
+    """Run ``write``; an OSError (a full disk, no permission) is a one-line DataError naming ``path``."""
+    try:
+        write()
+    except OSError as exc:
+        raise DataError(f"{path}: cannot write ({exc.strerror or exc})") from None
 
 
 HIP_SIGNALS = [f"joint_position.{leg}.hx" for leg in LEGS]
@@ -146,20 +177,38 @@ SUMMARY_COLUMNS = [
 ]
 
 
+def _short(value: object, limit: int = 40) -> str:
+    """``repr(value)``, cut to ``limit`` characters: an error line never carries a whole hostile field."""
+    text = repr(value)
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
 def image_times(folder: Path, images: list[Path]) -> dict[str, float]:
     """Timestamps of images: ``timestamps.csv`` (columns image, t) or stems that are numbers."""
     table = folder / "timestamps.csv"
     if table.is_file():
         out: dict[str, float] = {}
-        with table.open(newline="", encoding="utf-8") as fh:
-            reader = csv.DictReader(fh)
-            if reader.fieldnames is None or not {"image", "t"} <= set(reader.fieldnames):
-                raise DataError(f"{table}: expected columns image, t")
-            for i, row in enumerate(reader):
-                try:
-                    out[Path(row["image"]).stem] = float(row["t"])
-                except (TypeError, ValueError):
-                    raise DataError(f"{table}: row {i + 2}: t={row.get('t')!r} is not a number") from None
+        rows = read_csv_rows(table)
+        header = [h.strip() for h in rows[0]] if rows else []
+        if not {"image", "t"} <= set(header):
+            raise DataError(f"{table}: expected columns image, t")
+        check_header(table, header)
+        ji, jt = header.index("image"), header.index("t")
+        for i, row in enumerate(rows[1:]):
+            if not row:
+                continue
+            if len(row) <= max(ji, jt):
+                raise DataError(f"{table}: row {i + 2} has {len(row)} fields, expected {len(header)}")
+            try:
+                t = float(row[jt])
+            except ValueError:
+                raise DataError(f"{table}: row {i + 2}: t={_short(row[jt])} is not a number") from None
+            if not math.isfinite(t):
+                raise DataError(f"{table}: row {i + 2}: t={_short(row[jt])} (expected a finite number of seconds)")
+            stem = Path(row[ji].strip()).stem
+            if stem in out:
+                raise DataError(f"{table}: row {i + 2}: image {_short(row[ji])} is listed twice")
+            out[stem] = t
         missing = [p.name for p in images if p.stem not in out]
         if missing:
             raise DataError(
@@ -177,6 +226,17 @@ def image_times(folder: Path, images: list[Path]) -> dict[str, float]:
                 f"or add {table.name} with columns image, t)"
             ) from None
     return out
+
+
+def same_stem(images: list[Path]) -> None:
+    """Refuse two images of one stem (``x.png``, ``x.jpg``): maps, panels, label files and timestamps are keyed
+    by the stem, so one would silently overwrite the other."""
+    seen: dict[str, Path] = {}
+    for image in images:
+        other = seen.setdefault(image.stem, image)
+        if other is not image:
+            raise DataError(f"{image.parent}: {other.name} and {image.name} have the same name stem; their maps, "
+                            "panels, labels and timestamps would collide (rename or move one)")
 
 
 def _fmt(v: object) -> str:
@@ -208,6 +268,7 @@ def build_costmaps(
     """
     images_dir = Path(images_dir)
     images = list_images(images_dir)
+    same_stem(images)
     if labels_dir is not None and segmenter is not None:
         raise UsageError("give one of --labels DIR or --segmenter SPEC, not both")
     if labels_dir is None and segmenter is None:
@@ -371,16 +432,24 @@ def _one_frame(
 def log_gaits(path: str | Path, rows: int) -> np.ndarray | None:
     """The gait column of a proprio log (the gait the robot was commanded, its own knowledge), or None
     when the log has none. The log's terrain column, if any, is never read here: that is ground truth."""
-    with Path(path).open(newline="", encoding="utf-8") as fh:
-        reader = csv.reader(fh)
-        header = [h.strip() for h in next(reader, [])]
-        if "gait" not in header:
-            return None
-        j = header.index("gait")
+    path = Path(path)
+    table = read_csv_rows(path)
+    header = [h.strip() for h in table[0]] if table else []
+    if "gait" not in header:
+        return None
+    check_header(path, header)
+    j = header.index("gait")
+    body = [r for r in table[1:] if r]
+    gaits: list[str] = []
+    for i, r in enumerate(body):
         try:
-            out = np.array([Gait.parse(r[j]).value for r in reader if r], dtype=object)
-        except (ValueError, IndexError) as exc:
-            raise DataError(f"{path}: gait column: {exc}") from None
+            gaits.append(Gait.parse(r[j]).value)
+        except IndexError:
+            raise DataError(f"{path}: row {i + 2} has {len(r)} fields, expected {len(header)}") from None
+        except ValueError:
+            raise DataError(f"{path}: row {i + 2}, column gait: unknown gait {_short(r[j])} "
+                            f"(expected one of: {', '.join(g.value for g in GAITS)})") from None
+    out = np.array(gaits, dtype=object)
     return out if len(out) == rows else None
 
 

@@ -1,11 +1,19 @@
 """`amco navigate` as a library call: one episode on any backend, and its run directory
-(metrics.json, trajectory.csv, perception.csv, trajectory.png, config.yaml, optional frames/)."""
+(metrics.json, trajectory.csv, perception.csv, trajectory.png, config.yaml, optional frames/).
+
+A signal at any moment leaves the finished run directory or nothing: the episode itself may be interrupted
+(run_episode stops the robot and returns), but while the run directory is reserved, written, committed or
+removed, Ctrl-C, SIGTERM and SIGHUP wait (see :class:`_SignalGate`) and take effect once it is whole or gone.
+"""
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import io
 import math
+import signal
+import threading
 from collections.abc import Callable
 from dataclasses import asdict, dataclass, fields
 from pathlib import Path
@@ -16,7 +24,7 @@ from amco_cli.core.backend import ScenarioInfo
 from amco_cli.core.config import Config
 from amco_cli.core.datatypes import Observation
 from amco_cli.core.errors import UsageError
-from amco_cli.core.files import commit_stage, discard_stage, make_run_dir, new_stage, write_text
+from amco_cli.core.files import commit_stage, discard_stage, make_run_dir, new_stage, unlock_run_dir, write_text
 from amco_cli.core.plugins import (
     check_requirements,
     load_backend,
@@ -62,22 +70,98 @@ def _csv(rows: list, cls: type) -> str:
     return buf.getvalue()
 
 
+def _named(exc: OSError, path: Path) -> OSError:
+    """The same OSError (errno, reason) naming ``path``: a failed write() (a full disk) names no file."""
+    return OSError(exc.errno, exc.strerror or str(exc), str(path))
 
-def write_outputs(stage: Path, cfg: Config, result: EpisodeResult, meta: dict, info: ScenarioInfo | None) -> None:
-    """metrics.json, trajectory.csv, perception.csv, trajectory.png and config.yaml into ``stage``."""
+
+def write_outputs(stage: Path, cfg: Config, result: EpisodeResult, meta: dict, info: ScenarioInfo | None,
+                  shown: Path | None = None) -> None:
+    """metrics.json, trajectory.csv, perception.csv, trajectory.png and config.yaml into ``stage``.
+
+    An OSError (a full disk, a quota) names the file it was writing, as ``shown / NAME`` when ``shown`` (the
+    run directory the stage becomes) is given: the stage is hidden and removed on failure.
+    """
     from amco_cli.evaluation.figures import Track, plot_trajectory, scenario_title
 
-    write_text(stage / "metrics.json", dumps({**meta, **result_record(result)}, indent=2) + "\n")
-    write_text(stage / "trajectory.csv", _csv(result.steps, StepRecord))
-    write_text(stage / "perception.csv", _csv(result.frames, FrameRecord))
-    write_text(stage / "config.yaml", cfg.to_yaml())
+    where = shown if shown is not None else stage
+
+    def put(name: str, text: str) -> None:
+        try:
+            write_text(stage / name, text)
+        except OSError as exc:
+            raise _named(exc, where / name) from None
+
+    put("metrics.json", dumps({**meta, **result_record(result)}, indent=2) + "\n")
+    put("trajectory.csv", _csv(result.steps, StepRecord))
+    put("perception.csv", _csv(result.frames, FrameRecord))
+    put("config.yaml", cfg.to_yaml())
     xy = [(s.x, s.y) for s in result.steps] or [result.start]
     gaits = [s.gait for s in result.steps] or ["trot"]
     outcome, _ = outcome_of(result.success, result.failure, asked_limit=meta.get("time_limit_asked", False))
-    where = scenario_title(meta["scenario"]) or meta["backend"]
-    title = f"{meta['method']} on {where} (seed {meta['seed']}): {outcome}"
-    plot_trajectory(info.layout if info else None, Track(xy=np.asarray(xy), gaits=gaits, failed=not result.success),
-                    stage / "trajectory.png", title, dict(info.colors) if info else None)
+    title_where = scenario_title(meta["scenario"]) or meta["backend"]
+    title = f"{meta['method']} on {title_where} (seed {meta['seed']}): {outcome}"
+    try:
+        plot_trajectory(info.layout if info else None,
+                        Track(xy=np.asarray(xy), gaits=gaits, failed=not result.success),
+                        stage / "trajectory.png", title, dict(info.colors) if info else None)
+    except OSError as exc:
+        raise _named(exc, where / "trajectory.png") from None
+
+
+#: The signals that stop a run: Ctrl-C, and SIGTERM/SIGHUP, which the CLI takes the Ctrl-C way.
+STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)
+
+
+class _SignalGate:
+    """Holds the stop signals while a run directory is reserved, written, committed or removed.
+
+    ``hold()`` replaces the Python handler of each stop signal (those left to the OS, SIG_DFL or SIG_IGN,
+    are not touched) by one that only notes the signal; ``release()`` puts the handlers back and delivers
+    the first signal noted meanwhile, as if it had arrived then; ``restore()`` puts them back and returns
+    it instead. Handlers are per process and always run in the main thread, so a signal that lands on any
+    thread waits (a per-thread mask, pthread_sigmask, would not hold one delivered to a torch thread).
+    Outside the main thread (where handlers cannot be set) the gate does nothing.
+    """
+
+    def __init__(self) -> None:
+        self._saved: dict[int, Callable[..., object]] = {}
+        self.noted: list[int] = []
+
+    def _note(self, signum: int, frame: object) -> None:
+        self.noted.append(signum)
+
+    def hold(self) -> None:
+        if threading.current_thread() is not threading.main_thread():
+            return
+        for sig in STOP_SIGNALS:
+            current = signal.getsignal(sig)
+            if callable(current) and current != self._note:
+                self._saved[sig] = current
+                signal.signal(sig, self._note)
+
+    def restore(self) -> int | None:
+        saved, self._saved = self._saved, {}
+        for sig, handler in saved.items():
+            signal.signal(sig, handler)
+        noted, self.noted = self.noted, []
+        return noted[0] if noted else None
+
+    def release(self) -> None:
+        noted = self.restore()
+        if noted is not None:
+            signal.raise_signal(noted)  # its handler runs now, here (KeyboardInterrupt, Terminated)
+
+
+def _abandon(stage: Path | None, run_dir: Path) -> None:
+    """A run that did not finish: its stage, its lock and its reserved (empty) run directory are removed."""
+    if stage is not None:
+        discard_stage(stage, run_dir)
+        return
+    unlock_run_dir(run_dir)
+    with contextlib.suppress(OSError):
+        if run_dir.is_dir() and not any(run_dir.iterdir()):
+            run_dir.rmdir()
 
 
 def navigate(
@@ -97,9 +181,56 @@ def navigate(
         recorder_factory(Path(record))
     goal = resolve_goal(cfg, backend_name, scenario)
     cfg.backend.name = backend_name
-    run_dir = make_run_dir(cfg.run.root, "navigate", cfg.run.name or f"{cfg.method.name}_{scenario or backend_name}",
-                           out)
-    stage = new_stage(run_dir)
+    name = cfg.run.name or f"{cfg.method.name}_{scenario or backend_name}"
+    gate = _SignalGate()
+    try:
+        gate.hold()  # a signal now would leave a reserved run directory with only its lock in it
+        run_dir = make_run_dir(cfg.run.root, "navigate", name, out)
+        stage: Path | None = None
+        try:
+            stage = new_stage(run_dir)
+            gate.release()  # the episode may be interrupted: run_episode stops the robot and returns
+            result, info = _run(cfg, backend_name, scenario, stage, goal, frames, record, on_step, time_limit_s)
+            gate.hold()  # from here the run directory is written whole, then a signal noted meanwhile counts
+            meta = {
+                "method": cfg.method.name,
+                "backend": backend_name,
+                "scenario": scenario,
+                "seed": cfg.run.seed,
+                "segmenter": cfg.perception.segmenter,
+                # the oracle reads the simulator's label mask: a debugging aid, never a method's result
+                "oracle_segmenter": cfg.perception.segmenter == "oracle",
+                "time_limit_asked": time_limit_s is not None,
+            }
+            write_outputs(stage, cfg, result, meta, info, shown=run_dir)
+            commit_stage(stage, run_dir)
+        except BaseException:
+            gate.hold()  # the clean-up is not cut short by a second Ctrl-C
+            _abandon(stage, run_dir)
+            raise
+    finally:
+        noted = gate.restore()
+    if noted is not None:  # it came while the outputs were written: they are whole; now it stops the command
+        try:
+            signal.raise_signal(noted)
+        except KeyboardInterrupt as exc:  # the CLI says "interrupted" and exits 128 + the signal
+            if result.exception is None:
+                result.exception = exc
+    return NavigateRun(run_dir, result)
+
+
+def _run(
+    cfg: Config,
+    backend_name: str,
+    scenario: str | None,
+    stage: Path,
+    goal: tuple[float, float] | None,
+    frames: bool,
+    record: str | Path | None,
+    on_step: Callable[[Observation, Decision], None] | None,
+    time_limit_s: float | None,
+) -> tuple[EpisodeResult, ScenarioInfo | None]:
+    """Load the backend and the method, run the episode, close what was opened; what the scenario looked like."""
     backend = None
     recorder: Recorder | None = None
     try:
@@ -120,27 +251,13 @@ def navigate(
             recorder.abort()
         if backend is not None:
             backend.close()
-        discard_stage(stage, run_dir)
         raise
     try:
         if recorder is not None:
             recorder.close()
     finally:
         backend.close()
-    info = backend.scenario_info() or scenario_info(backend_name, scenario)
-    meta = {
-        "method": cfg.method.name,
-        "backend": backend_name,
-        "scenario": scenario,
-        "seed": cfg.run.seed,
-        "segmenter": cfg.perception.segmenter,
-        # the oracle reads the simulator's label mask: a debugging aid, never a method's result
-        "oracle_segmenter": cfg.perception.segmenter == "oracle",
-        "time_limit_asked": time_limit_s is not None,
-    }
-    write_outputs(stage, cfg, result, meta, info)
-    commit_stage(stage, run_dir)
-    return NavigateRun(run_dir, result)
+    return result, backend.scenario_info() or scenario_info(backend_name, scenario)
 
 
 def _frames_writer(folder: Path, inner: Callable[[Observation, Decision], None] | None):

@@ -21,24 +21,65 @@ from typing import Any, Literal, Union, get_args, get_origin, get_type_hints
 import yaml
 
 from amco_cli.core.datatypes import parse_signal
-from amco_cli.core.errors import DataError, UsageError
-from amco_cli.core.files import load_yaml_text, read_yaml
+from amco_cli.core.errors import DataError, UsageError, short_repr
+from amco_cli.core.files import YamlTooLarge, load_yaml_text, read_yaml
 from amco_cli.core.resources import project_root
+
+
+@dataclass(frozen=True)
+class Range:
+    """A numeric key's declared range (and unit), checked when the configuration loads: the schema of docs/safety.md.
+
+    ``lo``/``hi`` None: unbounded on that side; ``open_lo``/``open_hi``: the bound itself is excluded. Resource-shaped
+    keys (samples, beams, cells, pixels, threads) carry an upper bound of what a machine can hold, stated here rather
+    than met as a MemoryError."""
+
+    lo: float | None = None
+    hi: float | None = None
+    unit: str = ""
+    open_lo: bool = False
+    open_hi: bool = False
+
+    def holds(self, v: float) -> bool:
+        if self.lo is not None and (v < self.lo or (self.open_lo and v == self.lo)):
+            return False
+        return not (self.hi is not None and (v > self.hi or (self.open_hi and v == self.hi)))
+
+    def text(self) -> str:
+        def num(v: float) -> str:
+            return str(int(v)) if float(v).is_integer() and abs(v) < 1e15 else f"{v:g}"
+
+        lo = "-∞" if self.lo is None else num(self.lo)
+        hi = "∞" if self.hi is None else num(self.hi)
+        left = "(" if self.open_lo or self.lo is None else "["
+        right = ")" if self.open_hi or self.hi is None else "]"
+        return f"{left}{lo}, {hi}{right}" + (f" {self.unit}" if self.unit else "")
+
+
+def ranged(lo: float | None = None, hi: float | None = None, unit: str = "", *, open_lo: bool = False,
+           open_hi: bool = False, **kw: Any) -> Any:
+    """A dataclass field with a declared :class:`Range` (``kw``: ``default=`` and the other ``field`` options)."""
+    return field(metadata={"range": Range(lo, hi, unit, open_lo, open_hi)}, **kw)
+
+
+def positive(unit: str = "", hi: float | None = None, **kw: Any) -> Any:
+    """A field whose value must be > 0 (and at most ``hi``)."""
+    return ranged(0.0, hi, unit, open_lo=True, **kw)
 
 
 @dataclass
 class CameraConfig:
     """Pinhole camera on the robot: image size, intrinsics (px) and mounting (m, degrees)."""
 
-    width: int
-    height: int
-    fx: float
-    fy: float
-    cx: float
-    cy: float
-    mount_height: float
-    mount_forward: float
-    pitch_deg: float
+    width: int = ranged(8, 4096, "px")
+    height: int = ranged(8, 4096, "px")
+    fx: float = positive("px")
+    fy: float = positive("px")
+    cx: float = ranged(0.0, 4096.0, "px")
+    cy: float = ranged(0.0, 4096.0, "px")
+    mount_height: float = positive("m", 10.0)
+    mount_forward: float = ranged(-5.0, 5.0, "m")
+    pitch_deg: float = ranged(-89.0, 89.0, "°", open_lo=True, open_hi=True)
 
 
 @dataclass
@@ -47,8 +88,8 @@ class FeatureConfig:
 
     signals: list[str]
     stats: list[Literal["mean", "std", "min", "max", "ptp"]]
-    window_s: float
-    hop_s: float
+    window_s: float = positive("s", 60.0)
+    hop_s: float = positive("s", 60.0)
 
 
 @dataclass
@@ -63,19 +104,19 @@ class ReferenceConfig:
 class CostConfig:
     """Costs (0–255) of labels that are not terrain."""
 
-    obstacle: float
-    water: float
-    unknown: float
+    obstacle: float = ranged(0.0, 255.0)
+    water: float = ranged(0.0, 255.0)
+    unknown: float = ranged(0.0, 255.0)
 
 
 @dataclass
 class ReliabilityConfig:
     """Eq. 4: ξ = λ1·r_mean + λ2·r_luma + λ3·r_hwt + λ4·O."""
 
-    rho: list[float]
-    lambdas: list[float]
-    haar_threshold: float
-    haar_min_zero: float
+    rho: list[float] = ranged(0.0, 1.0)
+    lambdas: list[float] = ranged(0.0, 1.0)
+    haar_threshold: float = positive(hi=255.0)
+    haar_min_zero: float = ranged(0.0, 1.0)
     blur_net: str | None
 
 
@@ -83,37 +124,37 @@ class ReliabilityConfig:
 class HistoryConfig:
     """Eq. 3: α and the bounded window of felt costs per terrain."""
 
-    alpha: float
-    window_s: float
-    rate_hz: float
+    alpha: float = ranged(0.0, 1000.0)
+    window_s: float = positive("s", 3600.0)
+    rate_hz: float = positive("Hz", 100.0)
 
 
 @dataclass
 class ProprioMapConfig:
     """Eq. 5: U (a moderate terrain's cost), δ (cost per unit of s) and the ground range over which it fades."""
 
-    U: float
-    delta: float
-    range_m: float
+    U: float = ranged(0.0, 255.0)
+    delta: float = ranged(0.0, 1e4)
+    range_m: float = positive("m", 100.0)
 
 
 @dataclass
 class GaitPatchConfig:
     """Eq. 2: the ground patch ahead of the robot whose predominant terrain picks the gait."""
 
-    ahead_m: float
-    size_m: float
+    ahead_m: float = ranged(0.0, 20.0, "m")
+    size_m: float = positive("m", 20.0)
 
 
 @dataclass
 class PerceptionConfig:
     """Everything that turns an observation into the four cost maps, ξ and g*."""
 
-    grid_n: int
-    gamma: float
-    rescale_units: bool
-    ellipses: str
-    ellipse_confidence: float
+    grid_n: int = ranged(1, 512, "px")
+    gamma: float = ranged(0.0, 1e6)
+    rescale_units: bool = field()
+    ellipses: str = field()
+    ellipse_confidence: float = ranged(0.0, 1.0, open_lo=True, open_hi=True)
     reference: ReferenceConfig
     features: FeatureConfig
     costs: CostConfig
@@ -123,36 +164,36 @@ class PerceptionConfig:
     gait_patch: GaitPatchConfig
     camera: CameraConfig
     segmenter: str
-    image_timeout_s: float
+    image_timeout_s: float = positive("s", 60.0)
 
 
 @dataclass
 class PlannerConfig:
     """Eq. 7–9: DWA-style sampling and the objective's weights."""
 
-    v_max: float
-    v_max_crawl: float
-    v_max_amble: float
-    omega_max: float
-    beta_goal: float
-    beta_obs: float
-    beta_sur: float
-    horizon_s: float
-    horizon_m: float
-    heading_weight: float
-    dt: float
-    v_samples: int
-    omega_samples: int
-    accel_v: float
-    accel_omega: float
-    grid_cell_m: float
-    grid_size_m: float
-    view_range_m: float
-    route: str = "none"
-    route_cell_m: float = 0.2
-    route_lookahead_m: float = 2.0
-    route_hysteresis: float = 0.05
-    route_hz: float = 10.0
+    v_max: float = positive("m/s", 10.0)
+    v_max_crawl: float = positive("m/s", 10.0)
+    v_max_amble: float = positive("m/s", 10.0)
+    omega_max: float = positive("rad/s", 10.0)
+    beta_goal: float = ranged(0.0, 1e3)
+    beta_obs: float = ranged(0.0, 1e3)
+    beta_sur: float = ranged(0.0, 1e3)
+    horizon_s: float = positive("s", 60.0)
+    horizon_m: float = ranged(0.0, 50.0, "m")
+    heading_weight: float = ranged(0.0, 100.0, "m/rad")
+    dt: float = ranged(0.01, 10.0, "s")  # rollout steps: horizon / dt of them, times every sample
+    v_samples: int = ranged(2, 64)
+    omega_samples: int = ranged(2, 128)
+    accel_v: float = positive("m/s²", 100.0)
+    accel_omega: float = positive("rad/s²", 100.0)
+    grid_cell_m: float = ranged(0.02, 5.0, "m")
+    grid_size_m: float = positive("m", 100.0)  # with grid_cell_m: at most 1000 × 1000 cells (_check)
+    view_range_m: float = positive("m", 100.0)
+    route: str = "grid"
+    route_cell_m: float = ranged(0.02, 5.0, "m", default=0.2)
+    route_lookahead_m: float = positive("m", 50.0, default=2.0)
+    route_hysteresis: float = ranged(0.0, 1.0, open_hi=True, default=0.05)
+    route_hz: float = positive("Hz", 100.0, default=10.0)
 
 
 @dataclass
@@ -165,8 +206,8 @@ class MethodConfig:
     surface: bool
     gait: str
     rfc_data: list[str]
-    rfc_trees: int
-    obstacles: Literal["lidar", "stereo"]
+    rfc_trees: int = ranged(1, 10_000)
+    obstacles: Literal["lidar", "stereo"] = field()
 
 
 @dataclass
@@ -204,9 +245,9 @@ class ScenarioConfig:
 class EpisodeConfig:
     """When an episode ends, and the watchdog."""
 
-    goal_tolerance_m: float
-    time_limit_s: float | None
-    stale_observation_s: float
+    goal_tolerance_m: float = positive("m", 100.0)
+    time_limit_s: float | None = positive("s", 86_400.0)
+    stale_observation_s: float = positive("s", 3600.0)
 
 
 def method_config_path(name: str) -> Path:
@@ -226,8 +267,8 @@ class RunConfig:
 
     root: str
     name: str
-    seed: int
-    threads: int
+    seed: int = ranged(0, 2**32 - 1)  # numpy's seeds are unsigned 32-bit words
+    threads: int = ranged(0, 256)  # 0: torch's default
 
 
 @dataclass
@@ -236,12 +277,12 @@ class EvalConfig:
 
     methods: list[str]
     scenarios: list[str]
-    trials: int
-    quick_trials: int
-    quick_methods: list[str]
-    quick_scenarios: list[str]
-    track_every: int
-    confidence: float
+    trials: int = ranged(1, 100_000)
+    quick_trials: int = ranged(1, 100_000)
+    quick_methods: list[str] = field()
+    quick_scenarios: list[str] = field()
+    track_every: int = ranged(1, 100_000)
+    confidence: float = ranged(0.0, 1.0, open_lo=True, open_hi=True)
 
 
 @dataclass
@@ -312,6 +353,8 @@ def parse_override(text: str) -> tuple[list[str], Any]:
         raise UsageError(f"--set {text!r}: empty key")
     try:
         value = load_yaml_text(raw, f"--set {key.strip()}") if raw.strip() else ""
+    except YamlTooLarge as exc:  # an alias bomb is refused, not taken as the text of a string
+        raise UsageError(str(exc)) from None
     except DataError:
         value = raw
     return parts, value
@@ -415,9 +458,8 @@ def _build_backend(data: dict[str, Any]) -> BackendConfig:
 
 
 def _short(value: Any, limit: int = 60) -> str:
-    """``repr`` of a value, cut to ``limit`` characters (a message never carries an unbounded value)."""
-    text = repr(value)
-    return text if len(text) <= limit else text[: limit - 3] + "..."
+    """``repr`` of a value, bounded in length and in the work it takes (a message never carries an unbounded value)."""
+    return short_repr(value, limit)
 
 
 def _build(cls: type, data: dict[str, Any], prefix: str) -> Any:
@@ -430,12 +472,60 @@ def _build(cls: type, data: dict[str, Any], prefix: str) -> Any:
             dotted = f"{prefix}.{key}" if prefix else str(key)
             raise UsageError(f"unknown config key '{dotted}'")
     kwargs = {}
-    for name in names:
+    for f in fields(cls):
+        name = f.name
         dotted = f"{prefix}.{name}" if prefix else name
         if name not in data:
             raise UsageError(f"config key '{dotted}' is missing")
         kwargs[name] = _coerce(hints[name], data[name], dotted)
+        if (rng := f.metadata.get("range")) is not None:
+            _check_range(kwargs[name], rng, dotted)
     return cls(**kwargs)
+
+
+def _check_range(value: Any, rng: Range, key: str) -> None:
+    """UsageError naming the key and its declared range when a number (or a list's item) lies outside it."""
+    items = value if isinstance(value, list) else [value]
+    for i, v in enumerate(items):
+        if v is None or not isinstance(v, int | float) or isinstance(v, bool):
+            continue
+        if not rng.holds(v):
+            where = f"{key}[{i}]" if isinstance(value, list) else key
+            raise UsageError(f"config key '{where}': expected a value in {rng.text()}, got {_short(v)}")
+
+
+def declared_ranges(cls: type | None = None, prefix: str = "") -> list[tuple[str, Any, Range]]:
+    """(key, type, range) of every key with a declared range: the core sections and the installed backends'."""
+    from amco_cli.core.plugins import plugins
+
+    if cls is None:
+        rows = declared_ranges(Config, "")
+        for name, p in sorted(plugins().items()):
+            if p.config_class is not None:
+                rows += declared_ranges(p.config_class, f"backend.{name}")
+        return rows
+    rows = []
+    hints = get_type_hints(cls)
+    for f in fields(cls):
+        dotted = f"{prefix}.{f.name}" if prefix else f.name
+        tp = hints[f.name]
+        if is_dataclass(tp) and tp is not BackendConfig:
+            rows += declared_ranges(tp, dotted)
+        elif (rng := f.metadata.get("range")) is not None:
+            rows.append((dotted, tp, rng))
+    return rows
+
+
+def schema() -> list[tuple[str, str, str]]:
+    """(key, type, range) as text, every declared range (``python -m amco_cli.core.config`` prints the table of
+    docs/safety.md)."""
+    return [(key, _type_name(tp), rng.text()) for key, tp, rng in declared_ranges()]
+
+
+if __name__ == "__main__":
+    print("| key | type | range |\n|---|---|---|")
+    for row in schema():
+        print("| `{}` | {} | {} |".format(*row))
 
 
 #: How a method picks its gait: from the cost map's patch (eq. 2), the PCA point (ProNav), a random
@@ -446,6 +536,10 @@ METHOD_GAITS = ("map", "pca", "rfc", "trot", "crawl", "amble")
 MAP_LAYERS = ("general", "history", "proprio")
 #: planner.route: a minimum-cost route over the ground grid (the DWA follows its look-ahead point), or the DWA alone
 ROUTE_MODES = ("grid", "none")
+
+
+#: The most (v, ω) samples × rollout steps one DWA plan may score (see _check).
+PLAN_MAX_SAMPLE_STEPS = 500_000
 
 
 def _check(cfg: Config) -> None:
@@ -477,6 +571,16 @@ def _check(cfg: Config) -> None:
     need(0 < pl.dt <= pl.horizon_s, "planner.dt", "a step in (0, horizon_s]")
     need(pl.heading_weight >= 0, "planner.heading_weight", "metres per radian >= 0")
     need(0 < pl.grid_cell_m < pl.grid_size_m, "planner.grid_cell_m", "a cell size in (0, grid_size_m)")
+    need(pl.grid_size_m / pl.grid_cell_m <= 1000, "planner.grid_size_m",
+         "at most 1000 cells of grid_cell_m a side (a 1000 × 1000 grid)")
+    steps = pl.horizon_s / pl.dt * (pl.v_max / min(pl.v_max_crawl, pl.v_max_amble))
+    need(steps <= 10_000, "planner.dt",
+         "at most 10,000 rollout steps per sample (horizon_s / dt, longer for a slower gait)")
+    # One plan's work is samples × steps: 2,048,000 took 1.3 s and 1.1 GB here (64 × 128 samples, dt 0.01), so a
+    # 10 Hz planner falls 13× behind; 500,000 bounds a plan near 0.3 s and 0.3 GB (the default is 6,300).
+    need(pl.v_samples * pl.omega_samples * steps <= PLAN_MAX_SAMPLE_STEPS, "planner.v_samples",
+         f"v_samples × omega_samples × rollout steps at most {PLAN_MAX_SAMPLE_STEPS:,} "
+         f"(got {pl.v_samples} × {pl.omega_samples} × {steps:.0f})")
     need(pl.view_range_m > 0, "planner.view_range_m", "a distance > 0")
     need(pl.route in ROUTE_MODES, "planner.route", "one of " + ", ".join(ROUTE_MODES))
     need(pl.grid_cell_m <= pl.route_cell_m < pl.grid_size_m / 4, "planner.route_cell_m",

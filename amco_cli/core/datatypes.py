@@ -74,6 +74,9 @@ class Observation:
     ranges: np.ndarray | None = None  # obstacle ranges (m), one per beam
     range_angles: np.ndarray | None = None  # beam angles (rad, robot frame)
     extra: dict[str, object] = field(default_factory=dict)
+    #: the body's roll and pitch (rad; pitch > 0 nose down), as an IMU or the odometry gives them; None where the
+    #: backend does not know them (the camera is then taken at its nominal mount)
+    attitude: tuple[float, float] | None = None
 
 
 _JOINT_KINDS = ("joint_position", "joint_velocity", "joint_torque")

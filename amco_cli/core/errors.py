@@ -2,6 +2,20 @@
 
 from __future__ import annotations
 
+import reprlib
+from typing import Any
+
+_REPR = reprlib.Repr()
+_REPR.maxlevel, _REPR.maxtuple, _REPR.maxlist, _REPR.maxdict, _REPR.maxset = 3, 4, 4, 4, 4
+_REPR.maxstring = _REPR.maxother = _REPR.maxlong = 40
+
+
+def short_repr(value: Any, limit: int = 60) -> str:
+    """``repr`` of a user's value for a message, bounded in the time and length it takes (reprlib walks at most a
+    few levels and items, so a nested or aliased value of any size costs microseconds), cut to ``limit``."""
+    text = _REPR.repr(value)
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
 
 class AmcoError(Exception):
     """Base class of errors that the CLI reports as one line."""

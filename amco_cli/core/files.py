@@ -5,6 +5,7 @@ from __future__ import annotations
 import contextlib
 import os
 import re
+import stat
 import tempfile
 from collections.abc import Iterator
 from datetime import datetime
@@ -15,13 +16,24 @@ import cv2
 import numpy as np
 import yaml
 
-from amco_cli.core.errors import DataError, UsageError
+from amco_cli.core.errors import DataError, UsageError, short_repr
 
-#: Bounds on any YAML AMCO reads (configs, scenarios, ellipse models, eval plans): a config is a few kB, so
-#: 4 MiB and 1,000 aliases leave room for any real file while a 472-byte "billion laughs" alias bomb, which
-#: expands to gigabytes, is refused at once.
+#: Bounds on any YAML AMCO reads (configs, scenarios, ellipse models, eval plans): a config is a few kB (the
+#: largest shipped YAML, configs/default.yaml, is 8.6 kB and ~700 nodes), so 4 MiB, 1,000 aliases and 1,000,000
+#: nodes once every alias is expanded leave room for any real file, while a "billion laughs" alias bomb is refused
+#: at once — whether it spends many aliases (472 bytes) or nests a few per level inside a valid key (320 bytes,
+#: 9 aliases a level, 9**9 nodes expanded): the expanded count is taken over the composed graph, not the text.
 YAML_MAX_BYTES = 4 * 1024 * 1024
 YAML_MAX_ALIASES = 1000
+YAML_MAX_NODES = 1_000_000
+
+
+class YamlTooLarge(DataError):
+    """A YAML text past one of the bounds above: refused outright, never read as plain text instead."""
+
+
+class _YamlBound(yaml.YAMLError):
+    pass
 
 
 class _BoundedLoader(yaml.SafeLoader):
@@ -31,16 +43,75 @@ class _BoundedLoader(yaml.SafeLoader):
         if self.check_event(yaml.AliasEvent):
             self._aliases = getattr(self, "_aliases", 0) + 1
             if self._aliases > YAML_MAX_ALIASES:
-                raise yaml.YAMLError(f"more than {YAML_MAX_ALIASES} aliases (an alias bomb expands without bound)")
+                raise _YamlBound(f"more than {YAML_MAX_ALIASES} aliases (an alias bomb expands without bound)")
         return super().compose_node(parent, index)  # type: ignore[arg-type]
+
+    def compose_document(self) -> object:  # type: ignore[override]
+        node = super().compose_document()
+        if node is not None and expanded_nodes(node, YAML_MAX_NODES) > YAML_MAX_NODES:
+            raise _YamlBound(f"more than {YAML_MAX_NODES:,} nodes once its aliases are expanded "
+                                 "(an alias bomb expands without bound)")
+        return node
+
+    def construct_mapping(self, node: yaml.MappingNode, deep: bool = False) -> dict:  # type: ignore[override]
+        """A mapping whose key is written twice is an error (PyYAML keeps the last one silently); keys brought in
+        by a ``<<`` merge may still be overridden, as YAML allows."""
+        if isinstance(node, yaml.MappingNode):
+            seen: set = set()
+            for key_node, _ in node.value:
+                if key_node.tag == "tag:yaml.org,2002:merge":
+                    continue
+                key = self.construct_object(key_node, deep=True)
+                try:
+                    dup = key in seen
+                except TypeError:  # an unhashable key: the base constructor says so
+                    break
+                if dup:
+                    raise yaml.constructor.ConstructorError(
+                        None, None, f"key {_short_key(key)} given twice in one mapping", key_node.start_mark)
+                seen.add(key)
+        return super().construct_mapping(node, deep=deep)
+
+
+def expanded_nodes(root: yaml.Node, cap: int) -> int:
+    """How many nodes ``root`` stands for once every alias is expanded: counted over the composed graph with one
+    entry per distinct node (an aliased node is shared, so the walk is linear in the text), stopping past ``cap``."""
+    sizes: dict[int, int] = {}
+
+    def size(node: yaml.Node) -> int:
+        known = sizes.get(id(node))
+        if known is not None:
+            return known
+        sizes[id(node)] = 1  # a self-referencing node counts once, as the constructor builds it once
+        total = 1
+        if isinstance(node, yaml.SequenceNode):
+            for child in node.value:
+                total += size(child)
+                if total > cap:
+                    break
+        elif isinstance(node, yaml.MappingNode):
+            for key, value in node.value:
+                total += size(key) + size(value)
+                if total > cap:
+                    break
+        sizes[id(node)] = total
+        return total
+
+    return size(root)
+
+
+def _short_key(key: object, limit: int = 40) -> str:
+    return short_repr(key, limit)
 
 
 def load_yaml_text(text: str, where: str) -> Any:
     """YAML text → data with the safe loader, bounded in size and aliases; DataError naming ``where``."""
     if len(text) > YAML_MAX_BYTES:
-        raise DataError(f"{where}: larger than {YAML_MAX_BYTES // (1024 * 1024)} MiB: not a YAML file AMCO reads")
+        raise YamlTooLarge(f"{where}: larger than {YAML_MAX_BYTES // (1024 * 1024)} MiB: not a YAML file AMCO reads")
     try:
         return yaml.load(text, Loader=_BoundedLoader)
+    except _YamlBound as exc:
+        raise YamlTooLarge(f"{where}: {exc}") from None
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         line = f" line {mark.line + 1}:" if mark is not None else ""
@@ -52,11 +123,13 @@ def read_yaml(path: str | Path) -> Any:
     """A YAML file → data (safe, bounded); one-line DataError for a missing, unreadable, non-UTF-8 or bad file."""
     path = Path(path)
     try:
-        size = path.stat().st_size
-        if size > YAML_MAX_BYTES:
-            raise DataError(f"{path}: {size} bytes, larger than {YAML_MAX_BYTES // (1024 * 1024)} MiB: "
-                            "not a YAML file AMCO reads")
-        text = path.read_bytes().decode("utf-8")
+        if not stat.S_ISREG(path.stat().st_mode):  # a device, a pipe, a socket: st_size says nothing, reads may block
+            raise DataError(f"{path}: not a regular file, expected a YAML file")
+        with path.open("rb") as fh:  # bounded by what is read, not by what st_size claims
+            data = fh.read(YAML_MAX_BYTES + 1)
+        if len(data) > YAML_MAX_BYTES:
+            raise DataError(f"{path}: larger than {YAML_MAX_BYTES // (1024 * 1024)} MiB: not a YAML file AMCO reads")
+        text = data.decode("utf-8")
     except FileNotFoundError:
         raise DataError(f"{path}: file not found") from None
     except IsADirectoryError:

@@ -11,7 +11,8 @@ run by an executor and appended, one JSON line per finished episode, to ``episod
 - ``inline``: in this process, one episode after the other (debugging and tests).
 
 Nothing finished is ever lost: every record is flushed and fsynced as it arrives, ``resume`` skips
-the (method, scenario, seed) triples already recorded without an error, and ``results.csv``,
+the (method, scenario, seed) triples already recorded without an error (and refuses to go on when the
+configuration, a method's preset or a scenario resolves differently from when the eval started), and ``results.csv``,
 ``report.md`` and ``figures/`` are regenerated from ``episodes.jsonl`` at the end (amco_cli.evaluation.report).
 """
 
@@ -36,7 +37,9 @@ from amco_cli.evaluation.plan import (
     _read_plan,
     _write_plan,
     check_plan,
+    check_resume,
     make_plan,
+    plan_inputs,
     resume_plan,
 )
 from amco_cli.evaluation.records import (
@@ -107,9 +110,11 @@ def _run_eval(
         _, stored = _read_plan(out_dir)
         lock_run_dir(out_dir)  # two resumes of one eval would run the same seeds
         held.append(out_dir)
+        inputs = check_resume(out_dir, plan, stored)  # the config, presets and scenarios it started with, or none
         runs = list(stored.get("runs") or [])
     else:
         base = load_config(plan.config_files, plan.overrides)
+        inputs = plan_inputs(plan, base)  # what a resume must find unchanged (before anything is created)
         out_dir = make_run_dir(base.run.root, "eval", base.run.name or "scenarios", out)  # locked for this run
         held.append(out_dir)
         write_text(out_dir / "config.yaml", base.to_yaml())
@@ -125,7 +130,7 @@ def _run_eval(
         "workers": 1 if executor == "inline" else ((workers or "all CPUs") if executor == "ray" else n_workers),
         "address": address, "to_run": len(todo), "skipped": skipped, "software": software(),
     }
-    _write_plan(out_dir, plan, [*runs, run_info])
+    _write_plan(out_dir, plan, [*runs, run_info], inputs)
     counts = {"ran": 0, "errors": 0}
 
     log = EpisodeLog(out_dir / EPISODES)
@@ -161,7 +166,7 @@ def _run_eval(
         counts = {"ran": len(new), "errors": sum(r.get("error") is not None for r in new)}
         run_info.update(finished=datetime.now().isoformat(timespec="seconds"), wall_s=round(wall, 2),
                         ran=counts["ran"], errors=counts["errors"], interrupted=interrupted)
-        _write_plan(out_dir, plan, [*runs, run_info])
+        _write_plan(out_dir, plan, [*runs, run_info], inputs)
     rows = report.write_all(out_dir, plan, [*runs, run_info], figures=figures)
     run = EvalRun(out_dir, plan, counts["ran"], skipped, counts["errors"], wall, interrupted, rows)
     if interrupted:

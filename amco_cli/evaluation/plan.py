@@ -1,15 +1,26 @@
-"""An eval's plan: methods × scenarios × seeds (trial i on seed i for every method), eval.yaml, resume."""
+"""An eval's plan: methods × scenarios × seeds (trial i on seed i for every method), eval.yaml, resume.
+
+An eval's inputs are fixed when it starts: config.yaml holds the configuration it resolved, and eval.yaml's
+``inputs`` what each method's preset changes in it and a digest of each scenario. ``--resume`` refuses a
+plan whose configuration, method presets or scenarios resolve differently now (:func:`check_resume`), so
+that no eval mixes episodes of two configurations.
+"""
 
 from __future__ import annotations
 
+import dataclasses
+import hashlib
+import json
+import math
+from collections.abc import Callable
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
 import yaml
 
-from amco_cli.core.config import load_config, method_config_path
-from amco_cli.core.errors import DataError, UsageError
+from amco_cli.core.config import Config, load_config, method_config_path
+from amco_cli.core.errors import AmcoError, DataError, UsageError
 from amco_cli.core.files import read_yaml, write_text
 from amco_cli.core.plugins import check_requirements, plugin
 
@@ -18,6 +29,9 @@ EVAL_BACKEND = "pybullet"
 
 
 PLAN = "eval.yaml"
+
+#: The configuration an eval resolved when it started (its --config files and --set overrides, no method).
+CONFIG = "config.yaml"
 
 
 @dataclass(frozen=True, order=True)
@@ -161,8 +175,12 @@ def _read_plan(out: Path) -> tuple[EvalPlan, dict[str, Any]]:
     return EvalPlan.from_dict(data["plan"], str(path)), data
 
 
-def _write_plan(out: Path, plan: EvalPlan, runs: list[dict[str, Any]]) -> None:
-    write_text(out / PLAN, yaml.safe_dump({"plan": plan.to_dict(), "runs": runs}, sort_keys=False))
+def _write_plan(out: Path, plan: EvalPlan, runs: list[dict[str, Any]], inputs: dict[str, Any] | None = None) -> None:
+    data: dict[str, Any] = {"plan": plan.to_dict()}
+    if inputs is not None:
+        data["inputs"] = inputs
+    data["runs"] = runs
+    write_text(out / PLAN, yaml.safe_dump(data, sort_keys=False))
 
 
 def resume_plan(out: str | Path, methods: str | list[str] | None = None, scenarios: str | list[str] | None = None,
@@ -179,3 +197,153 @@ def resume_plan(out: str | Path, methods: str | list[str] | None = None, scenari
         plan.seeds = list(range(trials))
     return plan
 
+
+
+# ---- what an eval started with, and what --resume refuses -----------------------------------------
+
+_ABSENT = object()
+
+
+def _flat(data: Any, prefix: str = "") -> dict[str, Any]:
+    """Nested mappings → {dotted key: value} (lists and empty mappings are values)."""
+    if not isinstance(data, dict) or not data:
+        return {prefix.rstrip("."): data} if prefix else {}
+    out: dict[str, Any] = {}
+    for key, value in data.items():
+        out.update(_flat(value, f"{prefix}{key}."))
+    return out
+
+
+def _counts(key: str) -> bool:
+    """Whether a key of the resolved configuration can change an eval's episodes: the sections that
+    installed backends other than the eval's bring (backend.spot, backend.replay) cannot."""
+    parts = key.split(".")
+    return not (parts[0] == "backend" and len(parts) > 2 and parts[1] != EVAL_BACKEND)
+
+
+def config_tree(cfg: Config) -> dict[str, Any]:
+    """The resolved configuration as it is written to config.yaml and read back, by dotted key."""
+    return {k: v for k, v in _flat(yaml.safe_load(cfg.to_yaml())).items() if _counts(k)}
+
+
+def _same(a: Any, b: Any) -> bool:
+    """Equal as configuration values: NaN is NaN and 1 is 1.0, but true is not 1 nor "1" 1."""
+    if isinstance(a, bool) or isinstance(b, bool):
+        return type(a) is type(b) and a == b
+    if isinstance(a, int | float) and isinstance(b, int | float):
+        return a == b or (math.isnan(a) and math.isnan(b))
+    if isinstance(a, list) and isinstance(b, list):
+        return len(a) == len(b) and all(_same(x, y) for x, y in zip(a, b, strict=True))
+    if isinstance(a, dict) and isinstance(b, dict):
+        return a.keys() == b.keys() and all(_same(a[k], b[k]) for k in a)
+    return type(a) is type(b) and a == b
+
+
+def first_difference(then: dict[str, Any], now: dict[str, Any]) -> tuple[str, Any, Any] | None:
+    """The first dotted key whose value differs (absent on one side counts), with both values."""
+    for key in [*then, *(k for k in now if k not in then)]:
+        a, b = then.get(key, _ABSENT), now.get(key, _ABSENT)
+        if not _same(a, b):
+            return key, a, b
+    return None
+
+
+def _show(value: Any, limit: int = 40) -> str:
+    if value is _ABSENT:
+        return "absent"
+    text = repr(value) if isinstance(value, str) else json.dumps(value, default=str)
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+def _method_changes(method: str, plan: EvalPlan, base: dict[str, Any]) -> dict[str, Any]:
+    """What the method's preset changes in the eval's configuration: the keys of its episodes' configuration
+    (preset, then the eval's --config files and --set overrides) whose values differ from config.yaml's."""
+    cfg = load_config([method_config_path(method), *plan.config_files], plan.overrides)
+    tree = config_tree(cfg)
+    return {k: v for k, v in tree.items() if not _same(base.get(k, _ABSENT), v)}
+
+
+def _scenario_digest(name: str) -> str | None:
+    """A digest of the scenario as the eval's simulator reads it (its layout, physics and colours), without
+    the file's path: an edited scenario file changes it, a moved checkout does not."""
+    describe = plugin(EVAL_BACKEND).scenario
+    if describe is None:
+        return None
+    info = describe(name)
+    layout = info.layout
+    data: Any = asdict(layout) if dataclasses.is_dataclass(layout) and not isinstance(layout, type) else repr(layout)
+    if isinstance(data, dict):
+        data.pop("source", None)
+    text = json.dumps({"name": info.name, "goal": info.goal, "time_limit_s": info.time_limit_s, "layout": data,
+                       "colors": info.colors}, sort_keys=True, default=repr)
+    return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+
+def _or_none(what: Callable[[], Any]) -> Any:
+    """A method or scenario that does not load has its episodes recorded as errors (and retried by a resume):
+    its input is recorded as None, to be recorded once it loads."""
+    try:
+        return what()
+    except AmcoError:
+        return None
+
+
+def plan_inputs(plan: EvalPlan, base: Config | None = None) -> dict[str, Any]:
+    """eval.yaml's ``inputs``: per method what its preset changes, per scenario a digest (see check_resume)."""
+    tree = config_tree(base if base is not None else load_config(plan.config_files, plan.overrides))
+    return {"methods": {m: _or_none(lambda m=m: _method_changes(m, plan, tree)) for m in plan.methods},
+            "scenarios": {s: _or_none(lambda s=s: _scenario_digest(s)) for s in plan.scenarios}}
+
+
+def _recorded(stored: dict[str, Any], where: Path) -> tuple[dict[str, Any], dict[str, Any]]:
+    """eval.yaml's inputs (none in an eval started before they were recorded: only config.yaml is checked)."""
+    inputs = stored.get("inputs") or {}
+    methods = (inputs.get("methods") or {}) if isinstance(inputs, dict) else None
+    scenarios = (inputs.get("scenarios") or {}) if isinstance(inputs, dict) else None
+    if not isinstance(methods, dict) or not isinstance(scenarios, dict) or not all(
+            v is None or isinstance(v, dict) for v in methods.values()):
+        raise DataError(f"{where}: inputs: expected a mapping of methods and one of scenarios")
+    return methods, scenarios
+
+
+def check_resume(out: str | Path, plan: EvalPlan, stored: dict[str, Any]) -> dict[str, Any]:
+    """Refuse (UsageError) to resume the eval in ``out`` with ``plan`` when the configuration it resolves now
+    differs from config.yaml, a method's preset or a scenario from what eval.yaml recorded: the new episodes
+    would not be those of the eval. Returns the inputs to store: the recorded ones, and those of the methods
+    and scenarios the plan adds. ``stored``: eval.yaml's data. Nothing is created or run before this check.
+    """
+    out = Path(out)
+    path = out / CONFIG
+    fix = "resume with the run's config or start a new run"
+    if not path.is_file():
+        raise UsageError(f"--resume {out}: no {CONFIG}, the configuration the eval started with; start a new eval")
+    then_data = read_yaml(path)
+    if not isinstance(then_data, dict):
+        raise DataError(f"{path}: not a configuration (expected a mapping of sections)")
+    then = {k: v for k, v in _flat(then_data).items() if _counts(k)}
+    base = load_config(plan.config_files, plan.overrides)
+    now = config_tree(base)
+    if (diff := first_difference(then, now)) is not None:
+        key, a, b = diff
+        raise UsageError(f"--resume {out}: config key '{key}' is {_show(a)} in the run, {_show(b)} now; {fix}")
+    methods, scenarios = _recorded(stored, out / PLAN)
+    new_methods: dict[str, Any] = {}
+    for m in plan.methods:
+        if methods.get(m) is None:  # added now, or it did not load then (its episodes were errors)
+            new_methods[m] = _or_none(lambda m=m: _method_changes(m, plan, now))
+            continue
+        changes = _method_changes(m, plan, now)
+        was = {k: methods[m].get(k, now.get(k, _ABSENT)) for k in {**methods[m], **changes}}
+        is_ = {k: changes.get(k, now.get(k, _ABSENT)) for k in was}
+        if (diff := first_difference(was, is_)) is not None:
+            key, a, b = diff
+            raise UsageError(f"--resume {out}: method {m!r}: config key '{key}' is {_show(a)} in the run, "
+                             f"{_show(b)} now (its preset changed); {fix}")
+    new_scenarios: dict[str, Any] = {}
+    for s in plan.scenarios:
+        if scenarios.get(s) is None:
+            new_scenarios[s] = _or_none(lambda s=s: _scenario_digest(s))
+        elif scenarios[s] != _scenario_digest(s):
+            raise UsageError(f"--resume {out}: scenario {s!r} is not the one the run started with (its file "
+                             "changed); restore it or start a new run")
+    return {"methods": {**methods, **new_methods}, "scenarios": {**scenarios, **new_scenarios}}

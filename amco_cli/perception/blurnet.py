@@ -363,6 +363,12 @@ def _meta_error(path: Path, what: str) -> DataError:
     return DataError(f"{path}: {what}")
 
 
+def _short(value: object, limit: int = 40) -> str:
+    """``repr(value)`` cut to ``limit`` characters, for a value read from a file into an error line."""
+    text = repr(value)
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
 def load_checkpoint(path: str | Path) -> dict[str, Any]:
     """The checkpoint dict of a blur-network file (weights_only); DataError naming the file if it is not one."""
     path = Path(path)
@@ -377,16 +383,19 @@ def load_checkpoint(path: str | Path) -> dict[str, Any]:
         raise _meta_error(path, f"not a blur-network checkpoint (no format '{FORMAT_NAME}')")
     if ckpt.get("version") != FORMAT_VERSION:
         raise _meta_error(
-            path, f"blur checkpoint version {ckpt.get('version')!r} unsupported (expected {FORMAT_VERSION})"
+            path, f"blur checkpoint version {_short(ckpt.get('version'))} unsupported (expected {FORMAT_VERSION})"
         )
     meta = ckpt.get("meta")
     if not isinstance(meta, dict) or not isinstance(ckpt.get("model"), dict):
         raise _meta_error(path, "blur checkpoint lacks its 'meta' or 'model' entry")
     for key, typ in (("arch", str), ("width", float), ("input_size", int), ("l_max", float)):
-        if not isinstance(meta.get(key), typ | int if typ is float else typ):
+        value = meta.get(key)
+        if isinstance(value, bool) or not isinstance(value, typ | int if typ is float else typ):
             raise _meta_error(path, f"blur checkpoint metadata '{key}' missing or not {typ.__name__}")
+        if typ is float and not math.isfinite(value):  # inf passed the range check below (inf > 1)
+            raise _meta_error(path, f"blur checkpoint metadata '{key}' is {value} (expected a finite number)")
     if meta["arch"] not in ARCHS:
-        raise _meta_error(path, f"unknown blur architecture {meta['arch']!r} (expected {', '.join(ARCHS)})")
+        raise _meta_error(path, f"unknown blur architecture {_short(meta['arch'])} (expected {', '.join(ARCHS)})")
     if not (0.0 < float(meta["width"]) <= 4.0 and 16 <= int(meta["input_size"]) <= 1024 and float(meta["l_max"]) > 1):
         raise _meta_error(path, "blur checkpoint metadata out of range (width, input_size or l_max)")
     return ckpt

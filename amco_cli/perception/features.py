@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import csv
 import itertools
+from collections import Counter
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -39,13 +40,9 @@ class ProprioLog:
 def read_log(path: str | Path, signals: list[str], labelled: bool) -> ProprioLog:
     """Read a CSV proprio log (format: datasets/README.md), checking every value."""
     path = Path(path)
-    try:
-        with path.open(newline="", encoding="utf-8-sig") as fh:  # -sig: a spreadsheet's BOM is not part of "t"
-            rows = list(csv.reader(fh))
-    except FileNotFoundError:
-        raise DataError(f"{path}: proprio log not found") from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise DataError(f"{path}: cannot read proprio log ({exc})") from None
+    if not path.exists():
+        raise DataError(f"{path}: proprio log not found")
+    rows = read_csv_rows(path)
     if not rows:
         raise DataError(f"{path}: empty proprio log (expected a CSV header)")
     header = [h.strip() for h in rows[0]]
@@ -54,6 +51,7 @@ def read_log(path: str | Path, signals: list[str], labelled: bool) -> ProprioLog
     missing = [c for c in needed if c not in header]
     if missing:
         raise DataError(f"{path}: missing column(s) {', '.join(missing)}")
+    check_header(path, header)  # the column dict below would silently keep the later of two
     if len(body) < 2:
         raise DataError(f"{path}: expected at least 2 rows of samples, found {len(body)}")
     for i, r in enumerate(body):
@@ -67,11 +65,13 @@ def read_log(path: str | Path, signals: list[str], labelled: bool) -> ProprioLog
             arr = np.array([r[j] for r in body], dtype=float)
         except ValueError:
             bad = next(i for i, r in enumerate(body) if not _is_float(r[j]))
-            raise DataError(f"{path}: row {bad + 2}, column {name}: {body[bad][j]!r} is not a number") from None
+            raise DataError(f"{path}: row {bad + 2}, column {name}: {_short(body[bad][j])} is not a number") \
+                from None
         nonfinite = ~np.isfinite(arr)
         if nonfinite.any():
             bad = int(np.argmax(nonfinite))
-            raise DataError(f"{path}: row {bad + 2}, column {name}: {body[bad][j]} (expected a finite number)")
+            raise DataError(f"{path}: row {bad + 2}, column {name}: {_short(body[bad][j].strip(), quote=False)} "
+                            "(expected a finite number)")
         return arr
 
     t = numeric("t")
@@ -90,10 +90,63 @@ def read_log(path: str | Path, signals: list[str], labelled: bool) -> ProprioLog
             if key not in cache:
                 try:
                     cache[key] = (int(parse_terrain(r[jt])), Gait.parse(r[jg]).value)
-                except ValueError as exc:
-                    raise DataError(f"{path}: row {i + 2}: {exc}") from None
+                except ValueError as exc:  # the message quotes the cell: cut a hostile one short
+                    msg = str(exc)
+                    for cell in key:
+                        msg = msg.replace(repr(cell), _short(cell))
+                    raise DataError(f"{path}: row {i + 2}: {msg}") from None
             terrain[i], gait[i] = cache[key]
     return ProprioLog(str(path), t, values, list(signals), terrain, gait)
+
+
+def _short(text: str, limit: int = 40, quote: bool = True) -> str:
+    """A cell for an error line (``repr`` unless ``quote`` is False), cut to ``limit`` characters."""
+    shown = repr(text) if quote else text
+    return shown if len(shown) <= limit else shown[: limit - 3] + "..."
+
+
+def read_csv_rows(path: str | Path) -> list[list[str]]:
+    """The rows of a CSV file (UTF-8, a spreadsheet's BOM dropped), for AMCO's CSV inputs (proprio logs,
+    ``timestamps.csv``); unreadable, non-UTF-8 or malformed (a field over the csv module's 128 kB limit, a NUL
+    byte) is a one-line DataError naming the file and line."""
+    path = Path(path)
+    try:
+        with path.open(newline="", encoding="utf-8-sig") as fh:
+            reader = csv.reader(fh)
+            return list(reader)
+    except FileNotFoundError:
+        raise DataError(f"{path}: file not found") from None
+    except IsADirectoryError:
+        raise DataError(f"{path}: is a directory, expected a CSV file") from None
+    except UnicodeDecodeError:
+        raise _not_utf8(path) from None
+    except csv.Error as exc:
+        raise DataError(f"{path}: line {reader.line_num}: not a CSV row ({str(exc)[:80]})") from None
+    except OSError as exc:
+        raise DataError(f"{path}: cannot read ({exc.strerror or exc})") from None
+
+
+def _not_utf8(path: Path) -> DataError:
+    """The DataError of a file that is not UTF-8, naming the line and byte (the decoder's own offset is within
+    one buffered block, so the file is read again as bytes to find them)."""
+    try:
+        data = path.read_bytes()
+        data.decode("utf-8")  # not -sig: a BOM is valid UTF-8, and offsets stay offsets in the file
+    except UnicodeDecodeError as exc:
+        line = data[: exc.start].count(b"\n") + 1
+        return DataError(f"{path}: line {line}: not UTF-8 text (byte {exc.start})")
+    except OSError:
+        pass
+    return DataError(f"{path}: not UTF-8 text")
+
+
+def check_header(path: str | Path, header: list[str]) -> None:
+    """A column named twice is a DataError naming it: a reader would silently take one of the two."""
+    twice = [name for name, n in Counter(header).items() if n > 1 and name]
+    if twice:
+        cols = [j + 1 for j, h in enumerate(header) if h == twice[0]]
+        raise DataError(f"{path}: column {_short(twice[0])} appears twice in the header "
+                        f"(columns {cols[0]} and {cols[1]})")
 
 
 def _is_float(text: str) -> bool:

@@ -18,7 +18,17 @@ from amco_cli.core.terrain import Label
 
 from . import soil as sl
 from .robot import TOE_RADIUS
-from .scenario import Material, Physics, Scenario, Soil, load_soils, with_overrides
+from .scenario import (
+    GROUND_RES_M,
+    MAX_GRID_CELLS,
+    Material,
+    Physics,
+    Scenario,
+    Soil,
+    grid_cells,
+    load_soils,
+    with_overrides,
+)
 from .textures import make_texture
 
 #: How far a soft ground box reaches under its neighbours (m): more than any foot sinks.
@@ -30,6 +40,9 @@ OBSTACLE_COLORS = {
     "bush": (0.16, 0.36, 0.13, 1.0),
     "boulder": (0.45, 0.43, 0.40, 1.0),
 }
+#: ground rectangles (one Bullet body, mesh and texture each) the patches may cut the ground into: ~1 ms each to
+#: build, and every body costs each physics step and frame; the shipped scenarios cut at most 36 (segtrain)
+MAX_GROUND_RECTS = 2_000
 
 
 @dataclass(frozen=True)
@@ -131,7 +144,7 @@ def _grid_obj(path: Path, hx: np.ndarray, hy: np.ndarray, z: np.ndarray, cx: flo
 #: robot fell at the exit edge in every trial of every method (mech_dusk, seed 0). Assumption: no published
 #: value for the banks of a mud patch.
 FIRM_EDGE_SLOPE = 0.3
-FIRM_RES_M = 0.05  # m, the firm layer's heightfield spacing
+FIRM_RES_M = GROUND_RES_M  # m, the firm layer's heightfield spacing (scenario.MAX_GRID_CELLS bounds its size)
 
 
 def firm_heights(top: np.ndarray, res: float, slope: float = FIRM_EDGE_SLOPE) -> np.ndarray:
@@ -182,10 +195,12 @@ class World:
         self.scenario = scenario
         self.library = library
         self.seed = seed
-        self._tmp = tempfile.TemporaryDirectory(prefix="amco-world-")
-        self.tmp = Path(self._tmp.name)
         rng = np.random.default_rng([seed, 7919])
         sc = scenario
+        self._where = sc.source or f"scenario {sc.name!r}"  # its file, for messages
+        cells = grid_cells(sc.bounds, sc.cell_m)  # parse_scenario checked it; a Scenario built in code may not be
+        if not cells <= MAX_GRID_CELLS:
+            raise DataError(f"{self._where}: bounds/cell_m: {cells:.3g} grid cells, at most {MAX_GRID_CELLS:,} allowed")
         base = library[sc.base]
         # the ground outside every patch is named by its material, as the figures draw it ("concrete"), unless a
         # patch already has that name
@@ -209,6 +224,12 @@ class World:
             sy = (yc >= py0) & (yc < py1)
             grid[np.ix_(sx, sy)] = i
         self.grid = grid
+        self._rects = merge_rectangles(grid)
+        if len(self._rects) > MAX_GROUND_RECTS:
+            raise DataError(
+                f"{self._where}: patches: they cut the ground into {len(self._rects):,} rectangles, at most "
+                f"{MAX_GROUND_RECTS:,} allowed (one body each): use fewer or larger patches"
+            )
         self.region_label = np.array([r.label for r in self.regions], dtype=np.uint8)
         self.region_drag = np.array([r.physics.drag for r in self.regions])
         self.region_drag_h = np.array([r.physics.drag_height for r in self.regions])
@@ -222,6 +243,8 @@ class World:
         self.ground_ids: set[int] = set()
         self.obstacle_ids: set[int] = set()
         self._textures: dict[str, int] = {}
+        self._tmp = tempfile.TemporaryDirectory(prefix="amco-world-")
+        self.tmp = Path(self._tmp.name)
         self._build_ground()
         self._build_obstacles()
         # Bullet has read every mesh and texture by now: remove them at once, so that an eval worker ended by a
@@ -239,9 +262,13 @@ class World:
             return row
         if ph.soil not in self.soils:
             known = ", ".join(sorted(self.soils))
-            raise DataError(f"region {region.name!r}: unknown soil {ph.soil!r} (soils: {known})")
+            where = f"{self._where}: region {region.name!r}"
+            raise DataError(f"{where}: unknown soil {ph.soil!r} (soils: {known})")
         so = self.soils[ph.soil]
         keq = (so.k_c / TOE_RADIUS + so.k_phi) * ph.soil_scale
+        if not keq > 0:  # Bekker fits may have k_c < 0, but a soil must bear a foot
+            where = f"{self._where}: region {region.name!r}: soil {so.name!r}"
+            raise DataError(f"{where}: k_c/b + k_phi (b = {TOE_RADIUS} m, the foot) must be > 0, got {keq:g}")
         row[sl.SOFT], row[sl.KEQ], row[sl.N] = 1.0, keq, so.n
         row[sl.C], row[sl.TANPHI], row[sl.K] = so.c * ph.soil_scale, math.tan(math.radians(so.phi_deg)), so.K
         row[sl.DEPTH] = ph.soil_depth
@@ -280,7 +307,7 @@ class World:
         x0, _, y0, _ = self.scenario.bounds
         c = self.scenario.cell_m
         cid = self.client
-        for k, (i0, i1, j0, j1, rid) in enumerate(merge_rectangles(self.grid)):
+        for k, (i0, i1, j0, j1, rid) in enumerate(self._rects):
             region = self.regions[rid]
             phys = region.physics
             rx0, rx1 = x0 + i0 * c, x0 + i1 * c

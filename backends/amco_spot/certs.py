@@ -20,10 +20,49 @@ from cryptography.hazmat.primitives import hashes, serialization
 from cryptography.hazmat.primitives.asymmetric import ec
 from cryptography.x509.oid import ExtendedKeyUsageOID, NameOID
 
+from amco_cli.core.errors import DataError
+
 CA_FILE = "ca.pem"
 CERT_FILE = "robot.pem"
 KEY_FILE = "robot.key"
 VALID_DAYS = 30
+#: A CA bundle is a few kB (the system's whole trust store is ~200 kB): more is not a certificate file.
+CA_MAX_BYTES = 1024 * 1024
+PEM_BEGIN = b"-----BEGIN CERTIFICATE-----"
+
+
+def check_ca_cert(path: str | Path, key: str = "backend.spot.ca_cert") -> list[x509.Certificate]:
+    """The certificates of a PEM CA file (``key``: the config key that named it), checked before gRPC reads it.
+
+    gRPC takes any bytes as a CA and only fails at the TLS handshake, after its C++ log noise, as "cannot
+    reach Spot": a file that is missing, not PEM (DER, a private key, a text file) or whose PEM does not
+    parse is a one-line DataError naming it here instead.
+    """
+    path = Path(path).expanduser()
+    try:
+        with path.open("rb") as fh:
+            data = fh.read(CA_MAX_BYTES + 1)
+    except FileNotFoundError:
+        raise DataError(f"{path}: CA certificate not found ({key})") from None
+    except IsADirectoryError:
+        raise DataError(f"{path}: is a directory, expected a PEM CA certificate ({key})") from None
+    except OSError as exc:
+        raise DataError(f"{path}: cannot read the CA certificate ({key}: {exc.strerror or exc})") from None
+    if len(data) > CA_MAX_BYTES:
+        raise DataError(f"{path}: larger than {CA_MAX_BYTES // 1024} kB, not a CA certificate ({key})")
+    if PEM_BEGIN not in data:
+        if b"PRIVATE KEY-----" in data:
+            what = "holds a private key, not a certificate"
+        elif data[:1] == b"\x30":
+            what = "looks like DER: convert it with openssl x509 -inform der -outform pem"
+        else:
+            what = "no -----BEGIN CERTIFICATE----- line"
+        raise DataError(f"{path}: not a PEM CA certificate ({key}): {what}")
+    try:
+        return x509.load_pem_x509_certificates(data)
+    except ValueError:  # cryptography's own text is a Rust parser's debug dump
+        raise DataError(f"{path}: not a valid PEM CA certificate ({key}): a BEGIN CERTIFICATE block does not "
+                        "decode as an X.509 certificate") from None
 
 
 @dataclass(frozen=True)

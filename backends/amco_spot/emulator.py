@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import copy
 import math
+import numbers
 import secrets
 import shutil
 import signal
@@ -165,6 +166,17 @@ class EstopSlot:
     challenge: int | None = None
 
 
+#: The TCP ports: 0 asks the system for a free one (what ``--port`` defaults to), 1..65535 names one.
+PORT_MAX = 65535
+
+
+def check_port(port: object) -> None:
+    """``--port``: an integer 0..65535 (0: a free port); gRPC took 99999 and listened on some other port."""
+    if isinstance(port, bool) or not isinstance(port, numbers.Integral) or not 0 <= int(port) <= PORT_MAX:
+        shown = repr(port) if len(repr(port)) <= 40 else repr(port)[:37] + "..."
+        raise UsageError(f"spot-emulator --port {shown}: expected a port 0..{PORT_MAX} (0: a free one)")
+
+
 class SpotEmulator:
     """A Spot robot on ``host:port`` whose body is the PyBullet simulator; ``start()``, then ``stop()``."""
 
@@ -188,6 +200,7 @@ class SpotEmulator:
     ) -> None:
         if not username or not password:
             raise ValueError("the emulator needs a username and a password to accept")
+        check_port(port)
         self.cfg = copy.deepcopy(cfg)
         # Spot has no lidar: one beam keeps the simulator's ray casts out of the emulator's CPU budget.
         self.cfg.backend.pybullet.lidar_beams = 1
@@ -751,6 +764,7 @@ def serve(
     seed: int = 0,
 ) -> None:
     """Run the emulator until Ctrl-C, SIGTERM or SIGHUP: print its address and CA path first, then serve."""
+    check_port(port)  # before anything starts
     stop = threading.Event()
 
     def _on_signal(signum, frame):
