@@ -79,9 +79,9 @@ planner:                     # eq. 7–9
   grid_cell_m: 0.1           # ours: the planner's robot-centred ground grid of the coupled cost: cell size (m) ...
   grid_size_m: 12.0          # ... side (m), rolling with the robot; cells keep their cost after leaving the view
   view_range_m: 6.0          # ours: ground cells farther than this are not written from the image (too few pixels)
-  route: none                # ours (issue 28): grid = a minimum-cost route over the ground grid, whose look-ahead
+  route: grid                # ours (issue 28): grid = a minimum-cost route over the ground grid, whose look-ahead
                              # point the DWA aims at (Nav2's planner/controller split); none = the DWA alone, the
-                             # planner of every published run (grid is not the default yet: docs/method.md "Routes")
+                             # planner of every run published before 2026-12-23 (docs/method.md "Routes")
   route_cell_m: 0.2          # ours: the route's cells (the ground grid's, coarsened; block mean of known cells)
   route_lookahead_m: 2.0     # ours: the DWA aims this far along the route (past the 1.5 m its arcs reach)
   route_hysteresis: 0.05     # ours: a new route replaces the old one only if cheaper by this fraction

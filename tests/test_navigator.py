@@ -144,7 +144,8 @@ def test_the_dwa_aims_at_the_routes_look_ahead_point(route):
 
 
 def test_the_route_prices_every_seen_cell_at_the_present_history_and_xi(monkeypatch):
-    """Cells seen at different times are priced alike: C_g and the label shares as seen, H_τ and ξ of now."""
+    """Each ground cell is priced from its own pixel's label by eq. 1 + eq. 3: γ·A_min(τ) as seen, H_τ and ξ of now
+    (cells seen at different times alike; a far image cell's mix of terrains does not spread over the ground)."""
     from amco_cli.core.terrain import NUM_LABELS, Label
 
     cfg = load_config([ROOT / "configs" / "methods" / "amco.yaml"], ["planner.route=grid"])
@@ -152,17 +153,20 @@ def test_the_route_prices_every_seen_cell_at_the_present_history_and_xi(monkeypa
                                                0.02).model, lambda rgb: None, None, 0.02)
     g = nav.ground
     n = g.n
-    g.channels["c_g"] = np.full((n, n), 30.0)
-    g.channels["c_g"][: n // 2] = np.nan  # never seen
-    shares = np.zeros((n, n, NUM_LABELS))
-    shares[..., int(Label.STABLE)] = 1.0
-    g.channels["shares"] = shares
+    label = np.full((n, n), float(Label.STABLE))
+    label[: n // 2] = np.nan  # never seen
+    label[n // 2, :5] = float(Label.GRANULAR)  # one row's first cells: another terrain, priced as that terrain
+    g.pixels["label"] = label
     h = np.zeros(NUM_LABELS)
     h[int(Label.STABLE)] = 40.0
     monkeypatch.setattr(nav.mapper.history, "per_terrain", lambda t: h)
     nav.maps = type("M", (), {"xi": 0.5})()
     got = nav._route_costs(10.0)
+    c_stable = nav.mapper.scales.gamma * nav.mapper.areas[int(Label.STABLE)]
+    c_granular = nav.mapper.scales.gamma * nav.mapper.areas[int(Label.GRANULAR)]
+    assert c_granular > c_stable > 0
     assert np.isnan(got[: n // 2]).all()
-    np.testing.assert_allclose(got[n // 2:], 0.5 * (30.0 + 40.0))  # ξ·clip(C_g + C_h): one price for the terrain
+    np.testing.assert_allclose(got[n // 2 + 1:], 0.5 * (c_stable + 40.0))  # ξ·clip(C_g + C_h): one price a terrain
+    np.testing.assert_allclose(got[n // 2, :5], 0.5 * c_granular)
     h[int(Label.STABLE)] = 300.0  # clipped at 255 before ξ, as eq. 6
-    np.testing.assert_allclose(nav._route_costs(11.0)[n // 2:], 0.5 * 255.0)
+    np.testing.assert_allclose(nav._route_costs(11.0)[n // 2 + 1:], 0.5 * 255.0)

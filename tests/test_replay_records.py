@@ -29,8 +29,9 @@ from .conftest import ROOT
 COURSE = ROOT / "tests" / "data" / "replay_course.yaml"
 STORED = ROOT / "tests" / "data" / "replay_records.json"
 #: case: (method, simulated seconds, overrides). Camera-less (inbuilt), proprioception only (pronav), vision + both
-#: networks (amco), each with the DWA alone (planner.route: none, the default and the planner before issue 28: these
-#: records were stored before the speed-ups of issue 31); and AMCO on the route layer (planner.route: grid).
+#: networks (amco), each with the DWA alone (planner.route: none, the planner before issue 28 and of the runs
+#: published before 2026-12-23: these records were stored before the speed-ups of issue 31); and AMCO on the route
+#: layer (planner.route: grid, the default since then; its record regenerated with issue 28's readings 1-5).
 CASES = {
     "inbuilt": ("inbuilt", 4.0, ["planner.route=none"]),
     "pronav": ("pronav", 4.0, ["planner.route=none"]),

@@ -45,7 +45,7 @@ def test_a_costly_patch_on_the_straight_line_is_walked_around():
     # crossing 3 m at 97.5 instead of 29.7 adds 3·67.8·β3/β1 = 4.24 m; the bypass (≈ 1.1 m longer at 29.7, ×1.62)
     # adds ≈ 1.8 m: walk around
     r = RoutePlanner(0.2, PER_COST).plan(field(97.5), (0.0, 0.0, 0.0), (5.8, 0.0))
-    assert r.reaches_goal and inside(r) < 0.05, inside(r)
+    assert r.reaches_goal and inside(r) < 0.1, inside(r)  # (the taut line may clip a corner cell of the patch)
     assert np.abs(r.xy[:, 1]).max() > 1.0  # it left the straight line, to one side of the patch
     assert r.xy[-1].tolist() == [5.8, 0.0]
 
@@ -98,15 +98,39 @@ def test_two_equal_bypasses_do_not_flip_flop():
     assert len(set(sides(memory=False))) == 2  # without it the noise alone flips the bypass
 
 
-def test_a_route_through_unseen_ground_prices_it_at_the_mean_of_the_seen():
-    # only the patch and a strip behind the robot are seen: unseen ground costs their mean (≈ 63), below the patch
+def test_a_route_through_unseen_ground_prices_it_at_the_cheapest_seen():
+    # only the patch and a strip behind the robot are seen: unseen ground costs the 10th percentile of the seen
+    # route cells (the strip's 29.7, the freespace assumption), not their mean (≈ 63, raised by the patch)
     g = field(97.5, unseen=lambda x, y: ~((x < 0.0) | ((x >= 1.5) & (x < 4.5) & (np.abs(y) < 1.0))))
-    r = RoutePlanner(0.2, PER_COST).plan(g, (0.0, 0.0, 0.0), (5.8, 0.0))
-    assert inside(r) < 0.05 and r.reaches_goal
+    planner = RoutePlanner(0.2, PER_COST)
+    per_m, prior_m, *_ = planner.costs(g)
+    assert prior_m == pytest.approx(1 + PER_COST * 29.7)
+    r = planner.plan(g, (0.0, 0.0, 0.0), (5.8, 0.0))
+    assert inside(r) < 0.1 and r.reaches_goal
+    # the patch seen, its flanks never: at the mean (63) the bypass through them would cost more than it saves
+    flanks = field(97.5, unseen=lambda x, y: (x >= 1.0) & (x < 5.0) & (np.abs(y) >= 1.0))
+    r = RoutePlanner(0.2, PER_COST).plan(flanks, (0.0, 0.0, 0.0), (5.8, 0.0))
+    assert inside(r) < 0.1 and r.reaches_goal
     # nothing seen at all: every cell alike, the straight line
     blank = GroundGrid(0.1, 12.0, 6.0)
     r = RoutePlanner(0.2, PER_COST).plan(blank, (0.0, 0.0, 0.0), (5.8, 0.0))
     assert np.abs(r.xy[:, 1]).max() < 0.11
+
+
+def test_a_uniform_corridor_with_noise_gives_a_taut_straight_route():
+    # every 8-connected cell path of one length ties in a uniform corridor; the route pulled taut is the straight
+    # line (without it, the search's order picked a side: AMCO drifted 0.6 m on `flat`)
+    rng = np.random.default_rng(1)
+    g = field(43.0, base=43.0)  # uniform
+    g.values = g.values + rng.uniform(-0.5, 0.5, g.values.shape)
+    planner = RoutePlanner(0.2, PER_COST)
+    for goal in ((5.8, 0.0), (30.0, 0.0), (5.0, 1.3)):
+        r = planner.plan(g, (0.05, 0.03, 0.0), goal)
+        if r.reaches_goal:
+            assert len(r.xy) <= 3, r.xy  # robot → (at most one bend) → goal
+        gx, gy = goal
+        d = np.abs((r.xy[:, 0] - 0.05) * gy - (r.xy[:, 1] - 0.03) * gx) / math.hypot(gx, gy)  # off the line
+        assert d.max() < 0.15, (goal, r.xy)
 
 
 def test_obstacles_block_their_cells_and_the_route_keeps_the_radius():
@@ -124,3 +148,31 @@ def test_a_replan_on_the_12_m_grid_is_fast():
         planner.plan(g, (0.0, 0.0, 0.0), (30.0, 0.0))
     assert (time.perf_counter() - t0) / 5 < 0.05  # a loose bound against a pathology; benchmarks/ has the figure
     assert math.isfinite(planner.route.cost)
+
+
+def test_the_ground_grid_keeps_each_cells_own_pixel_not_its_image_cells_mix():
+    """A far image cell (n = 40 px, row 1 sees 3.1 to 35 m of ground) holds one value for metres of ground; the
+    route's labels are sampled per ground cell at the pixel its centre projects to."""
+    from amco_cli.core.config import load_config
+    from amco_cli.perception.camera import PinholeCamera, pixels_to_ground
+
+    cfg = load_config()
+    cam = PinholeCamera.from_config(cfg.perception.camera)
+    h, w, n = cam.height, cam.width, 40
+    # ground nearer than 4 m labelled 0, farther 1 (in pixels: rows below / above the 4 m row)
+    v = np.arange(h, dtype=float)
+    x, _, hit = pixels_to_ground(cam, np.full(h, cam.cx), v)
+    far_row = hit & (x > 4.0)
+    labels = np.where(far_row[:, None], 1, 0) * np.ones((h, w), dtype=np.int64)
+    image_map = np.full((h // n, w // n), 7.0)
+    g = GroundGrid(0.1, 12.0, 6.0)
+    g.update((0.0, 0.0, 0.0), image_map, (h, w), cam, n, pixels={"label": labels})
+    lab = g.pixels["label"]
+    wx, wy = g.centres()
+    seen = np.isfinite(lab)
+    assert seen.sum() > 100 and np.isfinite(g.values[seen]).all()
+    near, far = seen & (np.abs(wy) < 0.5) & (wx < 3.8), seen & (np.abs(wy) < 0.5) & (wx > 4.2)
+    assert near.any() and far.any()
+    assert (lab[near] == 0).all() and (lab[far] == 1).all()  # the boundary at 4 m, not at an image cell's edge
+    g.recentre(1.0, 0.0)  # rolls with the grid, like its values
+    assert np.isfinite(g.pixels["label"]).sum() <= seen.sum()

@@ -37,6 +37,9 @@ class GroundGrid:
         #: more image-grid quantities written to the same cells by :meth:`update` (``extra``), each (n, n) or
         #: (n, n, K), NaN where never written: what the route layer re-prices at plan time
         self.channels: dict[str, np.ndarray] = {}
+        #: full-resolution image quantities (``pixels``), each (n, n): the value of the pixel every cell's centre
+        #: projects to, NaN where never written (the route's labels: docs/method.md "Routes", reading 1)
+        self.pixels: dict[str, np.ndarray] = {}
 
     # ---- geometry ---------------------------------------------------------------------------------
     def centres(self) -> tuple[np.ndarray, np.ndarray]:
@@ -51,6 +54,7 @@ class GroundGrid:
             return
         self.values = self._rolled(self.values, dx, dy)
         self.channels = {k: self._rolled(v, dx, dy) for k, v in self.channels.items()}
+        self.pixels = {k: self._rolled(v, dx, dy) for k, v in self.pixels.items()}
         self.origin = new
 
     def _rolled(self, a: np.ndarray, dx: int, dy: int) -> np.ndarray:
@@ -74,11 +78,14 @@ class GroundGrid:
     def update(
         self, pose: tuple[float, float, float], image_map: np.ndarray, image_hw: tuple[int, int],
         camera: PinholeCamera, n: int, extra: dict[str, np.ndarray] | None = None,
+        pixels: dict[str, np.ndarray] | None = None, pixel_camera: PinholeCamera | None = None,
     ) -> int:
         """Back-project one frame's image-grid map (cells of n×n px of an ``image_hw`` image) onto the
         ground at the robot's pose: each grid cell in view within ``view_range`` takes the value of the
         image cell its centre projects into; so does each ``extra`` image-grid array (gh, gw[, K]) in
-        :attr:`channels`. Returns the number of ground cells written."""
+        :attr:`channels`, and each ``pixels`` array (H, W) of the full image, at the pixel the centre
+        projects to through ``pixel_camera`` (the camera as the body carried it; default ``camera``), in
+        :attr:`pixels`. Returns the number of ground cells written."""
         self.recentre(pose[0], pose[1])
         cam = self._cams.get(image_hw)
         if cam is None:
@@ -98,6 +105,23 @@ class GroundGrid:
             if ch is None or ch.shape[2:] != tail:
                 ch = self.channels[name] = np.full((self.n, self.n, *tail), np.nan)
             ch.reshape(self.n * self.n, *tail)[sel] = arr[i[inside], j[inside]]
+        if pixels:
+            h, w = image_hw
+            if pixel_camera is not None and pixel_camera != camera:
+                pu_, pv_, pfront = pixel_camera.resized(w, h).project_ground(xr[near], yr[near])
+                ok = pfront & (pv_ >= 0) & (pv_ < h) & (pu_ >= 0) & (pu_ < w)
+                sel = np.flatnonzero(near.ravel())[ok]
+                pv, pu = np.floor(pv_[ok]).astype(np.intp), np.floor(pu_[ok]).astype(np.intp)
+            else:
+                pv = np.minimum(np.floor(v[inside]).astype(np.intp), h - 1)
+                pu = np.minimum(np.floor(u[inside]).astype(np.intp), w - 1)
+            for name, arr in pixels.items():
+                if arr.shape[:2] != (h, w):
+                    raise ValueError(f"ground grid: pixels[{name!r}] is {arr.shape[:2]}, the image {image_hw}")
+                ch = self.pixels.get(name)
+                if ch is None:
+                    ch = self.pixels[name] = np.full((self.n, self.n), np.nan)
+                ch.ravel()[sel] = arr[pv, pu]
         return int(inside.sum())
 
     def fill_world(self, value_at: Callable[[np.ndarray, np.ndarray], np.ndarray]) -> None:

@@ -8,14 +8,15 @@ from __future__ import annotations
 
 import math
 from collections import deque
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
 from amco_cli.core.config import Config
 from amco_cli.core.datatypes import Command, Gait, Observation
 from amco_cli.core.resources import resource
-from amco_cli.mapping.costmaps import COST_MAX, CostMapper, CostMapResult, cell_label_counts
+from amco_cli.core.terrain import NUM_LABELS
+from amco_cli.mapping.costmaps import COST_MAX, CostMapper, CostMapResult
 from amco_cli.mapping.ground_grid import GroundGrid
 from amco_cli.perception.camera import PinholeCamera
 from amco_cli.perception.features import observation_signals, window_stats
@@ -140,11 +141,13 @@ class Navigator:
             m, labels = self.pipeline.frame(obs.rgb, obs.t, s, self.gait, pose=obs.pose)
             self.maps = m
             if self.cfg.method.surface:  # the image's share of eq. 6 onto the planner's ground grid
-                n = self.cfg.perception.grid_n
-                extra = None
-                if self.router is not None:  # what the route re-prices at plan time: C_g and the label shares
-                    extra = {"c_g": m.c_g, "shares": cell_label_counts(labels, n) / float(n * n)}
-                self.ground.update(obs.pose, m.c_c - m.c_p, labels.shape[:2], self.camera, n, extra)
+                pixels, carried = None, None
+                if self.router is not None:  # what the route re-prices at plan time: each ground cell's own pixel,
+                    pixels = {"label": labels}  # projected through the camera as the body carries it (reading 4)
+                    if obs.attitude is not None and math.isfinite(obs.attitude[1]):
+                        carried = replace(self.camera, pitch_deg=self.camera.pitch_deg + math.degrees(obs.attitude[1]))
+                self.ground.update(obs.pose, m.c_c - m.c_p, labels.shape[:2], self.camera, self.cfg.perception.grid_n,
+                                   pixels=pixels, pixel_camera=carried)
             return True, labels
         if not fresh:
             shape = (self.camera.height, self.camera.width) if obs.rgb is None else obs.rgb.shape[:2]
@@ -198,21 +201,24 @@ class Navigator:
         return Decision(self.command, xi, s, self.maps, distance, new_frame, labels, route, target)
 
     def _route_costs(self, t: float) -> np.ndarray | None:
-        """The ground grid's vision cost as of now, cell by cell: ξ·clip(C_g + C_h, 0, 255) with each cell's C_g and
-        label shares as last seen, but the history H_τ and ξ of the present, so that cells seen at different times
-        are priced alike (the grid's own values keep each cell's cost from when it was seen: AMCO's history rose on
-        concrete as it walked, and the route followed the older, cheaper cells beside the line). None: nothing
-        written (a method that does not look), the grid's values."""
-        g = self.ground
-        c_g, shares = g.channels.get("c_g"), g.channels.get("shares")
-        if c_g is None or shares is None:
+        """The ground grid's vision cost as of now, cell by cell, at the pixels' resolution: each ground cell's label
+        (the pixel its centre projected to when last seen) priced by eq. 1 and eq. 3 on that pixel,
+        ξ·clip(γ·A_min(τ) + H_τ, 0, 255), with the history H_τ and ξ of the present, so that cells seen at
+        different times are priced alike and a far image cell's mix of terrains does not spread over metres of
+        ground (docs/method.md "Routes", reading 1). None: nothing written (a method that does not look)."""
+        label = self.ground.pixels.get("label")
+        if label is None:
             return None
         maps = self.cfg.method.maps
-        vision = c_g if "general" in maps else np.where(np.isnan(c_g), np.nan, 0.0)
+        per_label = np.zeros(NUM_LABELS)
+        if "general" in maps:
+            per_label = per_label + self.mapper.scales.gamma * self.mapper.areas
         if "history" in maps:
-            vision = vision + shares @ self.mapper.history.per_terrain(t)
+            per_label = per_label + self.mapper.history.per_terrain(t)
         xi = self.maps.xi if self.maps is not None else 1.0
-        return xi * np.clip(vision, 0.0, COST_MAX)
+        priced = xi * np.clip(per_label, 0.0, COST_MAX)
+        known = np.isfinite(label)
+        return np.where(known, priced[np.where(known, label, 0).astype(np.intp)], np.nan)
 
     def _target(self, obs: Observation, goal: tuple[float, float],
                 obstacles: np.ndarray) -> tuple[tuple[float, float], Route | None]:

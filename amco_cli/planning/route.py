@@ -33,6 +33,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.ndimage import maximum_filter
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import dijkstra
 
@@ -41,6 +42,8 @@ from amco_cli.mapping.ground_grid import GroundGrid
 #: the 8 neighbour moves (di, dj) and their lengths in cells
 _MOVES = [(di, dj) for di in (-1, 0, 1) for dj in (-1, 0, 1) if (di, dj) != (0, 0)]
 _LENGTHS = np.array([math.hypot(di, dj) for di, dj in _MOVES])
+#: unseen ground costs this percentile of the seen route cells (docs/method.md "Routes", reading 2)
+PRIOR_PERCENTILE = 10.0
 
 
 @dataclass(frozen=True)
@@ -107,9 +110,16 @@ class RoutePlanner:
         known = np.isfinite(vals)
         count = known.sum(axis=(1, 3))
         total = np.where(known, vals, 0.0).sum(axis=(1, 3))
-        prior = float(total.sum() / count.sum()) if count.sum() else 0.0
-        cell_cost = np.where(count > 0, total / np.maximum(count, 1), prior)
+        seen = count > 0
+        mean = total / np.maximum(count, 1)
+        # unseen ground: the freespace assumption, at the cheapest ground seen (its 10th percentile, so one odd cell
+        # does not set it); nothing seen: every cell alike
+        prior = float(np.percentile(mean[seen], PRIOR_PERCENTILE)) if seen.any() else 0.0
+        cell_cost = np.where(seen, mean, prior)
         per_m = 1.0 + self.per_cost * np.maximum(cell_cost, 0.0)
+        # the robot on a cell stands on the ground within its radius: the dearest of it prices the cell (Nav2's
+        # footprint cost; docs/method.md "Routes", reading 5), so a route keeps its body off a costly patch's edge
+        per_m = maximum_filter(per_m, footprint=self._footprint(size), mode="nearest")
         corner = (grid.origin[0] * grid.cell, grid.origin[1] * grid.cell)
         if obstacles_world is not None and len(obstacles_world):
             cx = corner[0] + (np.arange(m) + 0.5) * size
@@ -176,18 +186,66 @@ class RoutePlanner:
         xy[0] = (x, y)  # from the robot itself, not its cell's centre
         if reaches:
             xy[-1] = goal
+        xy = self.taut(xy, priced, prior_m, corner, size, m)
         return self._store(Route(xy, self.price(xy, priced, prior_m, corner, size, m) + beyond, reaches))
+
+    def _per_m_at(self, px: np.ndarray, py: np.ndarray, per_m: np.ndarray, prior_m: float,
+                  corner: tuple[float, float], size: float, m: int) -> np.ndarray:
+        """Per-metre cost at world points (any shape): their cell's, the unseen cost outside the grid."""
+        i = np.floor((px - corner[0]) / size).astype(np.intp)
+        j = np.floor((py - corner[1]) / size).astype(np.intp)
+        inside = (i >= 0) & (i < m) & (j >= 0) & (j < m)
+        return np.where(inside, per_m[np.clip(i, 0, m - 1), np.clip(j, 0, m - 1)], prior_m)
+
+    def _line_costs(self, a: np.ndarray, ends: np.ndarray, per_m: np.ndarray, prior_m: float,
+                    corner: tuple[float, float], size: float, m: int) -> np.ndarray:
+        """The cost of each straight segment a → ends[k], sampled at most a quarter cell apart (trapezoids of the
+        per-metre cost of the cells the samples fall in; inf if one is blocked)."""
+        length = np.hypot(ends[:, 0] - a[0], ends[:, 1] - a[1])
+        steps = max(1, int(math.ceil(length.max() / (0.25 * size)))) if len(length) else 1
+        f = np.linspace(0.0, 1.0, steps + 1)
+        px = a[0] + f[None, :] * (ends[:, 0:1] - a[0])
+        py = a[1] + f[None, :] * (ends[:, 1:2] - a[1])
+        c = self._per_m_at(px, py, per_m, prior_m, corner, size, m)
+        return length / steps * (c.sum(axis=1) - 0.5 * (c[:, 0] + c[:, -1]))
+
+    def taut(self, xy: np.ndarray, per_m: np.ndarray, prior_m: float, corner: tuple[float, float], size: float,
+             m: int) -> np.ndarray:
+        """The route pulled taut (docs/method.md "Routes", reading 3): from each kept point, straight on to the
+        farthest route point whose straight segment costs no more than the route's own stretch to it. In a uniform
+        corridor every 8-connected cell path of one length ties; the taut line is the one shortest among them."""
+        if len(xy) < 3:
+            return xy
+        seg = self._line_costs_pairs(xy, per_m, prior_m, corner, size, m)
+        along = np.concatenate([[0.0], np.cumsum(seg)])  # the route's own cost from its start to each point
+        keep, a = [0], 0
+        while a < len(xy) - 1:
+            rest = np.arange(a + 1, len(xy))
+            line = self._line_costs(xy[a], xy[rest], per_m, prior_m, corner, size, m)
+            own = along[rest] - along[a]
+            ok = np.isfinite(line) & (line <= own * (1.0 + 1e-9) + 1e-9)
+            a = int(rest[np.flatnonzero(ok)[-1]]) if ok.any() else a + 1
+            keep.append(a)
+        return xy[keep]
+
+    def _line_costs_pairs(self, pts: np.ndarray, per_m: np.ndarray, prior_m: float, corner: tuple[float, float],
+                          size: float, m: int) -> np.ndarray:
+        """The cost of each segment pts[k] → pts[k + 1], sampled like :meth:`_line_costs`."""
+        seg = np.hypot(np.diff(pts[:, 0]), np.diff(pts[:, 1]))
+        steps = max(1, int(math.ceil(seg.max() / (0.25 * size)))) if len(seg) else 1
+        f = np.linspace(0.0, 1.0, steps + 1)
+        px = pts[:-1, 0:1] + f[None, :] * (pts[1:, 0:1] - pts[:-1, 0:1])
+        py = pts[:-1, 1:2] + f[None, :] * (pts[1:, 1:2] - pts[:-1, 1:2])
+        c = self._per_m_at(px, py, per_m, prior_m, corner, size, m)
+        return seg / steps * (c.sum(axis=1) - 0.5 * (c[:, 0] + c[:, -1]))
 
     def price(self, pts: np.ndarray, per_m: np.ndarray, prior_m: float, corner: tuple[float, float], size: float,
               m: int) -> float:
-        """A polyline's cost on the grid by the rule Dijkstra prices moves with: each segment's length times the
-        mean per-metre cost of the cells at its two ends (inf if one is blocked; the unseen cost outside)."""
-        i = np.floor((pts[:, 0] - corner[0]) / size).astype(int)
-        j = np.floor((pts[:, 1] - corner[1]) / size).astype(int)
-        inside = (i >= 0) & (i < m) & (j >= 0) & (j < m)
-        c = np.where(inside, per_m[np.clip(i, 0, m - 1), np.clip(j, 0, m - 1)], prior_m)
-        seg = np.hypot(np.diff(pts[:, 0]), np.diff(pts[:, 1]))
-        return float((seg * 0.5 * (c[1:] + c[:-1])).sum())
+        """A polyline's cost on the grid: each segment sampled at most a quarter cell apart, trapezoids of the
+        per-metre cost of the cells its samples fall in (inf if one is blocked; the unseen cost outside)."""
+        if len(pts) < 2:
+            return 0.0
+        return float(self._line_costs_pairs(pts, per_m, prior_m, corner, size, m).sum())
 
     def _cells_along(self, pts: np.ndarray, corner: tuple[float, float], size: float,
                      m: int) -> tuple[np.ndarray, np.ndarray]:
@@ -219,6 +277,13 @@ class RoutePlanner:
     def _cell_of(x: float, y: float, corner: tuple[float, float], size: float, m: int) -> tuple[int, int] | None:
         i, j = math.floor((x - corner[0]) / size), math.floor((y - corner[1]) / size)
         return (i, j) if 0 <= i < m and 0 <= j < m else None
+
+    def _footprint(self, size: float) -> np.ndarray:
+        """The route cells under the robot standing on the centre one: centres within the radius and half a cell."""
+        reach = self.radius + 0.5 * size
+        k = int(reach // size)
+        d = np.hypot(*np.meshgrid(np.arange(-k, k + 1), np.arange(-k, k + 1), indexing="ij")) * size
+        return d <= reach + 1e-9
 
     @staticmethod
     @functools.cache

@@ -303,6 +303,7 @@ class PybulletBackend(BackendBase):
             imu_gyro=gyro,
             ranges=ranges,
             range_angles=self.lidar.angles.copy(),
+            attitude=(float(math.atan2(r[2, 1], r[2, 2])), float(math.asin(max(-1.0, min(1.0, -r[2, 0]))))),
             extra={
                 "range_max": self.lidar.max_range,
                 # Spot-like stereo depth on the same beams (max where no valid return): configs/methods obstacles

@@ -329,6 +329,9 @@ class SpotBackend(BackendBase):
             ca = Path(sc.ca_cert).expanduser()
             if not ca.is_file():
                 raise UsageError(f"config key 'backend.spot.ca_cert': {ca} is not a file")
+            from .certs import check_ca_cert
+
+            check_ca_cert(ca)  # not PEM: one line naming the file, not gRPC's "cannot reach Spot" after its log noise
             cert_glob = glob.escape(str(ca))
         b = self._b = _bosdyn()
         client = b["client"]
@@ -549,6 +552,9 @@ class SpotBackend(BackendBase):
         except Exception as exc:
             raise RobotError(f"Spot at {self.where}: no odom → body transform in RobotState ({exc})") from None
         pose = (float(odom_t_body.x), float(odom_t_body.y), float(odom_t_body.rot.to_yaw()))
+        r = odom_t_body.rot  # roll and pitch of the body in the odometry frame (the route's camera projection)
+        attitude = (float(math.atan2(2.0 * (r.w * r.x + r.y * r.z), 1.0 - 2.0 * (r.x * r.x + r.y * r.y))),
+                    float(math.asin(max(-1.0, min(1.0, 2.0 * (r.w * r.y - r.z * r.x))))))
         if self._camera is not None:
             self._rgb, self._rgb_t = self._camera.latest()
         return Observation(
@@ -563,6 +569,7 @@ class SpotBackend(BackendBase):
             rgb=self._rgb,
             rgb_t=self._rgb_t,
             extra={"stale": stale},
+            attitude=attitude,
         )
 
     def close(self) -> None:
