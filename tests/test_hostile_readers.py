@@ -287,6 +287,20 @@ def test_collect_seconds_must_be_finite_and_positive(tmp_path, monkeypatch, seco
     assert not (tmp_path / "logs").exists() and not (tmp_path / "imgs").exists()
 
 
+@pytest.mark.parametrize("speed", ["nan", "inf", "0", "-0.3", "5"])
+def test_collect_speed_must_be_finite_positive_and_within_the_limit(tmp_path, monkeypatch, speed):
+    import amco_cli.app.cli as cli
+
+    def no_backend(*args, **kwargs):
+        raise AssertionError("no backend may be started")
+
+    monkeypatch.setattr(cli, "_backend", no_backend)
+    msg = cli_error("collect", "--terrain", "sand", "--gait", "trot", "--speed", speed, "--out",
+                    str(tmp_path / "logs"), kind=UsageError)
+    assert msg.startswith("--speed") and ("expected a finite speed" in msg or "hard limit" in msg), msg
+    assert not (tmp_path / "logs").exists()
+
+
 @pytest.mark.parametrize("every", ["-1", "-0.5", "nan", "inf"])
 def test_collect_images_every_must_be_finite_and_not_negative(tmp_path, monkeypatch, every):
     import amco_cli.app.cli as cli
@@ -319,7 +333,7 @@ def test_ca_certificate_that_is_not_pem(tmp_path):
         pki.key.read_bytes(): "holds a private key, not a certificate",
         b"\x30\x82\x01\x0a" + bytes(64): "looks like DER",
         b"-----BEGIN CERTIFICATE-----\nAAAA\n-----END CERTIFICATE-----\n": "does not decode as an X.509 certificate",
-        b"x" * (2 * 1024 * 1024): "larger than 1024 kB",
+        b"x" * (2 * 1024 * 1024): "larger than 1 MiB",
     }
     for data, needle in cases.items():
         bad.write_bytes(data)

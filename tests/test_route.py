@@ -176,3 +176,16 @@ def test_the_ground_grid_keeps_each_cells_own_pixel_not_its_image_cells_mix():
     assert (lab[near] == 0).all() and (lab[far] == 1).all()  # the boundary at 4 m, not at an image cell's edge
     g.recentre(1.0, 0.0)  # rolls with the grid, like its values
     assert np.isfinite(g.pixels["label"]).sum() <= seen.sum()
+
+
+def test_a_route_past_an_obstacle_keeps_a_finite_cost():
+    """A diagonal move past a blocked cell's corner is priced as the search priced it (its two end cells), not as
+    blocked because a quarter-cell sample touched the corner: an infinite cost made the navigator drop the route."""
+    rng = np.random.default_rng(0)
+    ang = np.linspace(-math.pi, math.pi, 72, endpoint=False)
+    r = 1.2 + 3.0 * rng.random(72)  # every beam hits: a cluttered lidar scan
+    obstacles = np.stack([r * np.cos(ang), r * np.sin(ang)], axis=1)
+    planner = RoutePlanner(0.2, PER_COST)
+    for goal in ((5.8, 0.0), (30.0, 3.0), (-4.0, 2.0)):
+        route = planner.plan(field(29.7), (0.0, 0.0, 0.0), goal, obstacles)
+        assert math.isfinite(route.cost) and len(route.xy) >= 2, (goal, route.cost)

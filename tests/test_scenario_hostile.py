@@ -278,3 +278,20 @@ def test_the_terrain_library_is_checked_too(tmp_path):
     bad.write_text(text.replace("n: 1.10,", "n: .nan,", 1))
     with pytest.raises(DataError, match=r"soils\.dry_sand\.n: expected a finite number"):
         load_soils(bad)
+
+
+def test_an_unknown_texture_pattern_is_one_line_when_the_library_loads(tmp_path):
+    """Not a ValueError from textures.py when the world is built: the library names the material and the patterns."""
+    import yaml as _yaml
+    from amco_pybullet.scenario import load_library
+
+    from amco_cli.core.resources import project_root
+
+    data = _yaml.safe_load((project_root() / "configs" / "terrains.yaml").read_text())
+    data["materials"]["grass"]["look"]["pattern"] = "plaid"
+    f = tmp_path / "terrains.yaml"
+    f.write_text(_yaml.safe_dump(data))
+    with pytest.raises(DataError) as err:
+        load_library(f)
+    msg = str(err.value)
+    assert "\n" not in msg and "grass" in msg and "pattern" in msg and "'plaid'" in msg and "blades" in msg, msg

@@ -210,13 +210,14 @@ def collect_cmd(
     set_: SetOpt = None,
 ) -> None:
     """Record labelled proprio logs (the format fit-ellipses reads) on single-terrain courses."""
-    from amco_cli.app.collect import check_seconds, collect_proprio, proprio_log_path
+    from amco_cli.app.collect import check_seconds, check_speed, collect_proprio, proprio_log_path
     from amco_cli.core.datatypes import Gait
     from amco_cli.core.files import refuse_existing
     from amco_cli.planning.planner import navigation_speed
 
     check_seconds(seconds)  # before any walk: NaN would log nothing and still exit 0
     cfg = _config(config, set_)
+    check_speed(speed, cfg.planner.v_max)
     terrain = names(terrain)
     try:
         gaits = [Gait.parse(g) for g in names(gait)]

@@ -71,6 +71,7 @@ def collect_proprio(
     ``columns``: only these signals (e.g. the feature signals), for small logs; default every one.
     """
     check_seconds(seconds)
+    check_speed(speed)
     if not isinstance(backend, GroundTruth):
         raise UsageError("data collection needs a simulator backend (one with truth())")
     path = proprio_log_path(out_dir, terrain, gait, seed)
@@ -108,6 +109,16 @@ def check_seconds(seconds: float) -> None:
     """``--seconds``: a finite number of seconds > 0 (NaN would log nothing and still exit 0)."""
     if not (math.isfinite(seconds) and seconds > 0):
         raise UsageError(f"--seconds {seconds}: expected a finite number of seconds > 0")
+
+
+def check_speed(speed: float | None, v_limit: float | None = None) -> None:
+    """``--speed``: None (each gait's navigation speed) or a finite speed > 0, at most the robot's hard limit."""
+    if speed is None:
+        return
+    if not (math.isfinite(speed) and speed > 0):
+        raise UsageError(f"--speed {speed}: expected a finite speed > 0 m/s (or leave it out: the gait's v_max)")
+    if v_limit is not None and speed > v_limit:
+        raise UsageError(f"--speed {speed:g}: exceeds the robot's hard limit {v_limit:g} m/s")
 
 
 def check_every(every_s: float) -> None:

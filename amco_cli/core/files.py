@@ -119,25 +119,38 @@ def load_yaml_text(text: str, where: str) -> Any:
         raise DataError(f"{where}:{line} not valid YAML ({str(what)[:120]})") from None
 
 
-def read_yaml(path: str | Path) -> Any:
-    """A YAML file → data (safe, bounded); one-line DataError for a missing, unreadable, non-UTF-8 or bad file."""
+def _size_text(n: int) -> str:
+    return f"{n // (1024 * 1024)} MiB" if n % (1024 * 1024) == 0 else f"{n // 1024} kB"
+
+
+def read_bounded(path: str | Path, limit: int, what: str, *, missing: str = "file", note: str = "") -> bytes:
+    """The bytes of a regular file, at most ``limit`` of them, read by what is read (a device or a pipe never
+    blocks or fills memory: it is refused first); one-line DataError naming the file, ``what`` it was expected to
+    be, and ``note`` (e.g. the config key that named it)."""
     path = Path(path)
     try:
+        if path.is_dir():
+            raise DataError(f"{path}: is a directory, expected {what}{note}")
         if not stat.S_ISREG(path.stat().st_mode):  # a device, a pipe, a socket: st_size says nothing, reads may block
-            raise DataError(f"{path}: not a regular file, expected a YAML file")
+            raise DataError(f"{path}: not a regular file, expected {what}{note}")
         with path.open("rb") as fh:  # bounded by what is read, not by what st_size claims
-            data = fh.read(YAML_MAX_BYTES + 1)
-        if len(data) > YAML_MAX_BYTES:
-            raise DataError(f"{path}: larger than {YAML_MAX_BYTES // (1024 * 1024)} MiB: not a YAML file AMCO reads")
-        text = data.decode("utf-8")
+            data = fh.read(limit + 1)
     except FileNotFoundError:
-        raise DataError(f"{path}: file not found") from None
-    except IsADirectoryError:
-        raise DataError(f"{path}: is a directory, expected a YAML file") from None
+        raise DataError(f"{path}: {missing} not found{note}") from None
+    except OSError as exc:
+        raise DataError(f"{path}: cannot read ({exc.strerror or exc}){note}") from None
+    if len(data) > limit:
+        raise DataError(f"{path}: larger than {_size_text(limit)}: not {what} AMCO reads{note}")
+    return data
+
+
+def read_yaml(path: str | Path) -> Any:
+    """A YAML file → data (safe, bounded); one-line DataError for a missing, unreadable, non-UTF-8 or bad file."""
+    data = read_bounded(path, YAML_MAX_BYTES, "a YAML file")
+    try:
+        text = data.decode("utf-8")
     except UnicodeDecodeError as exc:
         raise DataError(f"{path}: not UTF-8 text (byte {exc.start})") from None
-    except OSError as exc:
-        raise DataError(f"{path}: cannot read ({exc.strerror})") from None
     return load_yaml_text(text, str(path))
 
 
@@ -269,16 +282,73 @@ def new_stage(target: str | Path, *subdirs: str) -> Path:
     """
     target = Path(target)
     target.parent.mkdir(parents=True, exist_ok=True)
+    clean_stale(target.parent)
     stage = Path(tempfile.mkdtemp(prefix=f".{target.name}.", suffix=".partial", dir=target.parent))
+    lock_run_dir(stage)  # held while the run lives: a stage whose lock is free was left by a killed run
     for sub in subdirs:
         (stage / sub).mkdir(parents=True, exist_ok=True)
     return stage
+
+
+#: a stage without a lock file (written before stages were locked) counts as left over once this old
+STALE_UNLOCKED_S = 24 * 3600.0
+
+
+def _lock_is_free(lock: Path) -> bool:
+    """Whether nobody holds the flock of ``lock`` (its run was killed: the kernel released it), tried without
+    waiting; a held lock, even by this process's live run, is not free."""
+    import fcntl
+
+    try:
+        fd = os.open(lock, os.O_RDWR)
+    except OSError:
+        return False
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        return True
+    except OSError:
+        return False
+    finally:
+        os.close(fd)  # (closing releases the trial lock)
+
+
+def clean_stale(parent: str | Path) -> list[Path]:
+    """Remove what killed runs left in ``parent`` (SIGKILL or a power cut, which no handler sees): hidden stages
+    ``.NAME.XXXX.partial`` whose lock is free, and run directories that hold nothing but a free lock file. A live
+    run's are locked and kept. Returns what was removed."""
+    import shutil
+    import time
+
+    removed: list[Path] = []
+    try:
+        entries = list(Path(parent).iterdir())
+    except OSError:
+        return removed
+    for p in entries:
+        try:
+            if not p.is_dir() or p.is_symlink():
+                continue
+            lock = p / LOCK_NAME
+            if p.name.startswith(".") and p.name.endswith(".partial"):
+                stale = (_lock_is_free(lock) if lock.exists()
+                         else time.time() - p.stat().st_mtime > STALE_UNLOCKED_S)
+                if stale:
+                    shutil.rmtree(p, ignore_errors=True)
+                    removed.append(p)
+            elif [c.name for c in p.iterdir()] == [LOCK_NAME] and _lock_is_free(lock):
+                lock.unlink(missing_ok=True)
+                p.rmdir()
+                removed.append(p)
+        except OSError:
+            continue
+    return removed
 
 
 def discard_stage(stage: Path, target: str | Path) -> None:
     """A run failed: remove its stage, and ``target`` too if it is the empty folder reserved for it."""
     import shutil
 
+    unlock_run_dir(stage)
     shutil.rmtree(stage, ignore_errors=True)
     target = Path(target)
     unlock_run_dir(target)
@@ -293,6 +363,7 @@ def commit_stage(stage: Path, target: str | Path) -> None:
     unlock_run_dir(target)
     if target.is_dir():
         target.rmdir()  # the empty run directory make_run_dir reserved; a non-empty one raises
+    unlock_run_dir(stage)  # its lock file goes; the finished run holds none
     os.replace(stage, target)
 
 

@@ -36,6 +36,7 @@ import numpy as np
 from scipy.ndimage import maximum_filter
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import dijkstra
+from scipy.spatial import cKDTree
 
 from amco_cli.mapping.ground_grid import GroundGrid
 
@@ -84,6 +85,7 @@ class RoutePlanner:
         self.hysteresis = float(hysteresis)
         self.route: Route | None = None
         self._edges: dict[int, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
+        self._indptr: dict[int, np.ndarray] = {}
 
     # ---- the cell graph ------------------------------------------------------------------------------
     def _edge_list(self, m: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -96,7 +98,10 @@ class RoutePlanner:
                 src.append((i * m + j)[ok])
                 dst.append(((i + di) * m + (j + dj))[ok])
                 length.append(np.full(int(ok.sum()), ln))
-            self._edges[m] = (np.concatenate(src), np.concatenate(dst), np.concatenate(length))
+            s_, d_, ln_ = np.concatenate(src), np.concatenate(dst), np.concatenate(length)
+            order = np.lexsort((d_, s_))  # sorted by source: the CSR layout, built once, its weights set per plan
+            self._edges[m] = (s_[order], d_[order], ln_[order])
+            self._indptr[m] = np.concatenate([[0], np.cumsum(np.bincount(s_, minlength=m * m))])
         return self._edges[m]
 
     def costs(self, grid: GroundGrid, obstacles_world: np.ndarray | None = None,
@@ -125,14 +130,10 @@ class RoutePlanner:
             cx = corner[0] + (np.arange(m) + 0.5) * size
             cy = corner[1] + (np.arange(m) + 0.5) * size
             reach = self.radius + 0.5 * size  # a cell whose centre is within half a cell of the radius
-            for ox, oy in obstacles_world:
-                ix = np.flatnonzero(np.abs(cx - ox) <= reach)
-                iy = np.flatnonzero(np.abs(cy - oy) <= reach)
-                if len(ix) and len(iy):
-                    d = np.hypot(cx[ix, None] - ox, cy[None, iy] - oy)
-                    sub = per_m[np.ix_(ix, iy)]
-                    sub[d <= reach] = np.inf
-                    per_m[np.ix_(ix, iy)] = sub
+            gx, gy = np.meshgrid(cx, cy, indexing="ij")
+            d, _ = cKDTree(obstacles_world).query(np.stack([gx.ravel(), gy.ravel()], axis=1),
+                                                  distance_upper_bound=reach * (1 + 1e-12))
+            per_m[(d <= reach).reshape(m, m)] = np.inf  # (a cell with no point within reach: d = inf)
         return per_m, 1.0 + self.per_cost * max(prior, 0.0), m, size, corner
 
     # ---- planning ----------------------------------------------------------------------------------------
@@ -160,9 +161,8 @@ class RoutePlanner:
             keep = self._cells_along(self._from_robot(self.route.xy, x, y), corner, size, m)
             per_m[keep] *= 1.0 - self.hysteresis  # the previous route's cells are cheaper by the margin
         flat = per_m.ravel()
-        w = length * size * 0.5 * (flat[src] + flat[dst])
-        ok = np.isfinite(w)
-        graph = csr_matrix((w[ok], (src[ok], dst[ok])), shape=(m * m, m * m))
+        w = length * size * 0.5 * (flat[src] + flat[dst])  # inf into or out of a blocked cell: never taken
+        graph = csr_matrix((w, dst, self._indptr[m]), shape=(m * m, m * m))
         s_idx = start[0] * m + start[1]
         dist, pred = dijkstra(graph, directed=True, indices=s_idx, return_predecessors=True)
         centres = corner[0] + (np.arange(m) + 0.5) * size, corner[1] + (np.arange(m) + 0.5) * size
@@ -186,8 +186,8 @@ class RoutePlanner:
         xy[0] = (x, y)  # from the robot itself, not its cell's centre
         if reaches:
             xy[-1] = goal
-        xy = self.taut(xy, priced, prior_m, corner, size, m)
-        return self._store(Route(xy, self.price(xy, priced, prior_m, corner, size, m) + beyond, reaches))
+        xy, cost = self.taut(xy, priced, prior_m, corner, size, m)
+        return self._store(Route(xy, cost + beyond, reaches))
 
     def _per_m_at(self, px: np.ndarray, py: np.ndarray, per_m: np.ndarray, prior_m: float,
                   corner: tuple[float, float], size: float, m: int) -> np.ndarray:
@@ -210,23 +210,31 @@ class RoutePlanner:
         return length / steps * (c.sum(axis=1) - 0.5 * (c[:, 0] + c[:, -1]))
 
     def taut(self, xy: np.ndarray, per_m: np.ndarray, prior_m: float, corner: tuple[float, float], size: float,
-             m: int) -> np.ndarray:
-        """The route pulled taut (docs/method.md "Routes", reading 3): from each kept point, straight on to the
-        farthest route point whose straight segment costs no more than the route's own stretch to it. In a uniform
+             m: int) -> tuple[np.ndarray, float]:
+        """The route pulled taut (docs/method.md "Routes", reading 3) and its cost: from each kept point, straight on
+        to the farthest route point whose straight segment (sampled every quarter cell, crossing no blocked cell)
+        costs no more than the route's own stretch to it (priced as the search priced its moves). In a uniform
         corridor every 8-connected cell path of one length ties; the taut line is the one shortest among them."""
+        moves = self._line_costs_pairs(xy, per_m, prior_m, corner, size, m)
+        touched = ~np.isfinite(moves)  # a move past a blocked cell's corner, which its quarter-cell samples touch:
+        moves[touched] = self._move_costs(xy, per_m, prior_m, corner, size, m)[touched]  # priced as the search did
         if len(xy) < 3:
-            return xy
-        seg = self._line_costs_pairs(xy, per_m, prior_m, corner, size, m)
-        along = np.concatenate([[0.0], np.cumsum(seg)])  # the route's own cost from its start to each point
-        keep, a = [0], 0
+            return xy, float(moves.sum())
+        along = np.concatenate([[0.0], np.cumsum(moves)])  # the route's own cost from its start to each point
+        keep, a, total = [0], 0, 0.0
         while a < len(xy) - 1:
             rest = np.arange(a + 1, len(xy))
             line = self._line_costs(xy[a], xy[rest], per_m, prior_m, corner, size, m)
-            own = along[rest] - along[a]
-            ok = np.isfinite(line) & (line <= own * (1.0 + 1e-9) + 1e-9)
-            a = int(rest[np.flatnonzero(ok)[-1]]) if ok.any() else a + 1
+            ok = np.isfinite(line) & (line <= (along[rest] - along[a]) * (1.0 + 1e-9) + 1e-9)
+            if ok.any():
+                j = int(np.flatnonzero(ok)[-1])
+                total += float(line[j])
+                a = int(rest[j])
+            else:  # no straight segment beats the next move (one past a blocked corner): the move itself
+                total += float(moves[a])
+                a += 1
             keep.append(a)
-        return xy[keep]
+        return xy[keep], total
 
     def _line_costs_pairs(self, pts: np.ndarray, per_m: np.ndarray, prior_m: float, corner: tuple[float, float],
                           size: float, m: int) -> np.ndarray:
@@ -239,13 +247,12 @@ class RoutePlanner:
         c = self._per_m_at(px, py, per_m, prior_m, corner, size, m)
         return seg / steps * (c.sum(axis=1) - 0.5 * (c[:, 0] + c[:, -1]))
 
-    def price(self, pts: np.ndarray, per_m: np.ndarray, prior_m: float, corner: tuple[float, float], size: float,
-              m: int) -> float:
-        """A polyline's cost on the grid: each segment sampled at most a quarter cell apart, trapezoids of the
-        per-metre cost of the cells its samples fall in (inf if one is blocked; the unseen cost outside)."""
-        if len(pts) < 2:
-            return 0.0
-        return float(self._line_costs_pairs(pts, per_m, prior_m, corner, size, m).sum())
+    def _move_costs(self, pts: np.ndarray, per_m: np.ndarray, prior_m: float, corner: tuple[float, float],
+                    size: float, m: int) -> np.ndarray:
+        """Each segment's length times the mean per-metre cost of the cells at its two ends: the rule the search
+        prices its moves by (the unseen cost outside the grid)."""
+        c = self._per_m_at(pts[:, 0], pts[:, 1], per_m, prior_m, corner, size, m)
+        return np.hypot(np.diff(pts[:, 0]), np.diff(pts[:, 1])) * 0.5 * (c[1:] + c[:-1])
 
     def _cells_along(self, pts: np.ndarray, corner: tuple[float, float], size: float,
                      m: int) -> tuple[np.ndarray, np.ndarray]:

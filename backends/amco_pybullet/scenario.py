@@ -14,6 +14,8 @@ from amco_cli.core.files import read_yaml
 from amco_cli.core.resources import project_root
 from amco_cli.core.terrain import Label
 
+from .textures import PATTERNS
+
 
 @dataclass(frozen=True)
 class Physics:
@@ -235,8 +237,9 @@ def _look(look: Any, where: str) -> Look:
     if (not isinstance(color, list | tuple) or len(color) != 3
             or not all(isinstance(c, int) and not isinstance(c, bool) and 0 <= c <= 255 for c in color)):
         raise DataError(f"{where}.color: expected [r, g, b] of integers 0–255, got {_short(color)}")
-    if not isinstance(look["pattern"], str):
-        raise DataError(f"{where}.pattern: expected the name of a texture pattern, got {_short(look['pattern'])}")
+    if not isinstance(look["pattern"], str) or look["pattern"] not in PATTERNS:
+        raise DataError(f"{where}.pattern: expected a texture pattern ({', '.join(PATTERNS)}), "
+                        f"got {_short(look['pattern'])}")
     contrast = Range(0.0).check(look["contrast"], f"{where}.contrast")
     tile = Range(0.0, lo_open=True, unit="m").check(look["tile_m"], f"{where}.tile_m")
     return Look(tuple(color), look["pattern"], contrast, tile)  # type: ignore[arg-type]

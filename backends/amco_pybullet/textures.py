@@ -5,6 +5,9 @@ from __future__ import annotations
 import numpy as np
 
 SIZE = 256
+#: the patterns make_texture draws (a terrain library's ``look.pattern``: checked when the library loads)
+PATTERNS = ("concrete", "speckle", "ripples", "mottled", "pebbles", "chips", "wet", "stones", "blades", "leaves",
+            "water")
 
 
 def _periodic_noise(

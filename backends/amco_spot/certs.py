@@ -21,6 +21,7 @@ from cryptography.hazmat.primitives.asymmetric import ec
 from cryptography.x509.oid import ExtendedKeyUsageOID, NameOID
 
 from amco_cli.core.errors import DataError
+from amco_cli.core.files import read_bounded
 
 CA_FILE = "ca.pem"
 CERT_FILE = "robot.pem"
@@ -39,17 +40,7 @@ def check_ca_cert(path: str | Path, key: str = "backend.spot.ca_cert") -> list[x
     parse is a one-line DataError naming it here instead.
     """
     path = Path(path).expanduser()
-    try:
-        with path.open("rb") as fh:
-            data = fh.read(CA_MAX_BYTES + 1)
-    except FileNotFoundError:
-        raise DataError(f"{path}: CA certificate not found ({key})") from None
-    except IsADirectoryError:
-        raise DataError(f"{path}: is a directory, expected a PEM CA certificate ({key})") from None
-    except OSError as exc:
-        raise DataError(f"{path}: cannot read the CA certificate ({key}: {exc.strerror or exc})") from None
-    if len(data) > CA_MAX_BYTES:
-        raise DataError(f"{path}: larger than {CA_MAX_BYTES // 1024} kB, not a CA certificate ({key})")
+    data = read_bounded(path, CA_MAX_BYTES, "a PEM CA certificate", missing="CA certificate", note=f" ({key})")
     if PEM_BEGIN not in data:
         if b"PRIVATE KEY-----" in data:
             what = "holds a private key, not a certificate"
