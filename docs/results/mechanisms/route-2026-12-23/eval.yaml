@@ -15,6 +15,13 @@ plan:
   - 0
   - 1
   - 2
+  - 3
+  - 4
+  - 5
+  - 6
+  - 7
+  - 8
+  - 9
   overrides: []
   config_files: []
   quick: false
@@ -81,5 +88,30 @@ runs:
   finished: '2026-12-23T15:24:57'
   wall_s: 1041.31
   ran: 63
+  errors: 0
+  interrupted: false
+- started: '2026-12-23T15:54:38'
+  executor: process
+  workers: 2
+  address: null
+  to_run: 147
+  skipped: 63
+  software:
+    commit: f71b51cb0f93
+    modified:
+    - README.md
+    - docs/navigation.md
+    - docs/results/mechanisms/route-2026-12-23/README.md
+    python: 3.11.7
+    amco: 0.1.0
+    numpy: 2.4.6
+    pybullet: 3.2.7
+    scikit-learn: 1.9.1
+    torch: 2.13.0+cpu
+    opencv-python-headless: 5.1.0.95
+    machine: x86_64
+  finished: '2026-12-23T16:35:36'
+  wall_s: 2458.42
+  ran: 147
   errors: 0
   interrupted: false
