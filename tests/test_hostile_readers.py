@@ -270,14 +270,19 @@ def test_spot_emulator_port_zero_and_the_top_port_are_accepted():
 
 
 # ---- 7. collect --seconds, collect-images --every ---------------------------------------------------------------
-@pytest.mark.parametrize("seconds", ["nan", "inf", "0", "-1"])
-def test_collect_seconds_must_be_finite_and_positive(tmp_path, monkeypatch, seconds):
+@pytest.fixture()
+def no_backend(monkeypatch):
+    """The option is refused before any backend starts: starting one fails the test."""
     import amco_cli.app.cli as cli
 
-    def no_backend(*args, **kwargs):
+    def refuse(*args, **kwargs):
         raise AssertionError("no backend may be started")
 
-    monkeypatch.setattr(cli, "_backend", no_backend)
+    monkeypatch.setattr(cli, "_backend", refuse)
+
+
+@pytest.mark.parametrize("seconds", ["nan", "inf", "0", "-1"])
+def test_collect_seconds_must_be_finite_and_positive(tmp_path, no_backend, seconds):
     msg = cli_error("collect", "--terrain", "sand", "--gait", "trot", "--seconds", seconds, "--out",
                     str(tmp_path / "logs"), kind=UsageError)
     assert msg.startswith(f"--seconds {float(seconds)}: expected a finite number of seconds > 0")
@@ -288,13 +293,7 @@ def test_collect_seconds_must_be_finite_and_positive(tmp_path, monkeypatch, seco
 
 
 @pytest.mark.parametrize("speed", ["nan", "inf", "0", "-0.3", "5"])
-def test_collect_speed_must_be_finite_positive_and_within_the_limit(tmp_path, monkeypatch, speed):
-    import amco_cli.app.cli as cli
-
-    def no_backend(*args, **kwargs):
-        raise AssertionError("no backend may be started")
-
-    monkeypatch.setattr(cli, "_backend", no_backend)
+def test_collect_speed_must_be_finite_positive_and_within_the_limit(tmp_path, no_backend, speed):
     msg = cli_error("collect", "--terrain", "sand", "--gait", "trot", "--speed", speed, "--out",
                     str(tmp_path / "logs"), kind=UsageError)
     assert msg.startswith("--speed") and ("expected a finite speed" in msg or "hard limit" in msg), msg
@@ -302,13 +301,7 @@ def test_collect_speed_must_be_finite_positive_and_within_the_limit(tmp_path, mo
 
 
 @pytest.mark.parametrize("every", ["-1", "-0.5", "nan", "inf"])
-def test_collect_images_every_must_be_finite_and_not_negative(tmp_path, monkeypatch, every):
-    import amco_cli.app.cli as cli
-
-    def no_backend(*args, **kwargs):
-        raise AssertionError("no backend may be started")
-
-    monkeypatch.setattr(cli, "_backend", no_backend)
+def test_collect_images_every_must_be_finite_and_not_negative(tmp_path, no_backend, every):
     msg = cli_error("collect-images", "--scenario", "flat", "--seconds", "1", "--every", every, "--out",
                     str(tmp_path / "imgs"), kind=UsageError)
     assert msg == f"--every {float(every)}: expected seconds >= 0 (0: keep every frame)"
