@@ -230,22 +230,20 @@ def test_a_stopped_robot_facing_an_obstacle_off_its_line_to_the_goal_gets_going(
     assert v > 0.3 and pose[0] > 0.5
 
 
-def test_the_grid_carries_extra_channels_to_the_same_cells_and_rolls_them():
-    """What the route layer re-prices (issue 28): C_g and the label shares land on the cells the cost does."""
+def test_the_grid_carries_pixel_labels_to_the_same_cells_and_rolls_them():
+    """What the route layer re-prices (issue 28): each seen cell's own pixel lands on the cells the cost does."""
     def patch(wx, wy):
         return np.where((wx > 2.0) & (wx < 3.0), 200.0, 30.0)
 
     grid = GroundGrid(0.1, 12.0, 6.0)
     image = _render((0.0, 0.0, 0.0), patch)
-    shares = np.stack([image / 200.0, 1.0 - image / 200.0], axis=-1)
-    grid.update((0.0, 0.0, 0.0), image, (240, 320), CAM, 40, {"c_g": image + 1.0, "shares": shares})
+    labels = np.repeat(np.repeat(image, 40, axis=0), 40, axis=1)  # every pixel of a cell holds the cell's value
+    grid.update((0.0, 0.0, 0.0), image, (240, 320), CAM, 40, pixels={"label": labels})
     seen = np.isfinite(grid.values)
     assert seen.sum() > 100
-    np.testing.assert_array_equal(np.isfinite(grid.channels["c_g"]), seen)
-    np.testing.assert_array_equal(grid.channels["c_g"][seen], grid.values[seen] + 1.0)
-    assert grid.channels["shares"].shape == (grid.n, grid.n, 2)
-    np.testing.assert_allclose(grid.channels["shares"][seen][:, 0], grid.values[seen] / 200.0)
-    before = grid.channels["c_g"].copy()
+    np.testing.assert_array_equal(np.isfinite(grid.pixels["label"]), seen)
+    np.testing.assert_array_equal(grid.pixels["label"][seen], grid.values[seen])
+    before = grid.pixels["label"].copy()
     grid.recentre(1.0, 0.5)  # 10 cells on in x, 5 in y: every layer rolls alike
-    np.testing.assert_array_equal(grid.channels["c_g"][:-10, :-5], before[10:, 5:])
-    np.testing.assert_array_equal(np.isfinite(grid.channels["c_g"]), np.isfinite(grid.values))
+    np.testing.assert_array_equal(grid.pixels["label"][:-10, :-5], before[10:, 5:])
+    np.testing.assert_array_equal(np.isfinite(grid.pixels["label"]), np.isfinite(grid.values))

@@ -9,7 +9,7 @@ import sys
 import time
 from pathlib import Path
 
-from amco_cli.core.files import LOCK_NAME, clean_stale, commit_stage, make_run_dir, new_stage
+from amco_cli.core.files import LOCK_NAME, STALE_MIN_AGE_S, clean_stale, commit_stage, make_run_dir, new_stage
 
 HOLD = """
 import sys, time
@@ -37,6 +37,10 @@ def test_a_killed_runs_stage_and_lock_only_dir_are_removed_by_the_next_run(tmp_p
         os.kill(proc.pid, signal.SIGKILL)
         proc.wait()
     assert stage.is_dir() and [p.name for p in run.iterdir()] == [LOCK_NAME]  # what SIGKILL leaves
+    assert clean_stale(run.parent) == []  # not yet: a fresh folder's lock may be free only because it is not held yet
+    past = time.time() - 2 * STALE_MIN_AGE_S
+    for p in (stage, run):
+        os.utime(p, (past, past))
     nxt = make_run_dir(tmp_path, "navigate", "y", None)
     new = new_stage(nxt)  # the next run beside it cleans up
     assert not stage.exists() and not run.exists()
@@ -50,6 +54,9 @@ def test_an_unlocked_stage_is_kept_until_it_is_a_day_old(tmp_path):
     old = tmp_path / ".run.abcd.partial"
     old.mkdir()
     assert clean_stale(tmp_path) == [] and old.exists()
+    hour = time.time() - 3600
+    os.utime(old, (hour, hour))
+    assert clean_stale(tmp_path) == [] and old.exists()  # an hour old, unlocked: kept (a day is the rule)
     past = time.time() - 25 * 3600
     os.utime(old, (past, past))
     assert clean_stale(tmp_path) == [old] and not old.exists()

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+import functools
 import io
 import math
 import os
@@ -15,7 +16,7 @@ import yaml
 
 from amco_cli.core.config import Config
 from amco_cli.core.datatypes import GAITS, LEGS, Gait
-from amco_cli.core.errors import AmcoError, DataError, UsageError
+from amco_cli.core.errors import AmcoError, DataError, UsageError, short_repr
 from amco_cli.core.files import (
     commit_stage,
     discard_stage,
@@ -37,6 +38,9 @@ from amco_cli.perception.reliability import estimator_from_config
 from amco_cli.perception.segmentation import find_label_file, make_segmenter, read_labels
 from amco_cli.planning.gaits import MapGait
 from amco_cli.planning.pipeline import FramePipeline
+
+#: a user's value for an error line, cut to 40 characters
+_short = functools.partial(short_repr, limit=40)
 
 Progress = Callable[[int, int, str], None]
 
@@ -175,12 +179,6 @@ SUMMARY_COLUMNS = [
     "cp_mean",
     "cc_mean",
 ]
-
-
-def _short(value: object, limit: int = 40) -> str:
-    """``repr(value)``, cut to ``limit`` characters: an error line never carries a whole hostile field."""
-    text = repr(value)
-    return text if len(text) <= limit else text[: limit - 3] + "..."
 
 
 def image_times(folder: Path, images: list[Path]) -> dict[str, float]:

@@ -21,7 +21,8 @@ from typing import Any, Literal, Union, get_args, get_origin, get_type_hints
 import yaml
 
 from amco_cli.core.datatypes import parse_signal
-from amco_cli.core.errors import DataError, UsageError, short_repr
+from amco_cli.core.errors import DataError, UsageError
+from amco_cli.core.errors import short_repr as _short
 from amco_cli.core.files import YamlTooLarge, load_yaml_text, read_yaml
 from amco_cli.core.resources import project_root
 
@@ -457,11 +458,6 @@ def _build_backend(data: dict[str, Any]) -> BackendConfig:
     return BackendConfig(name, sections)
 
 
-def _short(value: Any, limit: int = 60) -> str:
-    """``repr`` of a value, bounded in length and in the work it takes (a message never carries an unbounded value)."""
-    return short_repr(value, limit)
-
-
 def _build(cls: type, data: dict[str, Any], prefix: str) -> Any:
     if cls is BackendConfig:
         return _build_backend(data)
@@ -543,33 +539,21 @@ PLAN_MAX_SAMPLE_STEPS = 500_000
 
 
 def _check(cfg: Config) -> None:
-    """Range checks that types alone do not express."""
+    """What one key's declared range cannot say: lengths of lists, names, and bounds between keys."""
     p = cfg.perception
 
     def need(ok: bool, key: str, what: str) -> None:
         if not ok:
             raise UsageError(f"config key '{key}': expected {what}")
 
-    need(p.grid_n >= 1, "perception.grid_n", "an integer >= 1")
-    need(0.0 < p.ellipse_confidence < 1.0, "perception.ellipse_confidence", "a value in (0, 1)")
     need(len(p.reliability.rho) == 3, "perception.reliability.rho", "3 weights (R, G, B)")
     need(len(p.reliability.lambdas) == 4, "perception.reliability.lambdas", "4 weights λ1..λ4")
     need(len(p.features.signals) >= 2, "perception.features.signals", "at least 2 signals")
     need(len(p.features.stats) >= 1, "perception.features.stats", "at least 1 statistic")
-    need(p.features.window_s > 0 and p.features.hop_s > 0, "perception.features", "window_s, hop_s > 0")
-    need(p.history.window_s > 0 and p.history.rate_hz > 0, "perception.history", "window_s, rate_hz > 0")
-    need(p.gait_patch.size_m > 0, "perception.gait_patch.size_m", "a size > 0")
-    need(p.camera.width > 0 and p.camera.height > 0, "perception.camera", "a positive image size")
-    need(-89.0 < p.camera.pitch_deg < 89.0, "perception.camera.pitch_deg", "a pitch in (-89, 89) degrees")
-    need(p.camera.mount_height > 0, "perception.camera.mount_height", "a height > 0")
     pl = cfg.planner
-    need(pl.v_max > 0 and pl.omega_max > 0, "planner", "v_max, omega_max > 0")
     need(0 < pl.v_max_crawl <= pl.v_max, "planner.v_max_crawl", "0 < v_max_crawl <= v_max")
     need(0 < pl.v_max_amble <= pl.v_max, "planner.v_max_amble", "0 < v_max_amble <= v_max")
-    need(pl.v_samples >= 2 and pl.omega_samples >= 2, "planner", "v_samples, omega_samples >= 2")
-    need(pl.horizon_s > 0 and pl.horizon_m >= 0, "planner", "horizon_s > 0, horizon_m >= 0")
     need(0 < pl.dt <= pl.horizon_s, "planner.dt", "a step in (0, horizon_s]")
-    need(pl.heading_weight >= 0, "planner.heading_weight", "metres per radian >= 0")
     need(0 < pl.grid_cell_m < pl.grid_size_m, "planner.grid_cell_m", "a cell size in (0, grid_size_m)")
     need(pl.grid_size_m / pl.grid_cell_m <= 1000, "planner.grid_size_m",
          "at most 1000 cells of grid_cell_m a side (a 1000 × 1000 grid)")
@@ -581,27 +565,14 @@ def _check(cfg: Config) -> None:
     need(pl.v_samples * pl.omega_samples * steps <= PLAN_MAX_SAMPLE_STEPS, "planner.v_samples",
          f"v_samples × omega_samples × rollout steps at most {PLAN_MAX_SAMPLE_STEPS:,} "
          f"(got {pl.v_samples} × {pl.omega_samples} × {steps:.0f})")
-    need(pl.view_range_m > 0, "planner.view_range_m", "a distance > 0")
     need(pl.route in ROUTE_MODES, "planner.route", "one of " + ", ".join(ROUTE_MODES))
     need(pl.grid_cell_m <= pl.route_cell_m < pl.grid_size_m / 4, "planner.route_cell_m",
          "a cell size in [grid_cell_m, grid_size_m / 4)")
-    need(pl.route_lookahead_m > 0, "planner.route_lookahead_m", "a distance > 0")
-    need(0.0 <= pl.route_hysteresis < 1.0, "planner.route_hysteresis", "a fraction in [0, 1)")
-    need(pl.route_hz > 0, "planner.route_hz", "replans per second > 0")
-    need(p.proprio_map.range_m > 0, "perception.proprio_map.range_m", "a distance > 0")
     need(cfg.method.gait in METHOD_GAITS, "method.gait", "one of " + ", ".join(METHOD_GAITS))
     for i, name in enumerate(cfg.method.maps):
         need(name in MAP_LAYERS, f"method.maps[{i}]", "a map layer: " + ", ".join(MAP_LAYERS))
     need(len(set(cfg.method.maps)) == len(cfg.method.maps), "method.maps", "each layer at most once")
-    need(cfg.run.threads >= 0, "run.threads", "0 (torch's default) or a number of threads >= 1")
-    need(cfg.method.rfc_trees >= 1, "method.rfc_trees", "an integer >= 1")
-    need(pl.accel_v > 0 and pl.accel_omega > 0, "planner", "accel_v, accel_omega > 0")
     check_limits(cfg)
-    e = cfg.episode
-    need(e.goal_tolerance_m > 0, "episode.goal_tolerance_m", "a distance > 0")
-    need(e.time_limit_s is None or e.time_limit_s > 0, "episode.time_limit_s", "null or seconds > 0")
-    need(e.stale_observation_s > 0, "episode.stale_observation_s", "seconds > 0")
-    need(p.image_timeout_s > 0, "perception.image_timeout_s", "seconds > 0")
     if cfg.scenario.goal is not None:
         need(len(cfg.scenario.goal) == 2, "scenario.goal", "[x, y] in metres")
     for i, s in enumerate(p.features.signals):

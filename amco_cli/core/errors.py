@@ -10,10 +10,17 @@ _REPR.maxlevel, _REPR.maxtuple, _REPR.maxlist, _REPR.maxdict, _REPR.maxset = 3, 
 _REPR.maxstring = _REPR.maxother = _REPR.maxlong = 40
 
 
-def short_repr(value: Any, limit: int = 60) -> str:
-    """``repr`` of a user's value for a message, bounded in the time and length it takes (reprlib walks at most a
-    few levels and items, so a nested or aliased value of any size costs microseconds), cut to ``limit``."""
-    text = _REPR.repr(value)
+def short_repr(value: Any, limit: int = 60, quote: bool = True) -> str:
+    """A user's value for a message, cut to ``limit`` characters: a string's repr (the string itself when not
+    ``quote``), else a bounded ``reprlib`` repr (a few levels and items, so a nested or aliased value of any size
+    costs microseconds; an int of more digits than Python prints is named by its type)."""
+    if isinstance(value, str):
+        text = repr(value) if quote else value
+    else:
+        try:
+            text = _REPR.repr(value)
+        except ValueError:
+            text = f"<a {type(value).__name__}>"
     return text if len(text) <= limit else text[: limit - 3] + "..."
 
 

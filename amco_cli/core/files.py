@@ -68,7 +68,7 @@ class _BoundedLoader(yaml.SafeLoader):
                     break
                 if dup:
                     raise yaml.constructor.ConstructorError(
-                        None, None, f"key {_short_key(key)} given twice in one mapping", key_node.start_mark)
+                        None, None, f"key {short_repr(key, 40)} given twice in one mapping", key_node.start_mark)
                 seen.add(key)
         return super().construct_mapping(node, deep=deep)
 
@@ -98,10 +98,6 @@ def expanded_nodes(root: yaml.Node, cap: int) -> int:
         return total
 
     return size(root)
-
-
-def _short_key(key: object, limit: int = 40) -> str:
-    return short_repr(key, limit)
 
 
 def load_yaml_text(text: str, where: str) -> Any:
@@ -292,6 +288,9 @@ def new_stage(target: str | Path, *subdirs: str) -> Path:
 
 #: a stage without a lock file (written before stages were locked) counts as left over once this old
 STALE_UNLOCKED_S = 24 * 3600.0
+#: a leftover is only ever taken once this old: a run that has just made its folder and lock file may not hold the
+#: lock yet (lock_run_dir opens the file, then takes the flock), and a free lock must not be read as a dead run
+STALE_MIN_AGE_S = 60.0
 
 
 def _lock_is_free(lock: Path) -> bool:
@@ -329,10 +328,11 @@ def clean_stale(parent: str | Path) -> list[Path]:
             if not p.is_dir() or p.is_symlink():
                 continue
             lock = p / LOCK_NAME
+            age = time.time() - p.stat().st_mtime
+            if age < STALE_MIN_AGE_S:
+                continue
             if p.name.startswith(".") and p.name.endswith(".partial"):
-                stale = (_lock_is_free(lock) if lock.exists()
-                         else time.time() - p.stat().st_mtime > STALE_UNLOCKED_S)
-                if stale:
+                if _lock_is_free(lock) if lock.exists() else age > STALE_UNLOCKED_S:
                     shutil.rmtree(p, ignore_errors=True)
                     removed.append(p)
             elif [c.name for c in p.iterdir()] == [LOCK_NAME] and _lock_is_free(lock):

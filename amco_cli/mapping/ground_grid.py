@@ -34,9 +34,6 @@ class GroundGrid:
         idx = (np.arange(self.n) + 0.5) * self.cell
         self._off_x, self._off_y = np.meshgrid(idx, idx, indexing="ij")  # cell centres relative to the origin
         self._cams: dict[tuple[int, int], PinholeCamera] = {}
-        #: more image-grid quantities written to the same cells by :meth:`update` (``extra``), each (n, n) or
-        #: (n, n, K), NaN where never written: what the route layer re-prices at plan time
-        self.channels: dict[str, np.ndarray] = {}
         #: full-resolution image quantities (``pixels``), each (n, n): the value of the pixel every cell's centre
         #: projects to, NaN where never written (the route's labels: docs/method.md "Routes", reading 1)
         self.pixels: dict[str, np.ndarray] = {}
@@ -53,7 +50,6 @@ class GroundGrid:
         if dx == 0 and dy == 0:
             return
         self.values = self._rolled(self.values, dx, dy)
-        self.channels = {k: self._rolled(v, dx, dy) for k, v in self.channels.items()}
         self.pixels = {k: self._rolled(v, dx, dy) for k, v in self.pixels.items()}
         self.origin = new
 
@@ -77,15 +73,14 @@ class GroundGrid:
     # ---- writing ----------------------------------------------------------------------------------
     def update(
         self, pose: tuple[float, float, float], image_map: np.ndarray, image_hw: tuple[int, int],
-        camera: PinholeCamera, n: int, extra: dict[str, np.ndarray] | None = None,
-        pixels: dict[str, np.ndarray] | None = None, pixel_camera: PinholeCamera | None = None,
+        camera: PinholeCamera, n: int, pixels: dict[str, np.ndarray] | None = None,
+        pixel_camera: PinholeCamera | None = None,
     ) -> int:
         """Back-project one frame's image-grid map (cells of n×n px of an ``image_hw`` image) onto the
         ground at the robot's pose: each grid cell in view within ``view_range`` takes the value of the
-        image cell its centre projects into; so does each ``extra`` image-grid array (gh, gw[, K]) in
-        :attr:`channels`, and each ``pixels`` array (H, W) of the full image, at the pixel the centre
-        projects to through ``pixel_camera`` (the camera as the body carried it; default ``camera``), in
-        :attr:`pixels`. Returns the number of ground cells written."""
+        image cell its centre projects into; each ``pixels`` array (H, W) of the full image is kept in
+        :attr:`pixels` at the pixel the centre projects to through ``pixel_camera`` (the camera as the body
+        carried it; default ``camera``). Returns the number of ground cells written."""
         self.recentre(pose[0], pose[1])
         cam = self._cams.get(image_hw)
         if cam is None:
@@ -99,12 +94,6 @@ class GroundGrid:
         inside = front & (i >= 0) & (i < gh) & (j >= 0) & (j < gw)
         sel = np.flatnonzero(near.ravel())[inside]
         self.values.ravel()[sel] = image_map[i[inside], j[inside]]
-        for name, arr in (extra or {}).items():
-            tail = arr.shape[2:]
-            ch = self.channels.get(name)
-            if ch is None or ch.shape[2:] != tail:
-                ch = self.channels[name] = np.full((self.n, self.n, *tail), np.nan)
-            ch.reshape(self.n * self.n, *tail)[sel] = arr[i[inside], j[inside]]
         if pixels:
             h, w = image_hw
             if pixel_camera is not None and pixel_camera != camera:

@@ -11,6 +11,7 @@ checkpoint by the training and must be repeated exactly at inference).
 
 from __future__ import annotations
 
+import functools
 import math
 import time
 from collections.abc import Callable, Sequence
@@ -24,8 +25,11 @@ import torch
 from scipy.stats import spearmanr
 from torch import nn
 
-from amco_cli.core.errors import DataError, UsageError
+from amco_cli.core.errors import DataError, UsageError, short_repr
 from amco_cli.core.files import IMAGE_SUFFIXES, atomic_path, read_rgb, refuse_existing
+
+#: a user's value for an error line, cut to 40 characters
+_short = functools.partial(short_repr, limit=40)
 
 #: Checkpoint format name and version, stored in every file this module writes.
 FORMAT_NAME = "amco-blurnet"
@@ -361,12 +365,6 @@ class BlurRegressor:
 
 def _meta_error(path: Path, what: str) -> DataError:
     return DataError(f"{path}: {what}")
-
-
-def _short(value: object, limit: int = 40) -> str:
-    """``repr(value)`` cut to ``limit`` characters, for a value read from a file into an error line."""
-    text = repr(value)
-    return text if len(text) <= limit else text[: limit - 3] + "..."
 
 
 def load_checkpoint(path: str | Path) -> dict[str, Any]:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+import functools
 import itertools
 from collections import Counter
 from dataclasses import dataclass
@@ -11,8 +12,11 @@ from pathlib import Path
 import numpy as np
 
 from amco_cli.core.datatypes import Gait, Observation, parse_signal
-from amco_cli.core.errors import DataError
+from amco_cli.core.errors import DataError, short_repr
 from amco_cli.core.terrain import parse_terrain
+
+#: a user's value for an error line, cut to 40 characters
+_short = functools.partial(short_repr, limit=40)
 
 
 def observation_signals(obs: Observation, signals: list[str]) -> np.ndarray:
@@ -97,12 +101,6 @@ def read_log(path: str | Path, signals: list[str], labelled: bool) -> ProprioLog
                     raise DataError(f"{path}: row {i + 2}: {msg}") from None
             terrain[i], gait[i] = cache[key]
     return ProprioLog(str(path), t, values, list(signals), terrain, gait)
-
-
-def _short(text: str, limit: int = 40, quote: bool = True) -> str:
-    """A cell for an error line (``repr`` unless ``quote`` is False), cut to ``limit`` characters."""
-    shown = repr(text) if quote else text
-    return shown if len(shown) <= limit else shown[: limit - 3] + "..."
 
 
 def read_csv_rows(path: str | Path) -> list[list[str]]:

@@ -197,25 +197,28 @@ class RoutePlanner:
         inside = (i >= 0) & (i < m) & (j >= 0) & (j < m)
         return np.where(inside, per_m[np.clip(i, 0, m - 1), np.clip(j, 0, m - 1)], prior_m)
 
-    def _line_costs(self, a: np.ndarray, ends: np.ndarray, per_m: np.ndarray, prior_m: float,
-                    corner: tuple[float, float], size: float, m: int) -> np.ndarray:
-        """The cost of each straight segment a → ends[k], sampled at most a quarter cell apart (trapezoids of the
-        per-metre cost of the cells the samples fall in; inf if one is blocked)."""
-        length = np.hypot(ends[:, 0] - a[0], ends[:, 1] - a[1])
+    def _segment_costs(self, starts: np.ndarray, ends: np.ndarray, per_m: np.ndarray, prior_m: float,
+                       corner: tuple[float, float], size: float, m: int) -> np.ndarray:
+        """The cost of each straight segment starts[k] → ends[k] (``starts`` may be one point for all), sampled at
+        most a quarter cell apart (trapezoids of the per-metre cost of the cells the samples fall in; inf if one is
+        blocked)."""
+        starts = np.broadcast_to(starts, ends.shape)
+        d = ends - starts
+        length = np.hypot(d[:, 0], d[:, 1])
         steps = max(1, int(math.ceil(length.max() / (0.25 * size)))) if len(length) else 1
-        f = np.linspace(0.0, 1.0, steps + 1)
-        px = a[0] + f[None, :] * (ends[:, 0:1] - a[0])
-        py = a[1] + f[None, :] * (ends[:, 1:2] - a[1])
-        c = self._per_m_at(px, py, per_m, prior_m, corner, size, m)
+        f = np.linspace(0.0, 1.0, steps + 1)[None, :]
+        c = self._per_m_at(starts[:, 0:1] + f * d[:, 0:1], starts[:, 1:2] + f * d[:, 1:2], per_m, prior_m, corner,
+                           size, m)
         return length / steps * (c.sum(axis=1) - 0.5 * (c[:, 0] + c[:, -1]))
 
     def taut(self, xy: np.ndarray, per_m: np.ndarray, prior_m: float, corner: tuple[float, float], size: float,
              m: int) -> tuple[np.ndarray, float]:
         """The route pulled taut (docs/method.md "Routes", reading 3) and its cost: from each kept point, straight on
         to the farthest route point whose straight segment (sampled every quarter cell, crossing no blocked cell)
-        costs no more than the route's own stretch to it (priced as the search priced its moves). In a uniform
+        costs no more than the route's own stretch to it (its moves sampled alike; a move whose samples touch a
+        blocked corner priced as the search priced it, by its two end cells). In a uniform
         corridor every 8-connected cell path of one length ties; the taut line is the one shortest among them."""
-        moves = self._line_costs_pairs(xy, per_m, prior_m, corner, size, m)
+        moves = self._segment_costs(xy[:-1], xy[1:], per_m, prior_m, corner, size, m)
         touched = ~np.isfinite(moves)  # a move past a blocked cell's corner, which its quarter-cell samples touch:
         moves[touched] = self._move_costs(xy, per_m, prior_m, corner, size, m)[touched]  # priced as the search did
         if len(xy) < 3:
@@ -224,7 +227,7 @@ class RoutePlanner:
         keep, a, total = [0], 0, 0.0
         while a < len(xy) - 1:
             rest = np.arange(a + 1, len(xy))
-            line = self._line_costs(xy[a], xy[rest], per_m, prior_m, corner, size, m)
+            line = self._segment_costs(xy[a], xy[rest], per_m, prior_m, corner, size, m)
             ok = np.isfinite(line) & (line <= (along[rest] - along[a]) * (1.0 + 1e-9) + 1e-9)
             if ok.any():
                 j = int(np.flatnonzero(ok)[-1])
@@ -235,17 +238,6 @@ class RoutePlanner:
                 a += 1
             keep.append(a)
         return xy[keep], total
-
-    def _line_costs_pairs(self, pts: np.ndarray, per_m: np.ndarray, prior_m: float, corner: tuple[float, float],
-                          size: float, m: int) -> np.ndarray:
-        """The cost of each segment pts[k] → pts[k + 1], sampled like :meth:`_line_costs`."""
-        seg = np.hypot(np.diff(pts[:, 0]), np.diff(pts[:, 1]))
-        steps = max(1, int(math.ceil(seg.max() / (0.25 * size)))) if len(seg) else 1
-        f = np.linspace(0.0, 1.0, steps + 1)
-        px = pts[:-1, 0:1] + f[None, :] * (pts[1:, 0:1] - pts[:-1, 0:1])
-        py = pts[:-1, 1:2] + f[None, :] * (pts[1:, 1:2] - pts[:-1, 1:2])
-        c = self._per_m_at(px, py, per_m, prior_m, corner, size, m)
-        return seg / steps * (c.sum(axis=1) - 0.5 * (c[:, 0] + c[:, -1]))
 
     def _move_costs(self, pts: np.ndarray, per_m: np.ndarray, prior_m: float, corner: tuple[float, float],
                     size: float, m: int) -> np.ndarray:

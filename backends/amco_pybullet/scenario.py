@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass, field, replace
 from pathlib import Path
@@ -9,12 +10,15 @@ from typing import Any
 
 import numpy as np
 
-from amco_cli.core.errors import DataError, UsageError
+from amco_cli.core.errors import DataError, UsageError, short_repr
 from amco_cli.core.files import read_yaml
 from amco_cli.core.resources import project_root
 from amco_cli.core.terrain import Label
 
 from .textures import PATTERNS
+
+#: a user's value for an error line, cut to 40 characters
+_short = functools.partial(short_repr, limit=40)
 
 
 @dataclass(frozen=True)
@@ -79,15 +83,6 @@ LABELS = {
     "high_resistance": Label.HIGH_RESISTANCE,
     "water": Label.WATER,
 }
-
-
-def _short(v: Any) -> str:
-    """A user's value for a message: its repr, cut to about 40 characters (a file may hold anything)."""
-    try:
-        r = repr(v)
-    except ValueError:  # an int of more digits than Python prints
-        r = f"<a {type(v).__name__}>"
-    return r if len(r) <= 40 else r[:37] + "..."
 
 
 def _unknown(keys: Any) -> str:

@@ -1,7 +1,8 @@
 # Mechanism 4 (docs/results/mechanisms/README.md, issue 28 item 5): the history map steering between classes.
 # A 4 m wide lane of grass on the direct line, sand on both sides of it; two boggy patches in the lane that look
 # like the grass around them (grass's look, the wet sandy loam of mech_lookalike: 32 % moisture, Wong 2008, 8 cm
-# over the firm layer), each spanning the lane's width, the second beyond the first. By vision the lane is the
+# over the firm layer — the depth and the 0.45 friction have no published source, as in mech_lookalike: issue 29
+# sweeps them), each spanning the lane's width, the second beyond the first. By vision the lane is the
 # cheaper class (grass: high resistance, 67.0 for GA-Nav; sand: granular, 97.5), so a method that only looks keeps
 # to it; eq. 3 raises every grass cell after the first bog is felt, which can turn a route onto the sand (a class
 # the robot has not felt) — never round one bog inside the grass (docs/method.md "What the history map can steer").
