@@ -18,6 +18,14 @@ Each run: a straight course of one material (configs/terrains.yaml, plus the sce
 
 Footprints (peak pressure, deepest sinkage) of every run on sand and on mud are plotted against the law's
 curve in docs/figures/sinkage_vs_pressure.png.
+
+    python tools/probe_terrain.py --trunk [--depths 0.10 0.15 0.20 0.25 0.35] [--seeds 0 1]
+
+walks each gait from concrete into mud (sandy loam 32 %) whose firm layer lies ``--depths`` down, where the feet
+may sink further than the legs clear and the trunk meet the soil (soil.TrunkSoil), and prints per depth and gait:
+the failures (fallen / sunk / stuck / none within ``--seconds``), the deepest toe sinkage, the largest load the soil
+put on the trunk (N and share of the weight), how far into the mud it got, and Bekker's static sinkage of the
+gait's stance toes under the robot's weight (2 toes for trot and amble, 3 for crawl).
 """
 
 from __future__ import annotations
@@ -37,7 +45,7 @@ for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
 
 from amco_pybullet.backend import PybulletBackend  # noqa: E402
 from amco_pybullet.robot import TOE_RADIUS  # noqa: E402
-from amco_pybullet.soil import DEPTH, KEQ, SLIN, N, bekker_force  # noqa: E402
+from amco_pybullet.soil import DEPTH, KEQ, SLIN, N, bekker_force, bekker_sinkage  # noqa: E402
 
 from amco_cli import Command, Gait  # noqa: E402
 from amco_cli.core.config import load_config  # noqa: E402
@@ -127,6 +135,55 @@ def run(sim: PybulletBackend, material: str, gait: str, v: float, seed: int, sec
     }
 
 
+STANCE_TOES = {"trot": 2, "amble": 2, "crawl": 3}  # toes carrying the weight for most of a cycle
+
+
+def mud_entry(depth: float) -> dict:
+    """Concrete, then from x = 1 m a 4 m wide stretch of mud (sandy loam 32 %) with its firm layer ``depth`` down."""
+    return {
+        "name": f"probe-mud-{depth:g}", "bounds": [-3.0, 20.0, -3.0, 3.0], "base": "concrete",
+        "start": [0.0, 0.0, 0.0], "goal": None, "time_limit_s": 1e9, "stuck_s": 10.0, "obstacles": [],
+        "patches": [{"material": "mud", "rect": [1.0, 19.0, -2.0, 2.0], "name": "mud",
+                     "physics": {"soil_depth": depth, "drag": 150.0, "friction": 0.35}}],
+    }
+
+
+def trunk_run(sim: PybulletBackend, depth: float, gait: str, v: float, seed: int, seconds: float) -> dict:
+    """One walk into deep mud: the failure, when, the deepest toe sinkage, the largest trunk load, the distance."""
+    sim.reset(mud_entry(depth), seed)
+    sink = load = 0.0
+    failure = None
+    for _ in range(round(seconds * 50)):
+        sim.step(Command(v, 0.0, Gait(gait)))
+        tr = sim.truth()
+        sink, load = max(sink, max(tr.foot_sinkage)), max(load, tr.trunk_load)
+        if tr.failure:
+            failure = tr.failure
+            break
+    return {"failure": failure, "t": sim.t, "sink": sink, "load": load, "x": float(sim.truth().position[0]) - 1.0}
+
+
+def trunk_table(sim: PybulletBackend, depths: list[float], gaits: list[str], seeds: list[int], seconds: float) -> None:
+    """The --trunk table (markdown)."""
+    soil = sim.soils["sandy_loam_32"]
+    weight = sim.robot.MASS * 9.81 if sim.robot is not None else 12.45 * 9.81
+    print("| firm layer (cm) | gait | v | fallen / sunk / stuck / none | failed at (s) | toe sinkage max (cm) "
+          "| Bekker static, stance toes (cm) | trunk load max (N, share of weight) | into the mud (m) |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for depth in depths:
+        for spec in gaits:
+            gait, v = spec.split(":")
+            rs = [trunk_run(sim, depth, gait, float(v), s, seconds) for s in seeds]
+            counts = [sum(r["failure"] == k for r in rs) for k in ("fallen", "sunk", "stuck", None)]
+            failed = [r["t"] for r in rs if r["failure"]]
+            z = bekker_sinkage(weight / STANCE_TOES.get(gait, 2), soil.k_c / TOE_RADIUS + soil.k_phi, soil.n, AREA)
+            load = max(r["load"] for r in rs)
+            print(f"| {100 * depth:.0f} | {gait} | {float(v):.1f} | {' / '.join(map(str, counts))} | "
+                  f"{np.mean(failed) if failed else float('nan'):.1f} | {100 * max(r['sink'] for r in rs):.1f} | "
+                  f"{100 * min(float(z), depth):.1f} | {load:.0f} ({load / weight:.2f}) | "
+                  f"{np.mean([r['x'] for r in rs]):.1f} |", flush=True)
+
+
 def plot(prints: dict[str, list[tuple[float, float]]], sim: PybulletBackend, path: Path) -> None:
     """Footprints (peak pressure, deepest sinkage) against the Bekker curve of each soil (seed 0's jitter)."""
     import matplotlib
@@ -166,9 +223,17 @@ def main() -> None:
     ap.add_argument("--seeds", nargs="+", type=int, default=[0, 1])
     ap.add_argument("--seconds", type=float, default=8.0)
     ap.add_argument("--figure", default="docs/figures/sinkage_vs_pressure.png")
+    ap.add_argument("--trunk", action="store_true", help="the trunk-meets-the-soil cases (deep mud) instead")
+    ap.add_argument("--depths", nargs="+", type=float, default=[0.10, 0.15, 0.20, 0.25, 0.35])
     args = ap.parse_args()
     sim = PybulletBackend(load_config(overrides=["backend.pybullet.camera_hz=0"]))
     t0 = time.perf_counter()
+    if args.trunk:
+        gaits = args.gaits if args.gaits != list(RUNS) else ["trot:0.4", "crawl:0.2", "amble:0.4"]
+        trunk_table(sim, args.depths, gaits, args.seeds, max(args.seconds, 30.0))
+        print(f"\n{time.perf_counter() - t0:.0f} s wall", file=sys.stderr)
+        sim.close()
+        return
     prints: dict[str, list] = {"sand": [], "mud": []}
     print("| material | gait | v cmd | speed | sink mean / max (cm) | slip (m/s) | current (A) | IMU /m "
           "| max share 3 feet | footprint peak (N) | load fl/fr/hl/hr | fall / stuck |")

@@ -1,7 +1,8 @@
 """The PyBullet simulator as an AMCO backend: reset(scenario, seed), step(command), truth(), close().
 
 Outcomes come from physics and perception only: the world and the robot know nothing of which
-method drives; failures (fall, stuck, sunk, collision) are read off the simulated body.
+method drives; failures are read off the simulated body: fallen (tilted over, or the trunk low above the rigid
+ground), collided, sunk (high-centred: the soil carries the trunk), stuck (no progress).
 """
 
 from __future__ import annotations
@@ -38,11 +39,12 @@ from .sensors import (
     rotation,
     select_renderer,
 )
-from .soil import FootSoil
+from .soil import DEPTH, SOFT, FootSoil, TrunkSoil
 from .world import Region, World
 
 SETTLE_S = 0.5  # standing still after reset, before the first observation
-FALL_HEIGHT = 0.12  # m: body this low is a fall
+FALL_HEIGHT = 0.12  # m: body this low above the rigid ground (the firm layer under a soil) is a fall
+SUNK_HOLD_S = 1.0  # s the soil must carry the trunk (backend.pybullet.sunk_load_share) before it is sunk
 FALL_TILT_DEG = 50.0
 STEREO_HZ = 10.0  # depth frames per second of the stereo sensor (the ZED 2i streams depth at 15–100 Hz)
 
@@ -66,6 +68,8 @@ class Truth:
     foot_sinkage: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
     #: m/s of each stance toe relative to the ground (0 for a foot in the air), legs fl, fr, hl, hr
     foot_slip: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
+    #: N the soil carries under the trunk (soil.TrunkSoil; 0 while the trunk is clear of the soil)
+    trunk_load: float = 0.0
 
     @property
     def failure(self) -> str | None:
@@ -111,6 +115,7 @@ class PybulletBackend(BackendBase):
         self.library = load_library(resource(pb.terrains))
         self.soils = load_soils(resource(pb.terrains))
         self.soil = FootSoil()
+        self.trunk_soil = TrunkSoil()
         self.substeps = int(pb.physics_hz // pb.step_hz)
         self.dt = 1.0 / pb.physics_hz
         self.camera_model = PinholeCamera.from_config(self.cfg.perception.camera)
@@ -159,6 +164,7 @@ class PybulletBackend(BackendBase):
         self.rng = np.random.default_rng([seed, 31337])
         self.world = World(cid, scenario, self.library, seed, soils=self.soils)
         self.soil.reset()
+        self.trunk_soil.reset()
         sx, sy, syaw = scenario.start
         hit = p.rayTest([sx, sy, 2.0], [sx, sy, -1.0], physicsClientId=cid)[0]
         ground_z = float(hit[3][2]) if hit[0] >= 0 else 0.0  # rocks: start above the stones
@@ -259,6 +265,13 @@ class PybulletBackend(BackendBase):
             if f[0] or f[1] or f[2]:
                 x, y, z = pos[k]
                 apply(body, robot.lower_leg_links[k], f, (x, y, z + 0.1), frame, physicsClientId=cid)  # above the toe
+        trunk = self.trunk_soil
+        if st.base_pos[2] < trunk.reach or trunk.engaged:  # the trunk's bottom may be in the soil
+            pts, vels = trunk.world_points(st.base_pos.tolist(), rotation(st.base_quat).tolist(),
+                                           st.base_lin_vel.tolist(), st.base_ang_vel.tolist())
+            for pt, f in zip(pts, trunk.step(pts, vels, w.trunk_rows(pts)), strict=True):
+                if f[0] or f[1] or f[2]:
+                    apply(body, -1, f, pt, frame, physicsClientId=cid)
 
     # ---- sensing -----------------------------------------------------------------------------
     def _observe(self, st: RobotState) -> Observation:
@@ -326,16 +339,18 @@ class PybulletBackend(BackendBase):
     def _check_failures(self, st: RobotState) -> None:
         f = self._flags
         roll, pitch = roll_pitch_of(st.base_quat)
-        if st.base_pos[2] < FALL_HEIGHT or max(abs(roll), abs(pitch)) > math.radians(FALL_TILT_DEG):
+        row = self.world.soil_rows([st.base_pos.tolist()])[0]
+        firm = -row[DEPTH] if row[SOFT] else 0.0  # the rigid ground under the trunk
+        if st.base_pos[2] - firm < FALL_HEIGHT or max(abs(roll), abs(pitch)) > math.radians(FALL_TILT_DEG):
             f["fallen"] = True
         obstacles = self.world.obstacle_ids  # one query for the robot's contacts, not one per obstacle
         if obstacles and any(cp[2] in obstacles
                              for cp in p.getContactPoints(bodyA=self.robot.body_id, physicsClientId=self.client)):
             f["collided"] = True
-        depth = -float(np.mean(st.foot_pos[:, 2]))
-        if depth > self.cfg.backend.pybullet.sink_depth_m:
+        # Sunk: high-centred, the soil under the trunk carrying a share of the robot's weight for SUNK_HOLD_S
+        if self.trunk_soil.load >= self.cfg.backend.pybullet.sunk_load_share * self.robot.MASS * -GRAVITY[2]:
             self._sunk_since = self.t if self._sunk_since is None else self._sunk_since
-            if self.t - self._sunk_since >= 1.0:
+            if self.t - self._sunk_since >= SUNK_HOLD_S - 1e-9:
                 f["sunk"] = True
         else:
             self._sunk_since = None
@@ -380,6 +395,7 @@ class PybulletBackend(BackendBase):
             position=tuple(float(v) for v in st.base_pos),  # type: ignore[arg-type]
             foot_sinkage=tuple(float(v) for v in self.soil.sinkage),  # type: ignore[arg-type]
             foot_slip=tuple(float(v) for v in slip),  # type: ignore[arg-type]
+            trunk_load=self.trunk_soil.load,
             **self._flags,
         )
 

@@ -18,5 +18,5 @@ class PybulletConfig:
     max_exposure_s: float = positive("s", 1.0)
     lidar_beams: int = ranged(1, 4096)
     lidar_range_m: float = positive("m", 200.0)
-    sink_depth_m: float = positive("m", 1.0)
+    sunk_load_share: float = positive("", 1.0)  # share of the weight
     terrains: str = field()

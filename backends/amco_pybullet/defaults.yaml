@@ -8,5 +8,5 @@ camera_hz: 10.0          # RGB + label mask rate (the observation carries the la
 max_exposure_s: 0.08     # the auto-exposure's cap (s); darker than that, gain up to 16×, then a darker image
 lidar_beams: 72          # obstacle ranges: horizontal ray casts around the body
 lidar_range_m: 6.0
-sink_depth_m: 0.07       # feet this deep below the surface for 1 s: sunk
+sunk_load_share: 0.5     # the soil carrying this share of the robot's weight under the trunk for 1 s: sunk
 terrains: configs/terrains.yaml   # terrain library (materials: physics + look)

@@ -23,6 +23,12 @@ dS = (τ_max·A − |S|)/K·dx, which is τ = τ_max·(1 − exp(−j/K)) for a 
 τ_max·A = c·A + F·tan φ; when the displacement reverses, S falls on a stiff elastic line; |S| never exceeds
 τ_max·A (the soil fails and the foot slips).
 
+Trunk (:class:`TrunkSoil`): when the feet sink further than the legs can clear, the trunk's bottom face meets the
+soil. It is a plate (Bekker's law, as for the plates his parameters were measured with: b the plate's smaller
+dimension, here the trunk's width) with the same return mapping and the same Janosi-Hanamoto shear, on a grid of
+points that share its area; nothing else of the trunk or the thighs meets the soil (the bulldozing resistance of
+the soil ahead of a ploughing body is not modelled).
+
 Legs: drag −drag·depth·v_xy on the lower leg, depth = how deep the leg is inside the stems, the water or
 the mud (``drag_height`` − toe bottom). Snag: a foot that is not in contact and swings below the stem tops
 is held back by ``snag``·(1 − height/drag_height) N opposite its motion.
@@ -35,7 +41,7 @@ from collections import deque
 
 import numpy as np
 
-from .robot import TOE_RADIUS
+from .robot import TOE_RADIUS, TRUNK_COM
 
 # columns of the per-region parameter table (World.region_soil)
 SOFT, KEQ, N, C, TANPHI, K, DEPTH, DRAG, DRAG_H, SNAG, SLIN = range(11)
@@ -258,3 +264,76 @@ class FootSoil:
         self._prev_xy = [(pos[i][0], pos[i][1]) for i in range(n)]
         self._loaded, self._normal, self._soft, self._sinkage = loaded_n, normal_n, soft_n, sink_n
         return toe_out, leg_out
+
+
+#: The A1 trunk's collision box (a1.urdf, m: length, width, height): the plate that meets the soil.
+TRUNK_BOX = (0.267, 0.194, 0.114)
+#: Points along the trunk's length and width on its bottom face; each carries an equal share of its area.
+TRUNK_GRID = (4, 3)
+#: Bekker's b for the trunk plate: its smaller dimension (m).
+TRUNK_PLATE_B = min(TRUNK_BOX[0], TRUNK_BOX[1])
+
+
+def trunk_points() -> list[tuple[float, float, float]]:
+    """The trunk plate's points in the base (inertial) frame: the centres of an equal-area grid on the bottom face
+    of the collision box, whose frame is the link's (the inertial frame's origin is TRUNK_COM from it)."""
+    (lx, ly, lz), (nx, ny) = TRUNK_BOX, TRUNK_GRID
+    xs = [lx * ((i + 0.5) / nx - 0.5) for i in range(nx)]
+    ys = [ly * ((j + 0.5) / ny - 0.5) for j in range(ny)]
+    cx, cy, cz = (float(v) for v in TRUNK_COM)
+    return [(x - cx, y - cy, -lz / 2.0 - cz) for x in xs for y in ys]
+
+
+class TrunkSoil:
+    """The soil under the trunk's bottom face: :class:`FootSoil`'s law on the plate's points, each point a
+    circle of the plate's area share (its return mapping, damping and shear), with the trunk's own parameter rows
+    (World.trunk_rows: Bekker's k_c/b + k_phi at b = TRUNK_PLATE_B, no drag, no snag).
+
+    The backend calls :meth:`step` only while a point can be below the surface (``reach``) or one was loaded."""
+
+    def __init__(self) -> None:
+        self.points = trunk_points()
+        n = len(self.points)
+        self.point_area = TRUNK_BOX[0] * TRUNK_BOX[1] / n
+        self.law = FootSoil(n, radius=math.sqrt(self.point_area / math.pi))
+        #: the farthest a plate point lies from the base origin (m): with the base higher than this above every
+        #: soil surface (z = 0), no point can touch it
+        self.reach = max(math.sqrt(x * x + y * y + z * z) for x, y, z in self.points)
+
+    def reset(self) -> None:
+        """Forget the trunk's prints."""
+        self.law.reset()
+
+    @property
+    def engaged(self) -> bool:
+        """Some plate point was carried by the soil in the last step."""
+        return any(self.law._loaded)
+
+    @property
+    def load(self) -> float:
+        """The soil's normal force on the trunk in the last step (N)."""
+        return float(sum(self.law._normal))
+
+    def world_points(self, pos: list, rot: list, lin: list, ang: list) -> tuple[list, list]:
+        """The plate points' world positions and velocities: ``pos`` and ``lin`` the base's position and linear
+        velocity, ``rot`` its rotation matrix (rows), ``ang`` its angular velocity, all in the world frame."""
+        (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = rot
+        px, py, pz = pos
+        vx, vy, vz = lin
+        wx, wy, wz = ang
+        out_p, out_v = [], []
+        for bx, by, bz in self.points:
+            ox = r00 * bx + r01 * by + r02 * bz
+            oy = r10 * bx + r11 * by + r12 * bz
+            oz = r20 * bx + r21 * by + r22 * bz
+            out_p.append((px + ox, py + oy, pz + oz))
+            out_v.append((vx + wy * oz - wz * oy, vy + wz * ox - wx * oz, vz + wx * oy - wy * ox))
+        return out_p, out_v
+
+    def step(self, points: list, vels: list, rows: list) -> list:
+        """One physics step: the soil's force (fx, fy, fz) on each plate point, world frame (FootSoil.step_rows,
+        the points lifted by the law's radius, which it takes off again as a toe's bottom)."""
+        b = self.law.b
+        lifted = [(x, y, z + b) for x, y, z in points]
+        toe, _ = self.law.step_rows(lifted, vels, rows)
+        return toe

@@ -238,6 +238,8 @@ class World:
         self.any_soil = bool(self.region_soil[:, [sl.SOFT, sl.DRAG, sl.SNAG]].any())
         # the same, as plain rows and lists, for the per-physics-step lookups of soil_rows
         self._soil_rows = self.region_soil.tolist()
+        #: the trunk plate's rows (soil.TrunkSoil), looked up like the toes' (trunk_rows)
+        self._trunk_rows = [self._soil_row(r, "trunk").tolist() for r in self.regions]
         self._grid_rows = grid.tolist()
         self.body_label: dict[int, int] = {}
         self.ground_ids: set[int] = set()
@@ -252,11 +254,17 @@ class World:
         self._tmp.cleanup()
 
     # ---- building ----------------------------------------------------------------------------
-    def _soil_row(self, region: Region) -> np.ndarray:
-        """The foot-soil law's parameters of a region (a row of soil.N_COLS, SI units)."""
+    def _soil_row(self, region: Region, plate: str = "foot") -> np.ndarray:
+        """The foot-soil law's parameters of a region (a row of soil.N_COLS, SI units) for the toes (``foot``:
+        Bekker's b the toe radius, the region's drag and snag) or the trunk's plate points (``trunk``: b the
+        trunk's width, its points' area share, no drag or snag: soil.TrunkSoil)."""
         ph = region.physics
         row = np.zeros(sl.N_COLS)
-        row[sl.DRAG], row[sl.DRAG_H], row[sl.SNAG] = ph.drag, ph.drag_height, ph.snag
+        if plate == "foot":
+            row[sl.DRAG], row[sl.DRAG_H], row[sl.SNAG] = ph.drag, ph.drag_height, ph.snag
+            b, area, what = TOE_RADIUS, math.pi * TOE_RADIUS**2, "the foot"
+        else:
+            b, area, what = sl.TRUNK_PLATE_B, sl.TRUNK_BOX[0] * sl.TRUNK_BOX[1] / math.prod(sl.TRUNK_GRID), "the trunk"
         row[sl.K], row[sl.DEPTH], row[sl.SLIN] = 0.02, 0.0, 1e-6
         if ph.soil is None:
             return row
@@ -265,14 +273,14 @@ class World:
             where = f"{self._where}: region {region.name!r}"
             raise DataError(f"{where}: unknown soil {ph.soil!r} (soils: {known})")
         so = self.soils[ph.soil]
-        keq = (so.k_c / TOE_RADIUS + so.k_phi) * ph.soil_scale
-        if not keq > 0:  # Bekker fits may have k_c < 0, but a soil must bear a foot
+        keq = (so.k_c / b + so.k_phi) * ph.soil_scale
+        if not keq > 0:  # Bekker fits may have k_c < 0, but a soil must bear a foot and a trunk
             where = f"{self._where}: region {region.name!r}: soil {so.name!r}"
-            raise DataError(f"{where}: k_c/b + k_phi (b = {TOE_RADIUS} m, the foot) must be > 0, got {keq:g}")
+            raise DataError(f"{where}: k_c/b + k_phi (b = {b:g} m, {what}) must be > 0, got {keq:g}")
         row[sl.SOFT], row[sl.KEQ], row[sl.N] = 1.0, keq, so.n
         row[sl.C], row[sl.TANPHI], row[sl.K] = so.c * ph.soil_scale, math.tan(math.radians(so.phi_deg)), so.K
         row[sl.DEPTH] = ph.soil_depth
-        row[sl.SLIN] = sl.s_lin(keq, so.n, math.pi * TOE_RADIUS**2)
+        row[sl.SLIN] = sl.s_lin(keq, so.n, area)
         return row
 
     def _texture(self, look: str) -> int:
@@ -414,12 +422,17 @@ class World:
         j = np.minimum(np.maximum(((np.asarray(y) - y0) / c).astype(int), 0), self.ny - 1)
         return self.grid[i, j]
 
-    def soil_rows(self, points: list) -> list[list[float]]:
+    def trunk_rows(self, points: list) -> list[list[float]]:
+        """:meth:`soil_rows` with the trunk plate's parameters (soil.TrunkSoil)."""
+        return self.soil_rows(points, self._trunk_rows)
+
+    def soil_rows(self, points: list, table: list | None = None) -> list[list[float]]:
         """:meth:`soil_at` for a few (x, y, …) points as plain rows: the per-physics-step lookup under the toes
         (the same cell rule as region_index, in floats: numpy's per-call overhead was most of its cost)."""
         x0, _, y0, _ = self.scenario.bounds
         c = self.scenario.cell_m
-        nx, ny, grid, rows = self.nx - 1, self.ny - 1, self._grid_rows, self._soil_rows
+        nx, ny, grid = self.nx - 1, self.ny - 1, self._grid_rows
+        rows = self._soil_rows if table is None else table
         out = []
         for pt in points:
             fx, fy = (pt[0] - x0) / c, (pt[1] - y0) / c
