@@ -12,16 +12,14 @@ from hypothesis.extra.numpy import arrays
 
 from amco_cli.core.datatypes import Gait
 from amco_cli.core.terrain import NUM_LABELS, TERRAIN_TYPES, Label
-from amco_cli.mapping.costmaps import (
-    CostMapper,
-    CostScales,
+from amco_cli.mapping.costmaps import CostMapper, CostScales, predominant_terrain
+from amco_cli.mapping.equations import (
     TerrainHistory,
     cell_label_counts,
     couple,
     general_knowledge_map,
     history_map,
     normalized_distance,
-    predominant_terrain,
     proprioception_map,
 )
 from amco_cli.perception.camera import PinholeCamera

@@ -12,7 +12,8 @@ import torch
 from amco_cli.core.errors import DataError
 from amco_cli.core.files import read_rgb, write_png
 from amco_cli.core.terrain import LABEL_COLORS, RUGD_CLASSES
-from amco_cli.perception.segmentation import make_segmenter, read_labels
+from amco_cli.perception.label_files import read_labels
+from amco_cli.perception.segmentation import make_segmenter
 from amco_cli.perception.segnet import (
     CLASS_NAMES,
     FORMAT,

@@ -167,3 +167,27 @@ def test_a_trot_into_mud_deeper_than_its_legs_clear_fails_and_the_trunk_meets_it
     assert sim.termination() in ("fallen", "sunk", "stuck")
     assert sink > 0.2 and load > 0.0
     assert sim._state.base_pos[0] < 4.0  # it did not get across
+
+
+@pytest.mark.parametrize("depth, reached", [(0.05, True), (0.35, False)])
+def test_inbuilt_in_mech_dusk_reaches_the_goal_over_5_cm_and_not_over_35(depth, reached):
+    """Issue 29's check, seed 0: the deep mud's firm layer 5 cm down is crossed, 35 cm down is a failure."""
+    from amco_cli.core.config import method_config_path
+    from amco_cli.core.files import read_yaml
+    from amco_cli.core.resources import resource
+    from amco_cli.planning.navigator import Navigator
+    from amco_cli.runtime.episode import run_episode
+
+    sc = read_yaml(resource("configs/scenarios/mech_dusk.yaml"))
+    (patch,) = [q for q in sc["patches"] if q["name"] == "deep-mud"]
+    patch["physics"]["soil_depth"] = depth
+    cfg = load_config([method_config_path("inbuilt")], ["backend.pybullet.camera_hz=0"])
+    nav = Navigator.from_config(cfg, 0.02)
+    sim = PybulletBackend(cfg)
+    try:
+        r = run_episode(sim, nav, nav.model, cfg.episode, scenario=sc, seed=0)
+    finally:
+        sim.close()
+    assert r.success is reached, r.failure
+    if not reached:
+        assert r.failure in ("fallen", "sunk", "stuck")

@@ -469,52 +469,31 @@ def navigate_cmd(
         raise typer.Exit(code)
 
 
-@eval_app.command("scenarios")
-def eval_scenarios_cmd(
-    methods: Annotated[
-        list[str] | None, typer.Option("--methods", help=f"{METHODS}; comma-separated or repeated (default: all 7).")
-    ] = None,
-    scenarios: Annotated[
-        list[str] | None,
-        typer.Option("--scenarios", help=f"{SCENARIOS}; comma-separated or repeated (default: scenario1-4)."),
-    ] = None,
-    trials: Annotated[
-        int | None, typer.Option("--trials", help="Trials per method and scenario; trial i: seed i.")
-    ] = None,
-    quick: Annotated[
-        bool, typer.Option("--quick", help="Smoke test: 1 trial of amco, ganav, inbuilt (eval.quick_*), full limits.")
-    ] = False,
-    workers: Annotated[int | None, typer.Option("--workers", help="Parallel episodes (default: all cores).")] = None,
-    executor: Annotated[str, typer.Option("--executor", help="process | ray (| inline, for debugging).")] = "process",
-    address: Annotated[str | None, typer.Option("--address", help="Ray cluster address (with --executor ray).")] = None,
-    out: Annotated[Path | None, typer.Option("--out", help="Eval directory (new or empty).")] = None,
-    resume: Annotated[
-        Path | None, typer.Option("--resume", help="Continue the eval in DIR: skip episodes already recorded.")
-    ] = None,
-    config: ConfigOpt = None,
-    set_: SetOpt = None,
-) -> None:
-    """Compare the methods over scenarios × trials in simulation (paper Table II, Fig. 6)."""
-    from amco_cli.evaluation.evaluate import EvalInterrupted, check_plan, make_plan, resume_plan, run_eval
-    from amco_cli.evaluation.stats import failures_text, fmt_stat, fmt_success, label
+MethodsOpt = Annotated[
+    list[str] | None, typer.Option("--methods", help=f"{METHODS}; comma-separated or repeated (default: all 7).")
+]
+TrialsOpt = Annotated[int | None, typer.Option("--trials", help="Trials per method and scenario; trial i: seed i.")]
+WorkersOpt = Annotated[int | None, typer.Option("--workers", help="Parallel episodes (default: all cores).")]
+ExecutorOpt = Annotated[str, typer.Option("--executor", help="process | ray (| inline, for debugging).")]
+AddressOpt = Annotated[str | None, typer.Option("--address", help="Ray cluster address (with --executor ray).")]
+EvalOutOpt = Annotated[Path | None, typer.Option("--out", help="Eval directory (new or empty).")]
 
+
+def _check_eval_options(resume: Path | None, out: Path | None, workers: int | None, address: str | None,
+                        executor: str, what: str = "an eval") -> None:
+    """The options every eval command checks before anything else (one line each)."""
     if resume is not None and out is not None:
-        raise UsageError("--resume DIR continues an eval in DIR; --out starts a new one: give one of them")
+        raise UsageError(f"--resume DIR continues {what} in DIR; --out starts a new one: give one of them")
     if workers is not None and workers < 1:
         raise UsageError(f"--workers {workers}: expected at least 1")
     if address is not None and executor != "ray":
         raise UsageError("--address is the address of a Ray cluster: use it with --executor ray")
-    if resume is not None:
-        if set_ or config is not None or quick:
-            raise UsageError("--resume: the configuration of an eval is fixed when it starts "
-                             "(no --set, --config or --quick); start a new eval to change it")
-        plan = resume_plan(resume, methods, scenarios, trials)
-    else:
-        plan = make_plan(methods, scenarios, trials, quick=quick, overrides=list(set_ or []),
-                         config_files=[config] if config else [])
-    check_plan(plan)
-    prog = _progress()
-    task = prog.add_task("episodes", total=len(plan.episodes()), item="")
+
+
+def _episode_progress(prog: Progress, total: int | None = None, name=str):
+    """The progress callback of an eval: episodes done / total (those done before this run count as done, not as
+    speed), the last episode's outcome, and a line for each episode that raised. ``name``: a scenario as shown."""
+    task = prog.add_task("episodes", total=total, item="")
     first = [True]
 
     def report(done: int, total: int, rec: dict | None) -> None:
@@ -525,39 +504,164 @@ def eval_scenarios_cmd(
         if rec is None:
             return
         outcome = "goal" if rec.get("success") else (rec.get("failure") or "?")
+        scenario = name(rec["scenario"])
         if rec.get("error"):
-            prog.console.print(f"[red]{rec['method']} / {rec['scenario']} / seed {rec['seed']} raised:[/red] "
+            prog.console.print(f"[red]{rec['method']} / {scenario} / seed {rec['seed']} raised:[/red] "
                                f"{str(rec['error']).splitlines()[0]}", highlight=False)
         prog.update(task, completed=done, total=total,
-                    item=f"{rec['method']} · {rec['scenario']} · seed {rec['seed']}: {outcome}")
+                    item=f"{rec['method']} · {scenario} · seed {rec['seed']}: {outcome}")
 
     prog.speed_estimate_period = 24 * 3600.0  # episodes take minutes: average over the whole run
-    try:
-        run = run_eval(plan, out=out, resume=resume, executor=executor, workers=workers, address=address,
-                       progress=report)
-    except EvalInterrupted as exc:
-        prog.stop()
-        r = exc.run
-        err_console.print(f"amco: interrupted: {r.ran} episodes recorded in {r.out / 'episodes.jsonl'}; "
-                          f"continue with amco eval scenarios --resume {r.out}", highlight=False, soft_wrap=True)
-        raise typer.Exit(interrupt_exit_code(exc.cause)) from None
-    finally:
-        prog.stop()
-    for sc in dict.fromkeys(r.scenario for r in run.rows):
-        table = Table(title=f"{sc} (success over all trials; costs over successful trials, mean ± 95 % CI)")
-        for col in ("method", "success", "norm. traj. length", "IMU energy density", "vibration cost", "failures"):
-            table.add_column(col, justify="left" if col in ("method", "failures") else "right")
-        for r in (r for r in run.rows if r.scenario == sc):
-            table.add_row(label(r.method), fmt_success(r), fmt_stat(r.ntl), fmt_stat(r.imu), fmt_stat(r.vib),
-                          failures_text(r) + (f"; {r.errors} raised" if r.errors else ""))
-        _print_table(table)
+    return report
+
+
+def _interrupted_eval(exc, command: str) -> typer.Exit:
+    """An eval stopped by Ctrl-C or SIGTERM: say where its records are and how to go on; the exit to raise."""
+    r = exc.run
+    err_console.print(f"amco: interrupted: {r.ran} episodes recorded in {r.out / 'episodes.jsonl'}; "
+                      f"continue with amco eval {command} --resume {r.out}", highlight=False, soft_wrap=True)
+    return typer.Exit(interrupt_exit_code(exc.cause))
+
+
+def _eval_summary(run, wrote: str) -> None:
+    """The closing lines of an eval: episodes run, already recorded and raised; what it wrote."""
     msg = f"{run.ran} episodes in {run.wall_s:.0f} s"
     if run.skipped:
         msg += f" ({run.skipped} already recorded)"
     if run.errors:
         msg += f"; [red]{run.errors} raised[/red] (recorded in episodes.jsonl and report.md)"
     console.print(msg)
-    console.print(f"wrote {run.out} (report.md, results.csv, episodes.jsonl, figures/)")
+    console.print(f"wrote {run.out} ({wrote})")
+
+
+def _scenario_tables(rows) -> None:
+    """Table II per scenario, as eval scenarios prints it."""
+    from amco_cli.evaluation.stats import failures_text, fmt_stat, fmt_success, label
+
+    for sc in dict.fromkeys(r.scenario for r in rows):
+        table = Table(title=f"{sc} (success over all trials; costs over successful trials, mean ± 95 % CI)")
+        for col in ("method", "success", "norm. traj. length", "IMU energy density", "vibration cost", "failures"):
+            table.add_column(col, justify="left" if col in ("method", "failures") else "right")
+        for r in (r for r in rows if r.scenario == sc):
+            table.add_row(label(r.method), fmt_success(r), fmt_stat(r.ntl), fmt_stat(r.imu), fmt_stat(r.vib),
+                          failures_text(r) + (f"; {r.errors} raised" if r.errors else ""))
+        _print_table(table)
+
+
+@eval_app.command("scenarios")
+def eval_scenarios_cmd(
+    methods: MethodsOpt = None,
+    scenarios: Annotated[
+        list[str] | None,
+        typer.Option("--scenarios", help=f"{SCENARIOS}; comma-separated or repeated (default: scenario1-4)."),
+    ] = None,
+    trials: TrialsOpt = None,
+    quick: Annotated[
+        bool, typer.Option("--quick", help="Smoke test: 1 trial of amco, ganav, inbuilt (eval.quick_*), full limits.")
+    ] = False,
+    workers: WorkersOpt = None,
+    executor: ExecutorOpt = "process",
+    address: AddressOpt = None,
+    out: EvalOutOpt = None,
+    resume: Annotated[
+        Path | None, typer.Option("--resume", help="Continue the eval in DIR: skip episodes already recorded.")
+    ] = None,
+    config: ConfigOpt = None,
+    set_: SetOpt = None,
+) -> None:
+    """Compare the methods over scenarios × trials in simulation (paper Table II, Fig. 6)."""
+    from amco_cli.evaluation.evaluate import EvalInterrupted, check_plan, make_plan, resume_plan, run_eval
+
+    _check_eval_options(resume, out, workers, address, executor)
+    if resume is not None:
+        if set_ or config is not None or quick:
+            raise UsageError("--resume: the configuration of an eval is fixed when it starts "
+                             "(no --set, --config or --quick); start a new eval to change it")
+        plan = resume_plan(resume, methods, scenarios, trials)
+    else:
+        plan = make_plan(methods, scenarios, trials, quick=quick, overrides=list(set_ or []),
+                         config_files=[config] if config else [])
+    check_plan(plan)
+    prog = _progress()
+    report = _episode_progress(prog, len(plan.episodes()))
+    try:
+        run = run_eval(plan, out=out, resume=resume, executor=executor, workers=workers, address=address,
+                       progress=report)
+    except EvalInterrupted as exc:
+        prog.stop()
+        raise _interrupted_eval(exc, "scenarios") from None
+    finally:
+        prog.stop()
+    _scenario_tables(run.rows)
+    _eval_summary(run, "report.md, results.csv, episodes.jsonl, figures/")
+
+
+def _sweep_table(run) -> None:
+    """The sweep's table: per value × method, success, IMU energy per metre, time to goal, failures."""
+    from amco_cli.evaluation.stats import failures_text, fmt_stat, fmt_success, label
+
+    sweep = run.sweep
+    table = Table(title=f"{', '.join(sweep.params)} on {sweep.stem} (success over all trials; costs over "
+                        "successful trials, mean ± 95 % CI)")
+    for col in ("value", "method", "success", "IMU energy per metre", "time to goal (s)", "failures"):
+        table.add_column(col, justify="left" if col in ("value", "method", "failures") else "right")
+    for x in run.rows:
+        r = x.row
+        table.add_row(escape(x.point.text), label(r.method), fmt_success(r), fmt_stat(r.stat("imu_energy_per_metre")),
+                      fmt_stat(r.duration), failures_text(r) + (f"; {r.errors} raised" if r.errors else ""))
+    _print_table(table)
+
+
+@eval_app.command("sweep")
+def eval_sweep_cmd(
+    scenario: Annotated[
+        str | None, typer.Option("--scenario", help=f"The base scenario: {SCENARIOS} or a YAML file.")
+    ] = None,
+    param: Annotated[
+        list[str] | None,
+        typer.Option("--param", metavar="DOTTED.PATH",
+                     help="Path into the scenario's YAML, e.g. patches.deep-mud.physics.soil_depth or "
+                          "lighting.profile.1.1; repeatable: every path is set to the same value."),
+    ] = None,
+    values: Annotated[
+        list[str] | None,
+        typer.Option("--values", metavar="V1,V2,…", help="The values, comma-separated or repeated (YAML scalars)."),
+    ] = None,
+    methods: MethodsOpt = None,
+    trials: Annotated[
+        int | None, typer.Option("--trials", help="Trials per value and method; trial i: seed i.")
+    ] = None,
+    workers: WorkersOpt = None,
+    executor: ExecutorOpt = "process",
+    address: AddressOpt = None,
+    out: Annotated[Path | None, typer.Option("--out", help="Sweep directory (new or empty).")] = None,
+    resume: Annotated[
+        Path | None, typer.Option("--resume", help="Continue the sweep in DIR: skip episodes already recorded.")
+    ] = None,
+    config: ConfigOpt = None,
+    set_: SetOpt = None,
+) -> None:
+    """Sweep one scenario parameter over values: every method on every value, the same seeds (docs/eval.md)."""
+    from amco_cli.evaluation.evaluate import EvalInterrupted
+    from amco_cli.evaluation.sweep import run_sweep
+
+    _check_eval_options(resume, out, workers, address, executor, "a sweep")
+    if resume is not None and (set_ or config is not None):
+        raise UsageError("--resume: the configuration of a sweep is fixed when it starts (no --set or --config); "
+                         "start a new sweep to change it")
+    prog = _progress()
+    report = _episode_progress(prog, name=lambda s: Path(s).stem)
+    try:
+        run = run_sweep(scenario, param, values, methods, trials, overrides=list(set_ or []),
+                        config_files=[config] if config else [], out=out, resume=resume, executor=executor,
+                        workers=workers, address=address, progress=report)
+    except EvalInterrupted as exc:
+        prog.stop()
+        raise _interrupted_eval(exc, "sweep") from None
+    finally:
+        prog.stop()
+    _sweep_table(run)
+    _eval_summary(run.eval, "report.md, sweep.csv, results.csv, scenarios.md, episodes.jsonl, scenarios/, figures/")
 
 
 def _plugin_commands() -> None:

@@ -33,9 +33,10 @@ from amco_cli.core.terrain import TERRAIN_TYPES, Label, colorize, parse_terrain
 from amco_cli.evaluation.figures import CostmapPanels, plot_ellipses
 from amco_cli.mapping.costmaps import CostMapResult
 from amco_cli.perception.features import check_header, read_csv_rows, read_log, window_at
+from amco_cli.perception.label_files import find_label_file, read_labels
 from amco_cli.perception.proprio import EllipseModel, collect_windows, log_files
 from amco_cli.perception.reliability import estimator_from_config
-from amco_cli.perception.segmentation import find_label_file, make_segmenter, read_labels
+from amco_cli.perception.segmentation import make_segmenter
 from amco_cli.planning.gaits import MapGait
 from amco_cli.planning.pipeline import FramePipeline
 
@@ -245,6 +246,133 @@ def _fmt(v: object) -> str:
     return str(v)
 
 
+@dataclass(frozen=True)
+class _FrameSource:
+    """What every frame of one ``amco costmaps`` run is mapped with: where its labels come from, the proprio log
+    and its gait column, the ellipse model and the navigator's per-frame pipeline."""
+
+    labels_dir: Path | None
+    label_format: str
+    seg: object
+    log: object
+    gaits: np.ndarray | None
+    model: EllipseModel
+    pipe: FramePipeline
+
+
+def _label_source(
+    cfg: Config, labels_dir: str | Path | None, segmenter: str | None
+) -> tuple[object, Path | None, str | None]:
+    """(segmenter, label folder, segmenter spec): one of a folder of label images and a segmenter (the configured
+    one when neither is given), checked before anything is written."""
+    if labels_dir is not None and segmenter is not None:
+        raise UsageError("give one of --labels DIR or --segmenter SPEC, not both")
+    if labels_dir is None and segmenter is None:
+        segmenter = cfg.perception.segmenter  # the configured segmenter (default: the shipped checkpoint)
+    seg = None
+    if segmenter is not None:
+        seg = make_segmenter(str(resource(segmenter)) if segmenter.endswith(".pt") else segmenter)
+    else:
+        labels_dir = Path(labels_dir)  # type: ignore[arg-type]
+        if not labels_dir.is_dir():
+            raise UsageError(f"--labels {labels_dir}: not a directory")
+    return seg, labels_dir, segmenter  # type: ignore[return-value]
+
+
+def _proprio_inputs(
+    proprio: str | Path | None, model: EllipseModel, images_dir: Path, images: list[Path]
+) -> tuple[object, np.ndarray | None, dict[str, float]]:
+    """(log, its gait column, each image's time) of the proprio log, or (None, None, {}) without one: the feel
+    that C_h and C_p need, and when each image was taken along it."""
+    log = None
+    times: dict[str, float] = {}
+    gaits: np.ndarray | None = None
+    if proprio is not None:
+        if not Path(proprio).is_file():  # a path that is not there is a usage error (exit 2), like --images
+            raise UsageError(f"--proprio {proprio}: no such file")
+        log = read_log(proprio, model.signals, labelled=False)
+        gaits = log_gaits(proprio, len(log.t))
+        times = image_times(images_dir, images)
+    return log, gaits, times
+
+
+def _map_frames(
+    images: list[Path],
+    src: _FrameSource,
+    times: dict[str, float],
+    stage: Path,
+    panel_writer: CostmapPanels | None,
+    skip_bad: bool,
+    progress: Progress | None,
+) -> tuple[list[dict[str, object]], int]:
+    """The summary row of every image, in order, and how many failed: a bad frame stops the run, or with
+    ``skip_bad`` is recorded as an error row so that the others still get their maps."""
+    rows: list[dict[str, object]] = []
+    failed = 0
+    for k, image in enumerate(images):
+        if progress:
+            progress(k, len(images), image.name)
+        t = times.get(image.stem, float(k))
+        try:
+            rows.append(_one_frame(image, src, t, stage, panel_writer))
+        except DataError as exc:
+            if not skip_bad:
+                raise
+            failed += 1
+            rows.append({"image": image.name, "t": t, "status": f"error: {exc}"})
+    if progress:
+        progress(len(images), len(images), "")
+    return rows, failed
+
+
+def _write_summary(path: Path, rows: list[dict[str, object]]) -> None:
+    """summary.csv: one row per image in SUMMARY_COLUMNS' order, numbers to 6 significant digits."""
+    buf = io.StringIO()
+    writer = csv.DictWriter(buf, fieldnames=SUMMARY_COLUMNS, extrasaction="ignore", lineterminator="\n")
+    writer.writeheader()
+    for row in rows:
+        writer.writerow({k: _fmt(row.get(k)) for k in SUMMARY_COLUMNS})
+    write_text(path, buf.getvalue())
+
+
+def _costmap_meta(
+    cfg: Config,
+    images_dir: Path,
+    src: _FrameSource,
+    segmenter: str | None,
+    model_path: Path,
+    proprio: str | Path | None,
+    frames: int,
+    failed: int,
+) -> dict:
+    """run.yaml of a costmaps run: its inputs, the cost scales the maps are in, and what is missing from them."""
+    s = src.pipe.mapper.scales
+    return {
+        "command": "costmaps",
+        "images": str(images_dir),
+        "labels": str(src.labels_dir) if src.seg is None else None,
+        "segmenter": segmenter,
+        "blur_net": cfg.perception.reliability.blur_net,
+        "ellipses": str(model_path),
+        "proprio": str(proprio) if proprio else None,
+        "maps": "maps/<image>.npy: float array (4, H//n, W//n) = C_g, C_h, C_p, C_c in cost units",
+        "cost_scales": {
+            "gamma": s.gamma,
+            "kappa": s.kappa,
+            "delta": s.delta,
+            "s_mod": s.s_mod,
+            "U": s.U,
+            "alpha": s.alpha,
+            "derived_from_ellipses": s.derived,
+        },
+        "notes": []
+        if src.log is not None
+        else ["no proprio log: C_h ≡ 0 (no terrain has been felt) and C_p ≡ 0 (no present feel), so C_c = ξ·C_g"],
+        "frames": frames,
+        "failed": failed,
+    }
+
+
 def build_costmaps(
     images_dir: str | Path,
     cfg: Config,
@@ -267,87 +395,25 @@ def build_costmaps(
     images_dir = Path(images_dir)
     images = list_images(images_dir)
     same_stem(images)
-    if labels_dir is not None and segmenter is not None:
-        raise UsageError("give one of --labels DIR or --segmenter SPEC, not both")
-    if labels_dir is None and segmenter is None:
-        segmenter = cfg.perception.segmenter  # the configured segmenter (default: the shipped checkpoint)
-    seg = None
-    if segmenter is not None:
-        seg = make_segmenter(str(resource(segmenter)) if segmenter.endswith(".pt") else segmenter)
-    else:
-        labels_dir = Path(labels_dir)  # type: ignore[arg-type]
-        if not labels_dir.is_dir():
-            raise UsageError(f"--labels {labels_dir}: not a directory")
+    seg, labels, segmenter = _label_source(cfg, labels_dir, segmenter)
     model_path = resource(ellipses or cfg.perception.ellipses)
     model = EllipseModel.load(model_path)
-    log = None
-    times: dict[str, float] = {}
-    gaits: np.ndarray | None = None
-    if proprio is not None:
-        if not Path(proprio).is_file():  # a path that is not there is a usage error (exit 2), like --images
-            raise UsageError(f"--proprio {proprio}: no such file")
-        log = read_log(proprio, model.signals, labelled=False)
-        gaits = log_gaits(proprio, len(log.t))
-        times = image_times(images_dir, images)
+    log, gaits, times = _proprio_inputs(proprio, model, images_dir, images)
     m = cfg.method
     rel = estimator_from_config(cfg.perception.reliability)
     # the navigator's own per-frame pipeline; the gait column is eq. 2's g* whatever the method walks
     pipe = FramePipeline(cfg.perception, model, None, rel, maps=m.maps, use_reliability=m.use_reliability,
                          policy=MapGait(model))
-    mapper = pipe.mapper
+    src = _FrameSource(labels, label_format, seg, log, gaits, model, pipe)
 
     run_dir = make_run_dir(cfg.run.root, "costmaps", cfg.run.name, out)
     stage = new_stage(run_dir, "maps", *(["panels"] if panels else []))
-    rows: list[dict[str, object]] = []
-    failed = 0
     panel_writer = CostmapPanels() if panels else None  # one figure reused for every frame
     try:
-        for k, image in enumerate(images):
-            if progress:
-                progress(k, len(images), image.name)
-            t = times.get(image.stem, float(k))
-            try:
-                rows.append(_one_frame(image, labels_dir, label_format, seg, log, gaits, model, pipe, t, stage,
-                                       panel_writer))
-            except DataError as exc:
-                if not skip_bad:
-                    raise
-                failed += 1
-                rows.append({"image": image.name, "t": t, "status": f"error: {exc}"})
-        if progress:
-            progress(len(images), len(images), "")
-        buf = io.StringIO()
-        writer = csv.DictWriter(buf, fieldnames=SUMMARY_COLUMNS, extrasaction="ignore", lineterminator="\n")
-        writer.writeheader()
-        for row in rows:
-            writer.writerow({k: _fmt(row.get(k)) for k in SUMMARY_COLUMNS})
-        write_text(stage / "summary.csv", buf.getvalue())
+        rows, failed = _map_frames(images, src, times, stage, panel_writer, skip_bad, progress)
+        _write_summary(stage / "summary.csv", rows)
         write_text(stage / "config.yaml", cfg.to_yaml())
-        s = mapper.scales
-        meta: dict = {
-            "command": "costmaps",
-            "images": str(images_dir),
-            "labels": str(labels_dir) if seg is None else None,
-            "segmenter": segmenter,
-            "blur_net": cfg.perception.reliability.blur_net,
-            "ellipses": str(model_path),
-            "proprio": str(proprio) if proprio else None,
-            "maps": "maps/<image>.npy: float array (4, H//n, W//n) = C_g, C_h, C_p, C_c in cost units",
-            "cost_scales": {
-                "gamma": s.gamma,
-                "kappa": s.kappa,
-                "delta": s.delta,
-                "s_mod": s.s_mod,
-                "U": s.U,
-                "alpha": s.alpha,
-                "derived_from_ellipses": s.derived,
-            },
-            "notes": []
-            if log is not None
-            else ["no proprio log: C_h ≡ 0 (no terrain has been felt) and C_p ≡ 0 (no present feel), so C_c = ξ·C_g"],
-            "frames": len(images),
-            "failed": failed,
-        }
+        meta = _costmap_meta(cfg, images_dir, src, segmenter, model_path, proprio, len(images), failed)
         write_text(stage / "run.yaml", yaml.safe_dump(meta, sort_keys=False, allow_unicode=True))
     except BaseException:
         discard_stage(stage, run_dir)
@@ -360,18 +426,12 @@ def build_costmaps(
 
 
 def _one_frame(
-    image: Path,
-    labels_dir: Path | None,
-    label_format: str,
-    seg: object,
-    log: object,
-    gaits: np.ndarray | None,
-    model: EllipseModel,
-    pipe: FramePipeline,
-    t: float,
-    stage: Path,
-    panels: CostmapPanels | None,
+    image: Path, src: _FrameSource, t: float, stage: Path, panels: CostmapPanels | None
 ) -> dict[str, object]:
+    """One image's maps (.npy), panel and summary row; a DataError for a frame that cannot be mapped."""
+    labels_dir, label_format, seg, log, gaits, model, pipe = (
+        src.labels_dir, src.label_format, src.seg, src.log, src.gaits, src.model, src.pipe,
+    )
     rgb = read_rgb(image)
     if seg is not None:
         labels = seg(rgb)  # type: ignore[operator]

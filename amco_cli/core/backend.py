@@ -34,7 +34,7 @@ from typing import TYPE_CHECKING, Any, Protocol, runtime_checkable
 from amco_cli.core.datatypes import Command, Observation
 
 if TYPE_CHECKING:
-    from amco_cli.core.config import Config
+    from amco_cli.core.config_schema import Config
 
 GROUP = "amco.backends"
 

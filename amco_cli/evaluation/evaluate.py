@@ -26,12 +26,14 @@ from datetime import datetime
 from pathlib import Path
 from typing import Any
 
-from amco_cli.core.config import load_config
+from amco_cli.core.config import Config, load_config
+from amco_cli.core.errors import UsageError
 from amco_cli.core.files import lock_run_dir, make_run_dir, unlock_run_dir, write_text
 from amco_cli.evaluation.executors import _run_inline, _run_process, _run_ray, check_executor
 from amco_cli.evaluation.plan import (
     EVAL_BACKEND,
     PLAN,
+    SWEEP,
     EpisodeSpec,
     EvalPlan,
     _read_plan,
@@ -67,6 +69,8 @@ __all__ = [
     "record_key",
     "resume_plan",
     "run_eval",
+    "run_eval_in",
+    "start_eval_dir",
 ]
 
 
@@ -88,30 +92,41 @@ class EvalRun:
     rows: list[Any] = field(default_factory=list)  # report.Row per scenario × method, of the whole eval
 
 
+#: What writes an eval's outputs from its episodes.jsonl at the end of a run: (out, plan, runs, figures) → rows.
+Reports = Callable[[Path, EvalPlan, list[dict[str, Any]], bool], list[Any]]
+
+
+def _open_resumed(plan: EvalPlan, out_dir: Path, held: list[Path]) -> tuple[dict[str, Any], list[dict[str, Any]]]:
+    """Lock an eval directory to resume it and check its inputs: (inputs to store, its earlier runs)."""
+    _, stored = _read_plan(out_dir)
+    if (out_dir / SWEEP).is_file():  # its outputs are a sweep's: `amco eval sweep --resume` regenerates them
+        raise UsageError(f"--resume {out_dir}: a sweep directory ({SWEEP}); continue it with amco eval sweep --resume")
+    lock_run_dir(out_dir)  # two resumes of one eval would run the same seeds
+    held.append(out_dir)
+    inputs = check_resume(out_dir, plan, stored)  # the config, presets and scenarios it started with, or none
+    return inputs, list(stored.get("runs") or [])
+
+
+def start_eval_dir(plan: EvalPlan, out_dir: Path, base: Config) -> dict[str, Any]:
+    """Write config.yaml into a new eval directory; returns the inputs a resume must find unchanged."""
+    inputs = plan_inputs(plan, base)
+    write_text(out_dir / "config.yaml", base.to_yaml())
+    return inputs
+
+
 def _run_eval(
     plan: EvalPlan,
     *,
     out: str | Path | None = None,
     resume: str | Path | None = None,
-    executor: str = "process",
-    workers: int | None = None,
-    address: str | None = None,
-    progress: Progress | None = None,
-    figures: bool = True,
-    start_method: str = "spawn",
     held: list[Path],
+    **options: Any,
 ) -> EvalRun:
     """Run the plan's episodes not yet recorded, then (re)write results.csv, report.md and figures/."""
-    from amco_cli.evaluation import report
-
-    check_executor(executor)  # before anything is created: a failed start leaves no directory behind
+    check_executor(options.get("executor", "process"))  # before anything is created: a failed start leaves no dir
     if resume is not None:
         out_dir = Path(resume)
-        _, stored = _read_plan(out_dir)
-        lock_run_dir(out_dir)  # two resumes of one eval would run the same seeds
-        held.append(out_dir)
-        inputs = check_resume(out_dir, plan, stored)  # the config, presets and scenarios it started with, or none
-        runs = list(stored.get("runs") or [])
+        inputs, runs = _open_resumed(plan, out_dir, held)
     else:
         base = load_config(plan.config_files, plan.overrides)
         inputs = plan_inputs(plan, base)  # what a resume must find unchanged (before anything is created)
@@ -119,55 +134,92 @@ def _run_eval(
         held.append(out_dir)
         write_text(out_dir / "config.yaml", base.to_yaml())
         runs = []
+    return run_eval_in(plan, out_dir, inputs, runs, **options)
+
+
+class _Sink:
+    """Where the executor's records go: episodes.jsonl (flushed as each arrives), the counts and the progress."""
+
+    def __init__(self, log: EpisodeLog, progress: Progress | None, skipped: int, total: int) -> None:
+        self.log, self.progress, self.skipped, self.total = log, progress, skipped, total
+        self.ran = 0
+
+    def __call__(self, rec: dict[str, Any]) -> None:
+        if rec.get("failure") == "interrupted":  # a stopped episode is not a result; resume runs it again
+            return
+        self.log.append(rec)
+        self.ran += 1
+        if self.progress is not None:
+            self.progress(self.skipped + self.ran, self.total, rec)
+
+
+def _run_info(executor: str, workers: int | None, address: str | None, to_run: int, skipped: int) -> dict[str, Any]:
+    """eval.yaml's entry of this run, before it runs (the rest is added when it ends)."""
+    n_workers = workers if workers is not None else (os.cpu_count() or 1)
+    return {
+        "started": datetime.now().isoformat(timespec="seconds"), "executor": executor,
+        "workers": 1 if executor == "inline" else ((workers or "all CPUs") if executor == "ray" else n_workers),
+        "address": address, "to_run": to_run, "skipped": skipped, "software": software(),
+    }
+
+
+def _dispatch(plan: EvalPlan, todo: list[EpisodeSpec], sink: _Sink, executor: str, workers: int | None,
+              address: str | None, start_method: str) -> int:
+    """Run the episodes on the executor; returns how many workers it ran at once."""
+    if executor == "inline":
+        return _run_inline(plan, todo, sink)
+    if executor == "process":
+        n_workers = workers if workers is not None else (os.cpu_count() or 1)
+        return _run_process(plan, todo, n_workers, sink, start_method)
+    return _run_ray(plan, todo, workers, sink, address)
+
+
+def run_eval_in(
+    plan: EvalPlan,
+    out_dir: Path,
+    inputs: dict[str, Any] | None,
+    runs: list[dict[str, Any]],
+    *,
+    executor: str = "process",
+    workers: int | None = None,
+    address: str | None = None,
+    progress: Progress | None = None,
+    figures: bool = True,
+    start_method: str = "spawn",
+    reports: Reports | None = None,
+) -> EvalRun:
+    """Run the plan's episodes not yet recorded in ``out_dir`` (already made, or checked for a resume, and locked by
+    the caller), then write the outputs from episodes.jsonl (``reports``, by default results.csv, report.md and
+    figures/). ``inputs``: what eval.yaml records for a resume to check; ``runs``: its earlier runs."""
+    from amco_cli.evaluation import report
+
+    check_executor(executor)
     records = read_episodes(out_dir / EPISODES)
     done = done_keys(records)
     todo = [s for s in plan.episodes() if s.key not in done]
     total = len(plan.episodes())
     skipped = total - len(todo)
-    n_workers = workers if workers is not None else (os.cpu_count() or 1)
-    run_info: dict[str, Any] = {
-        "started": datetime.now().isoformat(timespec="seconds"), "executor": executor,
-        "workers": 1 if executor == "inline" else ((workers or "all CPUs") if executor == "ray" else n_workers),
-        "address": address, "to_run": len(todo), "skipped": skipped, "software": software(),
-    }
+    run_info = _run_info(executor, workers, address, len(todo), skipped)
     _write_plan(out_dir, plan, [*runs, run_info], inputs)
-    counts = {"ran": 0, "errors": 0}
-
-    log = EpisodeLog(out_dir / EPISODES)
-
-    def sink(rec: dict[str, Any]) -> None:
-        if rec.get("failure") == "interrupted":  # a stopped episode is not a result; resume runs it again
-            return
-        log.append(rec)
-        counts["ran"] += 1
-        counts["errors"] += rec.get("error") is not None
-        if progress is not None:
-            progress(skipped + counts["ran"], total, rec)
-
+    sink = _Sink(EpisodeLog(out_dir / EPISODES), progress, skipped, total)
     if progress is not None:
         progress(skipped, total, None)
     t0 = time.monotonic()
     interrupted, cause = False, None
     try:
         if todo:
-            if executor == "inline":
-                used = _run_inline(plan, todo, sink)
-            elif executor == "process":
-                used = _run_process(plan, todo, n_workers, sink, start_method)
-            else:
-                used = _run_ray(plan, todo, workers, sink, address)
-            run_info["workers"] = used
+            run_info["workers"] = _dispatch(plan, todo, sink, executor, workers, address, start_method)
     except KeyboardInterrupt as exc:  # Ctrl-C, or SIGTERM/SIGHUP (core.errors.Terminated): workers are ended
         interrupted, cause = True, exc
     finally:
-        log.close()
+        sink.log.close()
         wall = time.monotonic() - t0
         new = read_episodes(out_dir / EPISODES)[len(records):]  # what landed, even if Ctrl-C hit the sink
         counts = {"ran": len(new), "errors": sum(r.get("error") is not None for r in new)}
         run_info.update(finished=datetime.now().isoformat(timespec="seconds"), wall_s=round(wall, 2),
                         ran=counts["ran"], errors=counts["errors"], interrupted=interrupted)
         _write_plan(out_dir, plan, [*runs, run_info], inputs)
-    rows = report.write_all(out_dir, plan, [*runs, run_info], figures=figures)
+    rows = (reports or report.write_all)(out_dir, plan, [*runs, run_info], figures)
     run = EvalRun(out_dir, plan, counts["ran"], skipped, counts["errors"], wall, interrupted, rows)
     if interrupted:
         raise EvalInterrupted(run, cause)

@@ -179,96 +179,119 @@ class _Worker:
     spec: EpisodeSpec | None = None
 
 
-def _run_process(plan: EvalPlan, specs: list[EpisodeSpec], workers: int, sink: Sink, start_method: str = "spawn",
-                 max_respawns: int | None = None) -> int:
-    """A pool of worker processes fed one episode at a time, so the parent always knows who runs what.
+class _ProcessPool:
+    """Worker processes fed one episode at a time, so the parent always knows who runs what; a worker that dies
+    costs its own episode (recorded with the error) and a fresh one takes its place, up to ``limit`` times."""
 
-    Returns the number of workers it ran at once.
-    """
-    import multiprocessing as mp
-    from multiprocessing.connection import wait
+    def __init__(self, plan: EvalPlan, specs: list[EpisodeSpec], sink: Sink, start_method: str,
+                 max_respawns: int | None) -> None:
+        import multiprocessing as mp
 
-    ctx = mp.get_context(start_method)
-    queue = deque(specs)
-    pool: list[_Worker] = []
-    respawns = 0
-    limit = max_respawns if max_respawns is not None else max(10, 2 * len(specs))
-    plan_data = plan.to_dict()
+        self.ctx = mp.get_context(start_method)
+        self.queue = deque(specs)
+        self.pool: list[_Worker] = []
+        self.sink = sink
+        self.respawns = 0
+        self.limit = max_respawns if max_respawns is not None else max(10, 2 * len(specs))
+        self.plan_data = plan.to_dict()
 
-    def start() -> _Worker:
-        parent, child = ctx.Pipe()
+    def spawn(self) -> None:
+        """Start a worker, add it to the pool and give it the next episode."""
+        parent, child = self.ctx.Pipe()
         with _environ(WORKER_ENV):
-            proc = ctx.Process(target=_process_worker, args=(child, plan_data), daemon=True, name="amco-eval-worker")
+            proc = self.ctx.Process(target=_process_worker, args=(child, self.plan_data), daemon=True,
+                                    name="amco-eval-worker")
             proc.start()
         child.close()
-        return _Worker(proc, parent)
+        w = _Worker(proc, parent)
+        self.pool.append(w)
+        self.feed(w)
 
-    def feed(w: _Worker) -> None:
-        w.spec = queue.popleft() if queue else None
+    def feed(self, w: _Worker) -> None:
+        """The next episode to a worker, or None (stop) when there is none."""
+        w.spec = self.queue.popleft() if self.queue else None
         try:
             w.conn.send(None if w.spec is None else (w.spec.method, w.spec.scenario, w.spec.seed))
         except (BrokenPipeError, OSError):
             pass  # it died idle; its sentinel says so on the next wait
 
-    def died(w: _Worker) -> None:
-        nonlocal respawns
+    def died(self, w: _Worker) -> None:
+        """A worker's process ended: its episode is recorded with the reason and a fresh worker goes on."""
         w.proc.join(timeout=5)
         spec, w.spec = w.spec, None
-        pool.remove(w)
+        self.pool.remove(w)
         w.conn.close()
         if spec is not None:
-            sink(error_record(spec, f"worker died ({_exit_reason(w.proc.exitcode)}) during this episode"))
-        if queue and respawns < limit:
-            respawns += 1
-            fresh = start()
-            pool.append(fresh)
-            feed(fresh)
-        elif queue and not any(x.spec is not None for x in pool):
-            while queue:  # workers keep dying: record what is left rather than loop forever
-                sink(error_record(queue.popleft(), "not run: the worker processes kept dying"))
+            self.sink(error_record(spec, f"worker died ({_exit_reason(w.proc.exitcode)}) during this episode"))
+        if self.queue and self.respawns < self.limit:
+            self.respawns += 1
+            self.spawn()
+        elif self.queue and not any(x.spec is not None for x in self.pool):
+            while self.queue:  # workers keep dying: record what is left rather than loop forever
+                self.sink(error_record(self.queue.popleft(), "not run: the worker processes kept dying"))
 
-    n = min(max(1, workers), len(queue))
-    try:
-        for _ in range(n):
-            w = start()
-            pool.append(w)
-            feed(w)
-        while True:
-            busy = [w for w in pool if w.spec is not None]
-            if not busy:
-                break
-            ready = set(wait([w.conn for w in busy] + [w.proc.sentinel for w in busy]))
-            for w in busy:
-                if w.conn not in ready and w.proc.sentinel not in ready:
-                    continue
+    def step(self) -> bool:
+        """Wait for any busy worker to answer or die and handle it; False once no worker is busy."""
+        from multiprocessing.connection import wait
+
+        busy = [w for w in self.pool if w.spec is not None]
+        if not busy:
+            return False
+        ready = set(wait([w.conn for w in busy] + [w.proc.sentinel for w in busy]))
+        for w in busy:
+            if w.conn not in ready and w.proc.sentinel not in ready:
+                continue
+            rec = None
+            try:
+                if w.conn.poll():
+                    rec = w.conn.recv()
+            except (EOFError, OSError):
                 rec = None
-                try:
-                    if w.conn.poll():
-                        rec = w.conn.recv()
-                except (EOFError, OSError):
-                    rec = None
-                if rec is not None:
-                    sink(rec)
-                    feed(w)
-                elif not w.proc.is_alive():
-                    died(w)
-    except BaseException:  # Ctrl-C or a failure here: the episodes in flight are abandoned, not waited for
-        for w in pool:
-            w.proc.terminate()
-        raise
-    finally:
-        for w in pool:
+            if rec is not None:
+                self.sink(rec)
+                self.feed(w)
+            elif not w.proc.is_alive():
+                self.died(w)
+        return True
+
+    def close(self) -> None:
+        """Tell every worker to stop, give them 10 s in all, then kill what is left."""
+        for w in self.pool:
             with contextlib.suppress(Exception):
                 w.conn.send(None)
         deadline = time.monotonic() + 10
-        for w in pool:
+        for w in self.pool:
             w.proc.join(timeout=max(0.1, deadline - time.monotonic()))
             if w.proc.is_alive():
                 w.proc.kill()
                 w.proc.join(timeout=5)
             with contextlib.suppress(Exception):
                 w.conn.close()
-    return n
+
+    def run(self, workers: int) -> int:
+        """Every episode of the queue; returns the number of workers run at once."""
+        n = min(max(1, workers), len(self.queue))
+        try:
+            for _ in range(n):
+                self.spawn()
+            while self.step():
+                pass
+        except BaseException:  # Ctrl-C or a failure here: the episodes in flight are abandoned, not waited for
+            for w in self.pool:
+                w.proc.terminate()
+            raise
+        finally:
+            self.close()
+        return n
+
+
+def _run_process(plan: EvalPlan, specs: list[EpisodeSpec], workers: int, sink: Sink, start_method: str = "spawn",
+                 max_respawns: int | None = None) -> int:
+    """A pool of worker processes fed one episode at a time, so the parent always knows who runs what.
+
+    Returns the number of workers it ran at once.
+    """
+    return _ProcessPool(plan, specs, sink, start_method, max_respawns).run(workers)
 
 
 class _RayEpisodeActor:

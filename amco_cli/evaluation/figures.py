@@ -1,4 +1,5 @@
-"""Figures: the gait–terrain ellipses (paper Fig. 3) and the cost-map panel (paper Fig. 4)."""
+"""Figures: the gait–terrain ellipses (paper Fig. 3), the cost-map panel (paper Fig. 4), the methods' paths (Fig. 6)
+and a sweep's success and IMU energy per metre against the swept value."""
 
 from __future__ import annotations
 
@@ -341,3 +342,43 @@ def plot_method_tracks(scenario: object | None, tracks: dict[str, list[Track]], 
     fig.legend(handles=handles, loc="outside lower center", ncol=min(len(handles), 6), fontsize=8, frameon=False)
     fig.suptitle(title, fontsize=11)
     _save(fig, path, dpi=80)
+
+
+@dataclass
+class SweepLine:
+    """One method's points of a sweep: x (the value, or its position when the values are not numbers), the success
+    rate and the IMU energy per metre with their (lower, upper) error bar lengths (0 where there is none)."""
+
+    label: str
+    x: list[float]
+    rate: list[float]
+    rate_err: tuple[list[float], list[float]]
+    epm: list[float]
+    epm_err: tuple[list[float], list[float]]
+
+
+def plot_sweep(lines: list[SweepLine], path: str | Path, xlabel: str, title: str,
+               ticks: list[tuple[float, str]] | None = None, confidence: str = "95 %") -> None:
+    """Two panels against the swept value, one line per method: the success rate with its Wilson interval and the
+    IMU energy per metre (successful trials) with its Student-t interval. ``ticks``: (position, text) of
+    values that are not numbers."""
+    fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4.2), layout="constrained")
+    xs = [x for ln in lines for x in ln.x]
+    span = (max(xs) - min(xs)) if xs else 0.0
+    span = span if span > 0 else 1.0
+    for j, ln in enumerate(lines):  # a small sideways shift per method, so the error bars do not hide each other
+        x = np.asarray(ln.x, dtype=float) + (j - (len(lines) - 1) / 2) * 0.012 * span
+        left.errorbar(x, ln.rate, yerr=np.asarray(ln.rate_err, dtype=float), marker="o", capsize=3, label=ln.label)
+        right.errorbar(x, ln.epm, yerr=np.asarray(ln.epm_err, dtype=float), marker="o", capsize=3, label=ln.label)
+    left.set_ylim(-0.05, 1.05)
+    left.set_ylabel(f"success rate (Wilson {confidence} interval)", fontsize=9)
+    right.set_ylabel(f"IMU energy per metre (successful trials, ± {confidence} CI)", fontsize=9)
+    for ax in (left, right):
+        ax.set_xlabel(xlabel, fontsize=9)
+        ax.tick_params(labelsize=8)
+        ax.grid(alpha=0.3)
+        if ticks:
+            ax.set_xticks([t for t, _ in ticks], [s for _, s in ticks])
+    left.legend(fontsize=8, frameon=False)
+    fig.suptitle(title, fontsize=11)
+    _save(fig, path, dpi=100)

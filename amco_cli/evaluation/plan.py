@@ -30,6 +30,9 @@ EVAL_BACKEND = "pybullet"
 
 PLAN = "eval.yaml"
 
+#: A sweep directory's own description (amco_cli.evaluation.sweep): base scenario, parameter paths and values.
+SWEEP = "sweep.yaml"
+
 #: The configuration an eval resolved when it started (its --config files and --set overrides, no method).
 CONFIG = "config.yaml"
 

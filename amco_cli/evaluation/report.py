@@ -315,29 +315,41 @@ def coverage(records: list[dict[str, Any]], plan: EvalPlan) -> Coverage:
     return Coverage(complete, partial, not_run, sum(1 for k in have if k[2] in dropped))
 
 
-def write_all(out: str | Path, plan: EvalPlan, runs: list[dict[str, Any]], figures: bool = True) -> list[Row]:
-    """results.csv, report.md and figures/ of an eval directory, from its episodes.jsonl. A stopped eval is
-    reported over the seeds on which every method ran every scenario (its other records stay in episodes.jsonl):
-    the paper's comparison holds the seeds fixed across methods."""
-    out = Path(out)
+def reported_records(out: Path, plan: EvalPlan) -> tuple[list[dict[str, Any]], Coverage]:
+    """The records of episodes.jsonl the tables are over (a stopped eval's: the seeds every method ran every
+    scenario on), and that coverage."""
     records = read_episodes(out / EPISODES)
     cov = coverage(records, plan)
     if cov.left_out:
         dropped = set(cov.partial)
         records = [r for r in records if int(r["seed"]) not in dropped]
+    return records, cov
+
+
+def time_limit_text(records: list[dict[str, Any]]) -> str:
+    """The episodes' time limit(s) in words, from their records."""
+    limits = sorted({r.get("time_limit_s") for r in records if r.get("error") is None}, key=lambda v: (v is None, v))
+    if not limits or limits == [None]:
+        return "the scenario's own (`time_limit_s` of its file)"
+    return ", ".join("the scenario's own" if v is None else f"{v:g} s" for v in limits)
+
+
+def write_all(out: str | Path, plan: EvalPlan, runs: list[dict[str, Any]], figures: bool = True,
+              report_name: str = "report.md") -> list[Row]:
+    """results.csv, report.md (or ``report_name``) and figures/ of an eval directory, from its episodes.jsonl. A
+    stopped eval is reported over the seeds on which every method ran every scenario (its other records stay in
+    episodes.jsonl): the paper's comparison holds the seeds fixed across methods."""
+    out = Path(out)
+    records, cov = reported_records(out, plan)
     rows = aggregate(records, plan)
     write_text(out / "results.csv", results_csv(rows))
     traits = {sc: scenario_traits(sc) for sc in {r.scenario for r in rows}}
     figs = write_figures(out, records, plan, traits) if figures else {}
     errors = sorted((r for r in latest_records(records).values() if r.get("error") is not None), key=record_sort)
-    limits = sorted({r.get("time_limit_s") for r in records if r.get("error") is None}, key=lambda v: (v is None, v))
-    if not limits or limits == [None]:
-        time_limit = "the scenario's own (`time_limit_s` of its file)"
-    else:
-        time_limit = ", ".join("the scenario's own" if v is None else f"{v:g} s" for v in limits)
+    time_limit = time_limit_text(records)
     layouts = {Path(sc).stem: tr.layout for sc, tr in traits.items()}
     mech = mechanism_sections(records, layouts)
-    write_text(out / "report.md",
+    write_text(out / report_name,
                render_report(rows, plan, runs, figs, traits, errors, time_limit, mech, cov.line(len(plan.seeds))))
     return rows
 

@@ -12,7 +12,7 @@ from typing import Protocol
 import numpy as np
 
 from amco_cli.core.config import MAP_LAYERS as CONFIG_MAP_LAYERS
-from amco_cli.mapping.costmaps import (
+from amco_cli.mapping.equations import (
     COST_MAX,
     TerrainHistory,
     general_knowledge_map,

@@ -517,6 +517,148 @@ def _lr_at(epoch: int, epochs: int, base: float) -> float:
     return base * 0.5 * (1.0 + math.cos(math.pi * epoch / max(1, epochs)))
 
 
+def _check_blur_settings(
+    out: Path, resume: bool, force: bool, epochs: int, batch_size: int, samples_per_epoch: int, input_size: int
+) -> None:
+    """Refuse an existing model (unless resumed or forced) and impossible settings before any image is read."""
+    if not resume and not force:  # a trained model is never replaced unasked
+        refuse_existing([out / "last.pt", out / "best.pt"], "--resume continues from last.pt, --force replaces them")
+    if epochs < 1 or batch_size < 1 or samples_per_epoch < 1:
+        raise UsageError(
+            f"epochs, batch_size and samples_per_epoch must be ≥ 1 (got {epochs}, {batch_size}, {samples_per_epoch})"
+        )
+    if input_size < 16:
+        raise UsageError(f"input_size must be ≥ 16 px, got {input_size}")
+
+
+@dataclass(frozen=True)
+class _BlurSchedule:
+    """The settings every epoch of one blur training run draws its samples and steps with."""
+
+    epochs: int
+    seed: int
+    lr: float
+    samples_per_epoch: int
+    batch_size: int
+    input_size: int
+    l_max: float
+
+
+@dataclass
+class _BlurState:
+    """Where a blur training run stands: the first epoch still to run, the history and the best epoch so far."""
+
+    start: int = 0
+    history: list[dict[str, float]] = field(default_factory=list)
+    best_mae: float = math.inf
+    best_rho: float = 0.0
+    best_epoch: int = 0
+
+
+def _blur_model(
+    arch: str, width: float, seed: int, meta: dict[str, Any], resume: bool, last_path: Path, lr: float,
+    weight_decay: float,
+) -> tuple[BlurResNet, torch.optim.AdamW, _BlurState]:
+    """The seeded network and optimiser of a new run, or those of ``last_path`` with its progress when resuming
+    (UsageError when the run it holds was trained with other settings)."""
+    torch.manual_seed(seed)
+    net = BlurResNet(arch, width)
+    opt = torch.optim.AdamW(net.parameters(), lr=lr, weight_decay=weight_decay)
+    if not resume:
+        return net, opt, _BlurState()
+    ckpt = load_checkpoint(last_path)
+    old = ckpt["meta"]
+    for key in ("arch", "width", "input_size", "l_max", "seed", "train_sources", "val_sources", "batch_size"):
+        if old.get(key) != meta[key]:
+            raise UsageError(f"{last_path}: cannot resume, '{key}' differs ({old.get(key)!r} vs {meta[key]!r})")
+    net = _build(last_path, ckpt)
+    opt = torch.optim.AdamW(net.parameters(), lr=lr, weight_decay=weight_decay)
+    if "optimizer" not in ckpt:
+        raise DataError(f"{last_path}: no optimizer state to resume from")
+    try:
+        opt.load_state_dict(ckpt["optimizer"])
+    except (ValueError, KeyError, TypeError) as exc:
+        raise DataError(f"{last_path}: optimizer state does not match the network ({exc})") from None
+    state = _BlurState(int(old["epoch"]), list(old.get("history", [])), float(old["best_val_mae"]),
+                       float(old["best_val_spearman"]), int(old["best_epoch"]))
+    return net, opt, state
+
+
+def _blur_epoch(
+    net: BlurResNet, opt: torch.optim.AdamW, train_imgs: list[np.ndarray], epoch: int, sch: _BlurSchedule
+) -> tuple[float, float, float, int]:
+    """(learning rate, summed loss, summed absolute error, samples) of one epoch on fresh samples seeded by
+    (seed, epoch), so that a resumed run draws what the interrupted one would have."""
+    rng = np.random.default_rng([sch.seed, epoch])
+    torch.manual_seed(sch.seed * 100003 + epoch)
+    cur_lr = _lr_at(epoch, sch.epochs, sch.lr)
+    for g in opt.param_groups:
+        g["lr"] = cur_lr
+    net.train()
+    tot_loss, tot_abs, seen = 0.0, 0.0, 0
+    for b in range(0, sch.samples_per_epoch, sch.batch_size):
+        n = min(sch.batch_size, sch.samples_per_epoch - b)
+        x, y = make_batch(train_imgs, n, sch.input_size, rng, sch.l_max)
+        target = torch.from_numpy(y)
+        pred = net(to_tensor(x))
+        loss = nn.functional.smooth_l1_loss(pred / 100.0, target / 100.0, beta=0.05)
+        opt.zero_grad(set_to_none=True)
+        loss.backward()
+        opt.step()
+        tot_loss += float(loss.detach()) * n
+        tot_abs += float((pred.detach() - target).abs().sum())
+        seen += n
+    return cur_lr, tot_loss, tot_abs, seen
+
+
+def _save_blur_epoch(
+    net: BlurResNet, opt: torch.optim.AdamW, meta_now: dict[str, Any], is_best: bool, last_path: Path, best_path: Path
+) -> None:
+    """Write last.pt (with the optimiser, to resume from) and, for a new best epoch, best.pt."""
+    weights = {k: v.detach().clone() for k, v in net.state_dict().items()}
+    if is_best:
+        _save(best_path, {"format": FORMAT_NAME, "version": FORMAT_VERSION, "meta": meta_now, "model": weights})
+    _save(
+        last_path,
+        {
+            "format": FORMAT_NAME,
+            "version": FORMAT_VERSION,
+            "meta": meta_now,
+            "model": weights,
+            "optimizer": opt.state_dict(),
+        },
+    )
+
+
+def _blur_report(
+    meta: dict[str, Any], state: _BlurState, val_mae: float, val_rho: float, epoch_seconds: list[float],
+    n_params: int, last_path: Path, best_path: Path,
+) -> TrainReport:
+    """The run's report: its settings, the last and the best epoch's metrics, and the time each epoch took."""
+    history = state.history
+    return TrainReport(
+        arch=meta["arch"],
+        width=meta["width"],
+        input_size=meta["input_size"],
+        l_max=meta["l_max"],
+        epochs=int(history[-1]["epoch"]) if history else 0,
+        start_epoch=state.start,
+        best_epoch=state.best_epoch,
+        val_mae=float(val_mae),
+        val_spearman=float(val_rho),
+        best_val_mae=float(state.best_mae),
+        best_val_spearman=float(state.best_rho),
+        train_seconds=float(sum(epoch_seconds)),
+        epoch_seconds=[float(s) for s in epoch_seconds],
+        n_params=n_params,
+        train_sources=meta["train_sources"],
+        val_sources=meta["val_sources"],
+        last_path=str(last_path),
+        best_path=str(best_path),
+        history=history,
+    )
+
+
 def train_blur(
     images: list[Path],
     out: Path,
@@ -544,14 +686,7 @@ def train_blur(
     state) continues exactly where the interrupted one stopped. best.pt is the epoch with the lowest val MAE.
     """
     out = Path(out)
-    if not resume and not force:  # a trained model is never replaced unasked
-        refuse_existing([out / "last.pt", out / "best.pt"], "--resume continues from last.pt, --force replaces them")
-    if epochs < 1 or batch_size < 1 or samples_per_epoch < 1:
-        raise UsageError(
-            f"epochs, batch_size and samples_per_epoch must be ≥ 1 (got {epochs}, {batch_size}, {samples_per_epoch})"
-        )
-    if input_size < 16:
-        raise UsageError(f"input_size must be ≥ 16 px, got {input_size}")
+    _check_blur_settings(out, resume, force, epochs, batch_size, samples_per_epoch, input_size)
     sources = expand_images(images)
     train_src, val_src = split_by_source(sources, val_fraction, seed)
     last_path, best_path = out / "last.pt", out / "best.pt"
@@ -571,110 +706,30 @@ def train_blur(
         "train_sources": [str(p) for p in train_src],
         "val_sources": [str(p) for p in val_src],
     }
-    torch.manual_seed(seed)
-    net = BlurResNet(arch, width)
-    opt = torch.optim.AdamW(net.parameters(), lr=lr, weight_decay=weight_decay)
-    start, history, best_mae, best_rho, best_epoch = 0, [], math.inf, 0.0, 0
-    if resume:
-        ckpt = load_checkpoint(last_path)
-        old = ckpt["meta"]
-        for key in ("arch", "width", "input_size", "l_max", "seed", "train_sources", "val_sources", "batch_size"):
-            if old.get(key) != meta[key]:
-                raise UsageError(f"{last_path}: cannot resume, '{key}' differs ({old.get(key)!r} vs {meta[key]!r})")
-        net = _build(last_path, ckpt)
-        opt = torch.optim.AdamW(net.parameters(), lr=lr, weight_decay=weight_decay)
-        if "optimizer" not in ckpt:
-            raise DataError(f"{last_path}: no optimizer state to resume from")
-        try:
-            opt.load_state_dict(ckpt["optimizer"])
-        except (ValueError, KeyError, TypeError) as exc:
-            raise DataError(f"{last_path}: optimizer state does not match the network ({exc})") from None
-        start, history = int(old["epoch"]), list(old.get("history", []))
-        best_mae, best_rho, best_epoch = (
-            float(old["best_val_mae"]),
-            float(old["best_val_spearman"]),
-            int(old["best_epoch"]),
-        )
-
+    net, opt, state = _blur_model(arch, width, seed, meta, resume, last_path, lr, weight_decay)
+    sch = _BlurSchedule(epochs, seed, lr, samples_per_epoch, batch_size, input_size, l_max)
     train_imgs = [read_rgb(p) for p in train_src]
     val_x, val_y = validation_set([read_rgb(p) for p in val_src], val_per_image, input_size, l_max, seed)
     val_true = val_y.astype(np.float64)
     n_params = sum(p.numel() for p in net.parameters())
+    history = state.history
     epoch_seconds = [h["seconds"] for h in history]
     val_mae, val_rho = (history[-1]["val_mae"], history[-1]["val_spearman"]) if history else (math.nan, math.nan)
-    for epoch in range(start, epochs):
+    for epoch in range(state.start, epochs):
         t0 = time.perf_counter()
-        rng = np.random.default_rng([seed, epoch])
-        torch.manual_seed(seed * 100003 + epoch)
-        cur_lr = _lr_at(epoch, epochs, lr)
-        for g in opt.param_groups:
-            g["lr"] = cur_lr
-        net.train()
-        tot_loss, tot_abs, seen = 0.0, 0.0, 0
-        for b in range(0, samples_per_epoch, batch_size):
-            n = min(batch_size, samples_per_epoch - b)
-            x, y = make_batch(train_imgs, n, input_size, rng, l_max)
-            target = torch.from_numpy(y)
-            pred = net(to_tensor(x))
-            loss = nn.functional.smooth_l1_loss(pred / 100.0, target / 100.0, beta=0.05)
-            opt.zero_grad(set_to_none=True)
-            loss.backward()
-            opt.step()
-            tot_loss += float(loss.detach()) * n
-            tot_abs += float((pred.detach() - target).abs().sum())
-            seen += n
+        cur_lr, tot_loss, tot_abs, seen = _blur_epoch(net, opt, train_imgs, epoch, sch)
         val_mae, val_rho = _metrics(_predict(net, val_x), val_true)
-        is_best = val_mae < best_mae
+        is_best = val_mae < state.best_mae
         if is_best:
-            best_mae, best_rho, best_epoch = val_mae, val_rho, epoch + 1
+            state.best_mae, state.best_rho, state.best_epoch = val_mae, val_rho, epoch + 1
         secs = time.perf_counter() - t0
         stats = EpochStats(epoch + 1, epochs, cur_lr, tot_loss / seen, tot_abs / seen, val_mae, val_rho, secs, is_best)
         history.append({k: v for k, v in asdict(stats).items() if k not in ("epochs", "best")})
         epoch_seconds.append(secs)
-        meta_now = {
-            **meta,
-            "epoch": epoch + 1,
-            "val_mae": val_mae,
-            "val_spearman": val_rho,
-            "best_epoch": best_epoch,
-            "best_val_mae": best_mae,
-            "best_val_spearman": best_rho,
-            "n_params": int(n_params),
-            "history": history,
-        }
-        weights = {k: v.detach().clone() for k, v in net.state_dict().items()}
-        if is_best:
-            _save(best_path, {"format": FORMAT_NAME, "version": FORMAT_VERSION, "meta": meta_now, "model": weights})
-        _save(
-            last_path,
-            {
-                "format": FORMAT_NAME,
-                "version": FORMAT_VERSION,
-                "meta": meta_now,
-                "model": weights,
-                "optimizer": opt.state_dict(),
-            },
-        )
+        meta_now = {**meta, "epoch": epoch + 1, "val_mae": val_mae, "val_spearman": val_rho,
+                    "best_epoch": state.best_epoch, "best_val_mae": state.best_mae,
+                    "best_val_spearman": state.best_rho, "n_params": int(n_params), "history": history}
+        _save_blur_epoch(net, opt, meta_now, is_best, last_path, best_path)
         if progress is not None:
             progress(stats)
-    return TrainReport(
-        arch=arch,
-        width=float(width),
-        input_size=int(input_size),
-        l_max=float(l_max),
-        epochs=int(history[-1]["epoch"]) if history else 0,
-        start_epoch=start,
-        best_epoch=best_epoch,
-        val_mae=float(val_mae),
-        val_spearman=float(val_rho),
-        best_val_mae=float(best_mae),
-        best_val_spearman=float(best_rho),
-        train_seconds=float(sum(epoch_seconds)),
-        epoch_seconds=[float(s) for s in epoch_seconds],
-        n_params=int(n_params),
-        train_sources=meta["train_sources"],
-        val_sources=meta["val_sources"],
-        last_path=str(last_path),
-        best_path=str(best_path),
-        history=history,
-    )
+    return _blur_report(meta, state, val_mae, val_rho, epoch_seconds, int(n_params), last_path, best_path)

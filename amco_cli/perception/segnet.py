@@ -28,7 +28,7 @@ from torch import nn
 from amco_cli.core.errors import DataError, UsageError
 from amco_cli.core.files import atomic_path, list_images, read_rgb, refuse_existing
 from amco_cli.core.terrain import NUM_LABELS, Label
-from amco_cli.perception.segmentation import find_label_file, read_labels
+from amco_cli.perception.label_files import find_label_file, read_labels
 
 FORMAT = "amco-segnet"
 FORMAT_VERSION = 1
@@ -481,6 +481,133 @@ def _evaluate_loaded(net: SegNet, val: list[tuple[np.ndarray, np.ndarray]], inpu
     return SegMetrics.from_confusion(conf)
 
 
+def _checked_output(out: Path, force: bool, epochs: int, batch_size: int, input_hw: tuple[int, int]) -> tuple[int, int]:
+    """The input size as two ints, after refusing bad settings and an existing model, before any data is read."""
+    if epochs < 1:
+        raise UsageError(f"epochs {epochs}: expected at least 1")
+    if batch_size < 1:
+        raise UsageError(f"batch_size {batch_size}: expected at least 1")
+    if not force:  # a trained model is never replaced unasked
+        refuse_existing([out / "last.pt", out / "best.pt"], "--force replaces it")
+    input_hw = (int(input_hw[0]), int(input_hw[1]))
+    if min(input_hw) < 16:
+        raise UsageError(f"input_hw {input_hw}: expected at least 16×16 pixels")
+    return input_hw
+
+
+def _training_split(
+    data: list[Path], val_fraction: float, seed: int
+) -> tuple[list[tuple[np.ndarray, np.ndarray]], list[tuple[np.ndarray, np.ndarray]]]:
+    """(train, validation) (RGB, labels) pairs split by file; with too few files to hold any out, the validation
+    metrics are those of the training files."""
+    train_pairs, val_pairs = split_pairs(find_pairs(data), val_fraction, seed)
+    if not val_pairs:
+        val_pairs = train_pairs  # too few files to hold any out: report on the training files
+    return [_load_pair(p) for p in train_pairs], [_load_pair(p) for p in val_pairs]
+
+
+def _train_class_weights(train: list[tuple[np.ndarray, np.ndarray]]) -> np.ndarray:
+    """The loss's class weights from the pixel frequency of each label in the training split."""
+    counts = np.zeros(NUM_LABELS, dtype=np.int64)
+    for _, lb in train:
+        counts += np.bincount(lb.ravel(), minlength=NUM_LABELS)[:NUM_LABELS]
+    return class_weights(counts)
+
+
+@dataclass
+class _SegTraining:
+    """One training run's network, optimiser, schedule and random streams, advanced one batch at a time."""
+
+    net: SegNet
+    opt: torch.optim.Optimizer
+    sched: torch.optim.lr_scheduler.LRScheduler
+    loss_fn: nn.Module
+    gen: torch.Generator
+    rng: np.random.Generator
+    input_hw: tuple[int, int]
+    batch_size: int
+    steps_per_epoch: int
+    total: int
+    progress: Progress | None
+    done: int = 0
+
+    @classmethod
+    def start(
+        cls, arch: SegNetConfig, weights: np.ndarray, seed: int, lr: float, epochs: int, n_train: int,
+        batch_size: int, input_hw: tuple[int, int], progress: Progress | None,
+    ) -> _SegTraining:
+        """A seeded start: the seeds first, then the initial weights, so the whole run follows ``seed``."""
+        torch.manual_seed(seed)
+        gen = torch.Generator().manual_seed(seed)
+        rng = np.random.default_rng(seed)
+        net = SegNet(arch)
+        steps_per_epoch = math.ceil(n_train / batch_size)
+        total = epochs * steps_per_epoch
+        opt = torch.optim.AdamW(net.parameters(), lr=lr, weight_decay=1e-4)
+        sched = torch.optim.lr_scheduler.OneCycleLR(opt, max_lr=lr, total_steps=total, pct_start=0.15)
+        loss_fn = nn.CrossEntropyLoss(weight=torch.tensor(weights, dtype=torch.float32))
+        return cls(net, opt, sched, loss_fn, gen, rng, input_hw, batch_size, steps_per_epoch, total, progress)
+
+    def epoch(self, train: list[tuple[np.ndarray, np.ndarray]]) -> float:
+        """One pass over the training images in a seeded order; the sum of its batches' losses."""
+        self.net.train()
+        order = self.rng.permutation(len(train))
+        loss_sum = 0.0
+        for k in range(self.steps_per_epoch):
+            loss_sum += self._step(train, order[k * self.batch_size : (k + 1) * self.batch_size])
+        return loss_sum
+
+    def _step(self, train: list[tuple[np.ndarray, np.ndarray]], idx: np.ndarray) -> float:
+        """One optimisation step on augmented crops of the images ``idx``; its loss."""
+        input_hw = self.input_hw
+        crops = [_crop_resize(*train[i], input_hw, self.rng) for i in idx]
+        x = torch.from_numpy(np.stack([c[0] for c in crops])).permute(0, 3, 1, 2).float().div_(255.0)
+        y = torch.from_numpy(np.stack([c[1] for c in crops]).astype(np.int64))
+        x = _normalize(_color_jitter(x, self.gen))
+        logits = F.interpolate(self.net(x), size=input_hw, mode="bilinear", align_corners=False)
+        loss = self.loss_fn(logits, y)
+        self.opt.zero_grad(set_to_none=True)
+        loss.backward()
+        self.opt.step()
+        self.sched.step()
+        self.done += 1
+        if self.progress:
+            self.progress(self.done, self.total)
+        return float(loss.detach())
+
+
+def _training_meta(
+    data: list[Path], seed: int, epochs: int, batch_size: int, lr: float, val_fraction: float,
+    n_train: int, n_val: int, weights: np.ndarray,
+) -> dict[str, Any]:
+    """What every checkpoint of the run records of how it was trained."""
+    return {
+        "train": {
+            "seed": seed,
+            "epochs": epochs,
+            "batch_size": batch_size,
+            "lr": lr,
+            "val_fraction": val_fraction,
+            "data": [str(d) for d in data],
+            "train_files": n_train,
+            "val_files": n_val,
+            "class_weights": [round(float(w), 4) for w in weights],
+            "augment": "crop 80-100 %, h-flip, brightness ±20 %, contrast ±15 %, saturation ±10 %, hue ±0.02 turn",
+        }
+    }
+
+
+def _inference_ms(path: Path) -> float:
+    """Milliseconds the saved model takes on one 320×240 frame (after one warm-up), for the report."""
+    model = load_segmenter(path)
+    probe = np.zeros((240, 320, 3), dtype=np.uint8)
+    model(probe)
+    t0 = time.perf_counter()
+    for _ in range(5):
+        model(probe)
+    return (time.perf_counter() - t0) / 5 * 1000.0
+
+
 def train_segmenter(
     data: list[Path],
     out: Path,
@@ -499,86 +626,29 @@ def train_segmenter(
     Seeded and deterministic: the split by file, the initial weights, the crops, flips and colour jitter
     all follow ``seed``. Loss: cross-entropy with class weights ∝ 1/√(pixel frequency of the train split).
     """
-    if epochs < 1:
-        raise UsageError(f"epochs {epochs}: expected at least 1")
-    if batch_size < 1:
-        raise UsageError(f"batch_size {batch_size}: expected at least 1")
     out = Path(out)
-    if not force:  # a trained model is never replaced unasked
-        refuse_existing([out / "last.pt", out / "best.pt"], "--force replaces it")
-    input_hw = (int(input_hw[0]), int(input_hw[1]))
-    if min(input_hw) < 16:
-        raise UsageError(f"input_hw {input_hw}: expected at least 16×16 pixels")
-    pairs = find_pairs(data)
-    train_pairs, val_pairs = split_pairs(pairs, val_fraction, seed)
-    if not val_pairs:
-        val_pairs = train_pairs  # too few files to hold any out: report on the training files
-    train = [_load_pair(p) for p in train_pairs]
-    val = [_load_pair(p) for p in val_pairs]
-    counts = np.zeros(NUM_LABELS, dtype=np.int64)
-    for _, lb in train:
-        counts += np.bincount(lb.ravel(), minlength=NUM_LABELS)[:NUM_LABELS]
-    weights = class_weights(counts)
-
-    torch.manual_seed(seed)
-    gen = torch.Generator().manual_seed(seed)
-    rng = np.random.default_rng(seed)
-    net = SegNet(arch)
-    steps_per_epoch = math.ceil(len(train) / batch_size)
-    total = epochs * steps_per_epoch
-    opt = torch.optim.AdamW(net.parameters(), lr=lr, weight_decay=1e-4)
-    sched = torch.optim.lr_scheduler.OneCycleLR(opt, max_lr=lr, total_steps=total, pct_start=0.15)
-    loss_fn = nn.CrossEntropyLoss(weight=torch.tensor(weights, dtype=torch.float32))
-    meta = {
-        "train": {
-            "seed": seed,
-            "epochs": epochs,
-            "batch_size": batch_size,
-            "lr": lr,
-            "val_fraction": val_fraction,
-            "data": [str(d) for d in data],
-            "train_files": len(train),
-            "val_files": len(val_pairs),
-            "class_weights": [round(float(w), 4) for w in weights],
-            "augment": "crop 80-100 %, h-flip, brightness ±20 %, contrast ±15 %, saturation ±10 %, hue ±0.02 turn",
-        }
-    }
+    input_hw = _checked_output(out, force, epochs, batch_size, input_hw)
+    train, val = _training_split(data, val_fraction, seed)
+    weights = _train_class_weights(train)
+    run = _SegTraining.start(arch, weights, seed, lr, epochs, len(train), batch_size, input_hw, progress)
+    meta = _training_meta(data, seed, epochs, batch_size, lr, val_fraction, len(train), len(val), weights)
     history: list[dict[str, float]] = []
     best: tuple[float, int, SegMetrics] | None = None
     t_start = time.perf_counter()
-    done = 0
     for epoch in range(1, epochs + 1):
-        net.train()
-        order = rng.permutation(len(train))
-        loss_sum = 0.0
-        for k in range(steps_per_epoch):
-            idx = order[k * batch_size : (k + 1) * batch_size]
-            crops = [_crop_resize(*train[i], input_hw, rng) for i in idx]
-            x = torch.from_numpy(np.stack([c[0] for c in crops])).permute(0, 3, 1, 2).float().div_(255.0)
-            y = torch.from_numpy(np.stack([c[1] for c in crops]).astype(np.int64))
-            x = _normalize(_color_jitter(x, gen))
-            logits = F.interpolate(net(x), size=input_hw, mode="bilinear", align_corners=False)
-            loss = loss_fn(logits, y)
-            opt.zero_grad(set_to_none=True)
-            loss.backward()
-            opt.step()
-            sched.step()
-            loss_sum += float(loss.detach())
-            done += 1
-            if progress:
-                progress(done, total)
-        metrics = _evaluate_loaded(net, val, input_hw)
+        loss_sum = run.epoch(train)
+        metrics = _evaluate_loaded(run.net, val, input_hw)
         history.append(
             {
                 "epoch": epoch,
-                "loss": round(loss_sum / steps_per_epoch, 4),
+                "loss": round(loss_sum / run.steps_per_epoch, 4),
                 "val_miou": metrics.miou,
                 "val_pixel_accuracy": metrics.pixel_accuracy,
             }
         )
         score = -1.0 if math.isnan(metrics.miou) else metrics.miou
         extra = {**meta, "metrics": asdict(metrics), "history": list(history)}
-        ckpt = _checkpoint(net, arch, input_hw, epoch, extra)
+        ckpt = _checkpoint(run.net, arch, input_hw, epoch, extra)
         _save(ckpt, out / "last.pt")
         if best is None or score > best[0]:
             best = (score, epoch, metrics)
@@ -586,13 +656,7 @@ def train_segmenter(
     train_seconds = time.perf_counter() - t_start
     assert best is not None
     _, best_epoch, best_metrics = best
-    model = load_segmenter(out / "best.pt")
-    probe = np.zeros((240, 320, 3), dtype=np.uint8)
-    model(probe)
-    t0 = time.perf_counter()
-    for _ in range(5):
-        model(probe)
-    inference_ms = (time.perf_counter() - t0) / 5 * 1000.0
+    inference_ms = _inference_ms(out / "best.pt")
     return SegReport(
         iou=best_metrics.iou,
         miou=best_metrics.miou,
@@ -600,7 +664,7 @@ def train_segmenter(
         best_epoch=best_epoch,
         epochs=epochs,
         train_files=len(train),
-        val_files=len(val_pairs),
+        val_files=len(val),
         train_seconds=round(train_seconds, 2),
         seconds_per_epoch=round(train_seconds / epochs, 2),
         inference_ms=round(inference_ms, 2),

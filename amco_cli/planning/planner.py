@@ -24,7 +24,7 @@ import numpy as np
 
 from amco_cli.core.config import PlannerConfig
 from amco_cli.core.datatypes import Gait
-from amco_cli.mapping.costmaps import ground_fade
+from amco_cli.mapping.equations import ground_fade
 from amco_cli.mapping.ground_grid import GroundGrid
 
 ROBOT_RADIUS = 0.35  # m: a rollout point closer than this to an obstacle point collides

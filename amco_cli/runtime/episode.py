@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from amco_cli.core.backend import Backend, GroundTruth, Recorder
+from amco_cli.core.backend import Backend, GroundTruth, Recorder, ScenarioInfo
 from amco_cli.core.config import EpisodeConfig
 from amco_cli.core.datatypes import GAITS, Command, Observation
 from amco_cli.core.errors import EndOfLog, RobotError
@@ -83,6 +83,139 @@ def _nan(value: object) -> float:
     return math.nan if value is None else float(value)  # type: ignore[arg-type]
 
 
+@dataclass
+class _Loop:
+    """The state of one episode's control loop, kept outside the loop so that whatever raises inside it, the
+    record gathered so far, the last command and the last observation survive for the outputs."""
+
+    obs: Observation
+    t0: float
+    start: tuple[float, float]
+    hip_signals: list[str]
+    ground: GroundLog | None
+    command: Command = field(default_factory=Command.stop)
+    first: bool = True
+    last_t: float = 0.0
+    last_new_wall: float = 0.0
+    success: bool = False
+    failure: str | None = None
+    stale_stops: int = 0
+    ts: list[float] = field(default_factory=list)
+    xy: list[tuple[float, float]] = field(default_factory=list)
+    accel: list[np.ndarray] = field(default_factory=list)
+    hips: list[np.ndarray] = field(default_factory=list)
+    walked: list[str] = field(default_factory=list)  # the gait of the command the observation was walked with
+    steps: list[StepRecord] = field(default_factory=list)
+    frames: list[FrameRecord] = field(default_factory=list)
+
+
+def _goal_and_limit(
+    info: ScenarioInfo | None, goal: tuple[float, float] | None, time_limit_s: float | None
+) -> tuple[tuple[float, float], float]:
+    """The goal and the time limit of the episode: the caller's, else the backend's scenario's, else the default
+    limit (RobotError when no goal is known, since the episode could never succeed)."""
+    if goal is None:
+        goal = info.goal if info is not None else None
+        if goal is None:
+            raise RobotError("no goal: the backend's scenario has none; pass --goal X,Y")
+    goal = (float(goal[0]), float(goal[1]))
+    limit = time_limit_s or (info.time_limit_s if info is not None else None) or DEFAULT_TIME_LIMIT_S
+    return goal, limit
+
+
+def _record_step(loop: _Loop, backend: Backend, decision: Decision, walking: Command) -> None:
+    """Append one new observation and the navigator's decision on it to the record (trajectory, hips, IMU, the
+    gait walked, the ground truth and the mapped frame), as the metrics and the output files read them."""
+    obs, command, t0 = loop.obs, loop.command, loop.t0
+    loop.ts.append(obs.t)
+    loop.xy.append((obs.pose[0], obs.pose[1]))
+    loop.hips.append(observation_signals(obs, loop.hip_signals))
+    loop.walked.append((command if loop.first else walking).gait.value)
+    if loop.ground is not None:
+        loop.ground.add(backend.truth(), loop.walked[-1])  # type: ignore[attr-defined]
+    if obs.imu_accel is not None:
+        loop.accel.append(np.asarray(obs.imu_accel, dtype=float))
+    loop.steps.append(StepRecord(obs.t - t0, *map(float, obs.pose), command.v, command.omega,
+                                 command.gait.value, decision.xi))
+    if decision.new_frame and decision.maps is not None:
+        m = decision.maps
+        loop.frames.append(FrameRecord(
+            obs.t - t0, _nan(obs.rgb_t) - t0, decision.xi, command.gait.value, _nan(decision.s),
+            command.v, command.omega, "" if m.terrain_ahead is None else m.terrain_ahead.name.lower(),
+            _nan(obs.extra.get("recorded_v")), _nan(obs.extra.get("recorded_omega")),
+        ))
+
+
+def _drive(
+    loop: _Loop,
+    backend: Backend,
+    navigator: Navigator,
+    limits: EpisodeConfig,
+    goal: tuple[float, float],
+    limit: float,
+    on_step: Callable[[Observation, Decision], None] | None,
+    recorder: Recorder | None,
+) -> None:
+    """Observe, decide and step until the goal is reached, the backend ends the episode or the time is up (the
+    watchdog stopping the robot while observations stop arriving), leaving how it ended in ``loop``."""
+    while True:
+        now = time.monotonic()
+        new = loop.first or loop.obs.t > loop.last_t
+        if new:
+            loop.last_t, loop.last_new_wall = loop.obs.t, now
+            walking = loop.command
+            decision = navigator.act(loop.obs, goal)
+            loop.command = decision.command
+            _record_step(loop, backend, decision, walking)
+            if on_step is not None:
+                on_step(loop.obs, decision)
+            if recorder is not None:
+                recorder.write(loop.obs, loop.command)
+            if decision.distance_to_goal < limits.goal_tolerance_m:
+                loop.success = True
+                break
+        elif now - loop.last_new_wall > limits.stale_observation_s:
+            if loop.command.v != 0.0 or loop.command.omega != 0.0:
+                loop.stale_stops += 1
+            loop.command = Command.stop(loop.command.gait)
+        loop.first = False
+        if (why := backend.termination()) is not None:
+            loop.failure = why
+            break
+        if loop.obs.t - loop.t0 >= limit:
+            loop.failure = "timeout"
+            break
+        loop.obs = backend.step(loop.command)  # type: ignore[attr-defined]
+
+
+def _metrics(loop: _Loop, model: EllipseModel, goal: tuple[float, float]) -> tuple[Episode, dict[str, object]]:
+    """The episode as the metrics of §V-C read it, and those metrics; an episode that observed nothing counts
+    one sample of its start, so the record stays well-formed."""
+    ts, xy, hips, walked = loop.ts, loop.xy, loop.hips, loop.walked
+    if not ts:  # nothing observed: one sample of the start keeps the record well-formed
+        ts, xy, hips, walked = [loop.t0], [loop.start], [observation_signals(loop.obs, loop.hip_signals)], []
+    accel = loop.accel
+    ep = Episode(
+        t=np.asarray(ts),
+        xy=np.asarray(xy, dtype=float),
+        imu_accel=np.asarray(accel) if len(accel) == len(ts) and accel else None,
+        hip=np.asarray(hips),
+        start=loop.start,
+        goal=goal,
+        success=loop.success,
+        failure=loop.failure,
+        gait=np.asarray(walked) if len(walked) == len(ts) else None,
+    )
+    ref = model.hip_reference or {}
+    ref_min = np.asarray(ref.get("min", [-np.inf] * len(loop.hip_signals)), dtype=float)
+    ref_max = np.asarray(ref.get("max", [np.inf] * len(loop.hip_signals)), dtype=float)
+    gait_ranges = {g.value: r for g in GAITS if (r := model.hip_range(g)) is not None}
+    metrics = episode_metrics(ep, ref_min, ref_max, gait_ranges)
+    metrics["final_distance_m"] = math.hypot(goal[0] - xy[-1][0], goal[1] - xy[-1][1])
+    metrics["stale_stops"] = loop.stale_stops
+    return ep, metrics
+
+
 def run_episode(
     backend: Backend,
     navigator: Navigator,
@@ -100,109 +233,31 @@ def run_episode(
     wall0, cpu0 = time.monotonic(), time.process_time()
     # a method without vision reads no images: the simulator need not render them (unless they are recorded)
     obs = backend.reset(scenario, seed, {"camera": bool(navigator.vision or recorder is not None)})
-    info = backend.scenario_info()
-    if goal is None:
-        goal = info.goal if info is not None else None
-        if goal is None:
-            raise RobotError("no goal: the backend's scenario has none; pass --goal X,Y")
-    goal = (float(goal[0]), float(goal[1]))
-    limit = time_limit_s or (info.time_limit_s if info is not None else None) or DEFAULT_TIME_LIMIT_S
+    goal, limit = _goal_and_limit(backend.scenario_info(), goal, time_limit_s)
     hips_default = [f"joint_position.{leg}.hx" for leg in ("fl", "fr", "hl", "hr")]
     hip_signals = (model.hip_reference or {}).get("signals") or hips_default
-    t0 = obs.t
-    start = (float(obs.pose[0]), float(obs.pose[1]))
-    ts: list[float] = []
-    xy: list[tuple[float, float]] = []
-    accel: list[np.ndarray] = []
-    hips: list[np.ndarray] = []
-    walked: list[str] = []  # the gait of the command the observation was walked with
-    steps: list[StepRecord] = []
-    frames: list[FrameRecord] = []
-    success, failure, error, exc_out = False, None, None, None
-    stale_stops = 0
-    last_t, last_new_wall = obs.t, time.monotonic()
-    command = Command.stop()
-    first = True
-    ground = GroundLog(backend.period_s) if isinstance(backend, GroundTruth) else None
+    loop = _Loop(obs, obs.t, (float(obs.pose[0]), float(obs.pose[1])), hip_signals,
+                 GroundLog(backend.period_s) if isinstance(backend, GroundTruth) else None)
+    loop.last_t, loop.last_new_wall = obs.t, time.monotonic()
+    error, exc_out = None, None
     try:
-        while True:
-            now = time.monotonic()
-            new = first or obs.t > last_t
-            if new:
-                last_t, last_new_wall = obs.t, now
-                walking = command
-                decision = navigator.act(obs, goal)
-                command = decision.command
-                ts.append(obs.t)
-                xy.append((obs.pose[0], obs.pose[1]))
-                hips.append(observation_signals(obs, hip_signals))
-                walked.append((command if first else walking).gait.value)
-                if ground is not None:
-                    ground.add(backend.truth(), walked[-1])  # type: ignore[attr-defined]
-                if obs.imu_accel is not None:
-                    accel.append(np.asarray(obs.imu_accel, dtype=float))
-                steps.append(StepRecord(obs.t - t0, *map(float, obs.pose), command.v, command.omega,
-                                        command.gait.value, decision.xi))
-                if decision.new_frame and decision.maps is not None:
-                    m = decision.maps
-                    frames.append(FrameRecord(
-                        obs.t - t0, _nan(obs.rgb_t) - t0, decision.xi, command.gait.value, _nan(decision.s),
-                        command.v, command.omega, "" if m.terrain_ahead is None else m.terrain_ahead.name.lower(),
-                        _nan(obs.extra.get("recorded_v")), _nan(obs.extra.get("recorded_omega")),
-                    ))
-                if on_step is not None:
-                    on_step(obs, decision)
-                if recorder is not None:
-                    recorder.write(obs, command)
-                if decision.distance_to_goal < limits.goal_tolerance_m:
-                    success = True
-                    break
-            elif now - last_new_wall > limits.stale_observation_s:
-                if command.v != 0.0 or command.omega != 0.0:
-                    stale_stops += 1
-                command = Command.stop(command.gait)
-            first = False
-            if (why := backend.termination()) is not None:
-                failure = why
-                break
-            if obs.t - t0 >= limit:
-                failure = "timeout"
-                break
-            obs = backend.step(command)  # type: ignore[attr-defined]
+        _drive(loop, backend, navigator, limits, goal, limit, on_step, recorder)
     except EndOfLog:
-        failure = "log_end"
+        loop.failure = "log_end"
     except RobotError as exc:
-        failure, error, exc_out = "robot_error", str(exc), exc
+        loop.failure, error, exc_out = "robot_error", str(exc), exc
     except KeyboardInterrupt as exc:
-        failure, error, exc_out = "interrupted", "interrupted by the user", exc
+        loop.failure, error, exc_out = "interrupted", "interrupted by the user", exc
     except Exception as exc:  # recorded, then re-raised by the caller after the outputs are written
-        failure, error, exc_out = "error", f"{type(exc).__name__}: {exc}", exc
+        loop.failure, error, exc_out = "error", f"{type(exc).__name__}: {exc}", exc
     if exc_out is not None and not isinstance(exc_out, RobotError):
         try:  # leave a simulator or robot standing still
-            backend.step(Command.stop(command.gait))  # type: ignore[attr-defined]
+            backend.step(Command.stop(loop.command.gait))  # type: ignore[attr-defined]
         except BaseException:  # the original error is what matters
             pass
-    if not ts:  # nothing observed: one sample of the start keeps the record well-formed
-        ts, xy, hips, walked = [t0], [start], [observation_signals(obs, hip_signals)], []
-    ep = Episode(
-        t=np.asarray(ts),
-        xy=np.asarray(xy, dtype=float),
-        imu_accel=np.asarray(accel) if len(accel) == len(ts) and accel else None,
-        hip=np.asarray(hips),
-        start=start,
-        goal=goal,
-        success=success,
-        failure=failure,
-        gait=np.asarray(walked) if len(walked) == len(ts) else None,
-    )
-    ref = model.hip_reference or {}
-    ref_min = np.asarray(ref.get("min", [-np.inf] * len(hip_signals)), dtype=float)
-    ref_max = np.asarray(ref.get("max", [np.inf] * len(hip_signals)), dtype=float)
-    gait_ranges = {g.value: r for g in GAITS if (r := model.hip_range(g)) is not None}
-    metrics = episode_metrics(ep, ref_min, ref_max, gait_ranges)
-    metrics["final_distance_m"] = math.hypot(goal[0] - xy[-1][0], goal[1] - xy[-1][1])
-    metrics["stale_stops"] = stale_stops
-    return EpisodeResult(goal, start, success, failure, error, steps, frames, metrics,
-                         time.monotonic() - wall0, stale_stops,
+    ep, metrics = _metrics(loop, model, goal)
+    ground = loop.ground
+    return EpisodeResult(goal, loop.start, loop.success, loop.failure, error, loop.steps, loop.frames, metrics,
+                         time.monotonic() - wall0, loop.stale_stops,
                          ground.summary(ep.imu_accel, ep.xy) if ground else None, exc_out,
                          time.process_time() - cpu0)

@@ -24,10 +24,19 @@ from amco_cli.core.resources import resource
 from amco_cli.core.terrain import Label
 from amco_cli.perception.camera import PinholeCamera
 
+from .limits import LIMITS
 from .locomotion import BODY_HEIGHT, GaitController
 from .quiet import quiet_c_output
 from .robot import TOE_RADIUS, A1Robot, RobotState, configure_physics
-from .scenario import Scenario, load_library, load_scenario, load_soils, parse_scenario, single_terrain
+from .scenario import (
+    Scenario,
+    load_library,
+    load_scenario,
+    load_soils,
+    look_colors,
+    parse_scenario,
+    single_terrain,
+)
 from .sensors import (
     DEFAULT_RENDERER,
     GRAVITY,
@@ -142,18 +151,7 @@ class PybulletBackend(BackendBase):
         rendering is most of a step's cost, and the camera draws nothing from the physics or its RNG).
         """
         self._render = bool((options or {}).get("camera", True))
-        scenario = "flat" if scenario is None else scenario
-        if isinstance(scenario, str) and scenario.startswith("terrain:"):
-            material = scenario.split(":", 1)[1]
-            if material not in self.library:
-                known = ", ".join(self.library)
-                raise UsageError(f"unknown terrain {material!r} (terrain library: {known})")
-            scenario = parse_scenario(single_terrain(material), scenario, self.library)
-        elif isinstance(scenario, str):
-            scenario = load_scenario(scenario, self.library)
-        elif isinstance(scenario, dict):
-            scenario = parse_scenario(scenario, "scenario", self.library)
-        self.scenario = scenario
+        self.scenario = scenario = self._resolve(scenario)
         if self.world is not None:
             self.world.close()
         cid = self.client
@@ -213,12 +211,25 @@ class PybulletBackend(BackendBase):
         self.t = 0.0
         return self._observe(st)
 
+    def _resolve(self, scenario: str | Scenario | dict | None) -> Scenario:
+        """A scenario from a name, a path, a mapping or ``terrain:NAME`` (reset's argument)."""
+        scenario = "flat" if scenario is None else scenario
+        if isinstance(scenario, str) and scenario.startswith("terrain:"):
+            material = scenario.split(":", 1)[1]
+            if material not in self.library:
+                known = ", ".join(self.library)
+                raise UsageError(f"unknown terrain {material!r} (terrain library: {known})")
+            return parse_scenario(single_terrain(material), scenario, self.library)
+        if isinstance(scenario, str):
+            return load_scenario(scenario, self.library)
+        if isinstance(scenario, dict):
+            return parse_scenario(scenario, "scenario", self.library)
+        return scenario
+
     def step(self, command: Command) -> Observation:
         """Apply ``command`` for one step period (1/step_hz) of physics, then observe."""
         if self.robot is None:
             raise UsageError("call reset() before step()")
-        from . import LIMITS
-
         command = LIMITS.clip(command)  # the hard limits hold whatever the planner was configured to
         self.command = command
         gait = Gait(command.gait).value
@@ -375,8 +386,6 @@ class PybulletBackend(BackendBase):
 
     def scenario_info(self) -> ScenarioInfo | None:
         """The goal, time limit and layout of the scenario of the last reset."""
-        from . import look_colors
-
         sc = self.scenario
         return None if sc is None else ScenarioInfo(sc.name, sc.goal, sc.time_limit_s, sc, look_colors(self.library))
 

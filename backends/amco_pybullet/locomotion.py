@@ -41,6 +41,7 @@ clock, advanced by ``control_dt`` per call, which keeps it deterministic.
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass, field
 from typing import ClassVar
 
 import numpy as np
@@ -75,6 +76,38 @@ _TWO_PI = 2.0 * math.pi
 
 def _clip(x: float, lo: float, hi: float) -> float:
     return lo if x < lo else hi if x > hi else x
+
+
+@dataclass(slots=True)
+class _StepVars:
+    """What one control step's sections (:meth:`GaitController.torques`) hand on to the next: made once with the
+    controller and overwritten every step, so splitting the step into methods adds no allocation to it."""
+
+    r20: float = 0.0  # third row of the trunk's rotation matrix (gravity in the trunk frame)
+    r21: float = 0.0
+    r22: float = 1.0
+    roll: float = 0.0
+    pitch: float = 0.0
+    vel_filter: float = 0.0  # the velocity filter's gain this step, dt / (VEL_FILTER_TAU + dt)
+    crawl_w: float = 0.0  # how far the duty is into the crawl's (0 trot or amble, 1 crawl)
+    h_ref: float = 0.0  # trunk height to hold
+    vsx: float = 0.0  # stride velocity: forward, lateral, yaw
+    vsy: float = 0.0
+    ws: float = 0.0
+    half: float = 0.0  # half a stance's duration (s)
+    rx: float = 0.0  # Raibert foothold offsets
+    ry: float = 0.0
+    c_roll: float = 0.0  # attitude terms of the stance legs' lengths
+    c_pitch: float = 0.0
+    z0: float = 0.0  # foot height target below the trunk
+    targets: list = field(default_factory=list)  # per leg (x, y, dz, feed-forward weight), trunk frame
+    load_w: list = field(default_factory=list)  # per leg load weight of the stance force distribution
+    csum: float = 0.0  # stance centroid weights: sum, and the weighted x and y sums
+    cx: float = 0.0
+    cy: float = 0.0
+    legs: list = field(default_factory=list)  # per leg IK results (lx, ly, lz, zp, hip, thigh + knee, weight)
+    q_des: list = field(default_factory=list)  # joint set points (12,)
+    wsum: float = 0.0  # sum of the stance legs' feed-forward weights
 
 
 class GaitController:
@@ -166,6 +199,7 @@ class GaitController:
 
     def __init__(self, control_dt: float = 1 / 500):
         self.dt = float(control_dt)
+        self._sv = _StepVars()
         self.reset()
 
     def reset(self) -> None:
@@ -319,10 +353,20 @@ class GaitController:
         prm = GAIT_PARAMS.get(gait)
         if prm is None:
             raise ValueError(f"unknown gait {gait!r}; expected one of {GAITS}")
+        self._sense(state)
+        self._ramp_commands(v_cmd, omega_cmd)
+        self._blend_gait(gait, prm)
+        self._stride(v_cmd, omega_cmd)
+        self._height_and_attitude(state)
+        self._foot_targets()
+        self._trunk_shift()
+        self._leg_ik()
+        return self._joint_torques(state)
+
+    def _sense(self, state: RobotState) -> None:
+        """Attitude from the quaternion (ZYX Euler), and the filtered velocities and body rates in the heading frame."""
         dt = self.dt
         sin, cos, atan2 = math.sin, math.cos, math.atan2
-
-        # --- attitude from the quaternion (ZYX Euler) and velocities in the heading frame
         x, y, z, w = state.base_quat.tolist()
         r20 = 2.0 * (x * z - y * w)
         r21 = 2.0 * (y * z + x * w)
@@ -342,12 +386,23 @@ class GaitController:
         rate_f = self.rate_f
         rate_f[0] += b * (cy * awx + sy * awy - rate_f[0])
         rate_f[1] += b * (-sy * awx + cy * awy - rate_f[1])
+        sv = self._sv
+        sv.r20 = r20
+        sv.r21 = r21
+        sv.r22 = r22
+        sv.roll = roll
+        sv.pitch = pitch
+        sv.vel_filter = a
 
-        # --- command ramps
+    def _ramp_commands(self, v_cmd: float, omega_cmd: float) -> None:
+        """Ramp the speed and yaw-rate references towards the command at the controller's accelerations."""
+        dt = self.dt
         self.v_ref += _clip(v_cmd - self.v_ref, -self.ACCEL * dt, self.ACCEL * dt)
         self.w_ref += _clip(omega_cmd - self.w_ref, -self.ALPHA_ACCEL * dt, self.ALPHA_ACCEL * dt)
 
-        # --- gait parameters (blended)
+    def _blend_gait(self, gait: str, prm: dict[str, float]) -> None:
+        """Rate-limit frequency, duty and swing height towards ``gait``'s, and advance the master clock."""
+        dt = self.dt
         if not self.gait:
             self._start_gait(gait)
         self.gait = gait
@@ -357,12 +412,16 @@ class GaitController:
         self.lift += _clip(prm["lift"] - self.lift, -self.LIFT_RATE * dt, self.LIFT_RATE * dt)
         freq, duty = self.freq, self.duty
         crawl_w = _clip((duty - self.SHIFT_DUTY[0]) / (self.SHIFT_DUTY[1] - self.SHIFT_DUTY[0]), 0.0, 1.0)
-        h_ref = BODY_HEIGHT - self.CRAWL_DROP * crawl_w
-        self.clock = clock = (self.clock + freq * dt) % 1.0
-        offsets = _LIFTOFF_LISTS[gait]
+        sv = self._sv
+        sv.crawl_w = crawl_w
+        sv.h_ref = BODY_HEIGHT - self.CRAWL_DROP * crawl_w
+        self.clock = (self.clock + freq * dt) % 1.0
 
-        # --- speed, lateral and yaw loops -> stride velocity (on the velocity less the crawl's body sway)
-        shv = self.shift_v
+    def _stride(self, v_cmd: float, omega_cmd: float) -> None:
+        """Speed, lateral and yaw loops -> stride velocity (on the velocity less the crawl's body sway), bounded by
+        the leg's reach, and the Raibert foothold offsets."""
+        dt = self.dt
+        v_f, shv = self.v_f, self.shift_v
         vfx, vfy = v_f[0] - shv[0], v_f[1] - shv[1]
         ev = self.v_ref - vfx
         ew = self.w_ref - self.w_f
@@ -374,16 +433,26 @@ class GaitController:
         vsx = self.v_ref + self.K_SPEED_P * ev + self.i_v[0]
         vsy = self.i_v[1]
         ws = self.w_ref + self.K_YAW_P * ew + self.i_w
-        half = 0.5 * duty / freq
+        half = 0.5 * self.duty / self.freq
         # the leg's reach bounds the stride: |vsx|·half ≤ STRIDE_REACH, and the speed integral stops at that bound
         vs_max = self.STRIDE_REACH / half
         lim = _clip(vsx, -vs_max, vs_max)
         self.i_v[0] += lim - vsx
         self.stride_v = vsx = lim
-        rx = half * vsx + self.K_RAIBERT * (vfx - self.v_ref)  # Raibert foothold offsets
-        ry = (half + self.K_RAIBERT_Y) * vfy
+        sv = self._sv
+        sv.vsx = vsx
+        sv.vsy = vsy
+        sv.ws = ws
+        sv.half = half
+        sv.rx = half * vsx + self.K_RAIBERT * (vfx - self.v_ref)  # Raibert foothold offsets
+        sv.ry = (half + self.K_RAIBERT_Y) * vfy
 
-        # --- height hold: trunk above the planned-stance feet that touch the ground
+    def _height_and_attitude(self, state: RobotState) -> None:
+        """Height hold (trunk above the planned-stance feet that touch the ground, each foot's sinkage tracked) and
+        the attitude feedback that sets the stance legs' lengths."""
+        dt = self.dt
+        sv = self._sv
+        h_ref = sv.h_ref
         contact = state.foot_contact.tolist()
         foot_z = state.foot_pos[:, 2].tolist()
         n, hs = 0, 0.0
@@ -403,23 +472,28 @@ class GaitController:
                 self.i_h + self.K_HEIGHT_I * (h_ref - self.h_meas) * dt, -self.HEIGHT_I_MAX, self.HEIGHT_I_MAX
             )
         # attitude feedback -> stance leg lengths
+        roll, pitch, rate_f = sv.roll, sv.pitch, self.rate_f
         if self.K_ATT_I:
             self.i_att[0] = _clip(self.i_att[0] + self.K_ATT_I * roll * dt, -self.ATT_I_MAX, self.ATT_I_MAX)
             self.i_att[1] = _clip(self.i_att[1] + self.K_ATT_I * pitch * dt, -self.ATT_I_MAX, self.ATT_I_MAX)
-        k_att = self.K_ATT_P + self.K_ATT_P_STATIC * crawl_w
-        c_roll = k_att * roll + self.i_att[0] + self.K_ATT_D * rate_f[0]
-        c_pitch = k_att * pitch + self.i_att[1] + self.K_ATT_D * rate_f[1]
-        z0 = -(h_ref + self.i_h)
-        lift = self.lift
+        k_att = self.K_ATT_P + self.K_ATT_P_STATIC * sv.crawl_w
+        sv.c_roll = k_att * roll + self.i_att[0] + self.K_ATT_D * rate_f[0]
+        sv.c_pitch = k_att * pitch + self.i_att[1] + self.K_ATT_D * rate_f[1]
+        sv.z0 = -(h_ref + self.i_h)
 
-        # --- per leg: phase, foot target, IK
+    def _foot_targets(self) -> None:
+        """Per leg: advance the phase (lift-off, touch-down), place the foot (swing cycloid or stance stride) and
+        weigh it for the feed-forward, the load distribution and the support centroid."""
+        dt = self.dt
+        sin, cos = math.sin, math.cos
+        sv = self._sv
+        rx, ry = sv.rx, sv.ry
+        ws, half = sv.ws, sv.half
+        vsx, vsy = sv.vsx, sv.vsy
+        clock, offsets = self.clock, _LIFTOFF_LISTS[self.gait]
+        duty, lift = self.duty, self.lift
         phase, swing, swing_len, feet, lift_xy = self.phase, self.swing, self.swing_len, self.feet, self.lift_xy
-        sync, fdt = self.SYNC_RATE, freq * dt
-        l1, l2 = THIGH_LENGTH, CALF_LENGTH
-        k_ik = 1.0 / (2.0 * l1 * l2)
-        q_des = [0.0] * 12
-        legs = [None] * 4
-        wsum = 0.0
+        sync, fdt = self.SYNC_RATE, self.freq * dt
         inv_ramp = 1.0 / self.FF_RAMP
         inv_in, inv_out = 1.0 / self.SHIFT_IN, 1.0 / self.SHIFT_OUT
         csum = cx = cy_ = 0.0
@@ -475,30 +549,57 @@ class GaitController:
                 cx += ws_i * fx
                 cy_ += ws_i * fy
         self.sync_err = e_max
-        # --- crawl: trunk over the support triangle of the three feet that stay down while the next leg swings
-        sh = self.shift
+        sv.targets = targets
+        sv.load_w = load_w
+        sv.csum = csum
+        sv.cx = cx
+        sv.cy = cy_
+
+    def _trunk_shift(self) -> None:
+        """Crawl: move the trunk over the support triangle of the three feet that stay down while the next leg
+        swings (the phase-locked sway, the support target or the stance centroid), and filter its rate."""
+        dt = self.dt
+        sv = self._sv
+        crawl_w = sv.crawl_w
+        sh, shv = self.shift, self.shift_v
         c_sh = dt / (self.SHIFT_TAU + dt)
         self.sway_acc = (0.0, 0.0)
         if crawl_w <= 0.0:
             tx = ty = 0.0
         elif self.SWAY_Y > 0.0 or self.SWAY_X > 0.0:
-            tx, ty = self._sway(phase, duty, freq, crawl_w)
+            tx, ty = self._sway(self.phase, self.duty, self.freq, crawl_w)
             c_sh = 1.0
         elif self.SUPPORT_MARGIN > 0.0:
-            tx, ty = self._support_target(phase, swing, swing_len, targets)
+            tx, ty = self._support_target(self.phase, self.swing, self.swing_len, sv.targets)
             tx *= crawl_w
             ty *= crawl_w
         else:  # the former lateral-only sway: a fraction of the weighted centroid of the stance feet
+            csum = sv.csum
             k_sh = self.K_SHIFT * crawl_w
-            tx = k_sh * self.K_SHIFT_X * cx / csum if csum > 0.0 else sh[0]
-            ty = k_sh * cy_ / csum if csum > 0.0 else sh[1]
+            tx = k_sh * self.K_SHIFT_X * sv.cx / csum if csum > 0.0 else sh[0]
+            ty = k_sh * sv.cy / csum if csum > 0.0 else sh[1]
         dx = c_sh * (tx - sh[0])
         dy = c_sh * (ty - sh[1])
         sh[0] += dx
         sh[1] += dy
+        a = sv.vel_filter
         shv[0] += a * (dx / dt - shv[0])
         shv[1] += a * (dy / dt - shv[1])
+
+    def _leg_ik(self) -> None:
+        """Analytic leg IK of every foot target (relative to the shifted trunk, leg lengths set by the height and
+        attitude terms) to the joints' set points."""
+        sin, atan2 = math.sin, math.atan2
+        sv = self._sv
+        targets = sv.targets
+        z0, c_roll, c_pitch = sv.z0, sv.c_roll, sv.c_pitch
+        sh = self.shift
         shx, shy = sh[0] + self.COM_X, sh[1]
+        l1, l2 = THIGH_LENGTH, CALF_LENGTH
+        k_ik = 1.0 / (2.0 * l1 * l2)
+        q_des = [0.0] * 12
+        legs = [None] * 4
+        wsum = 0.0
         for i in range(4):
             fx, fy, dz, wgt = targets[i]
             nx, ny = _NOM[i]
@@ -517,8 +618,18 @@ class GaitController:
             q_des[3 * i + 2] = kn
             legs[i] = (lx, ly, lz, zp, hx, hy + kn, wgt)
             wsum += wgt
+        sv.q_des = q_des
+        sv.legs = legs
+        sv.wsum = wsum
 
-        # --- joint PD + gravity feed-forward on the stance legs: tau = J^T F, F = foot force on the ground
+    def _joint_torques(self, state: RobotState) -> np.ndarray:
+        """Joint PD plus the gravity feed-forward on the stance legs, tau = J^T F with F the foot's force on the
+        ground (from the stance force distribution, or the load weights)."""
+        sin, cos = math.sin, math.cos
+        sv = self._sv
+        q_des, legs, wsum = sv.q_des, sv.legs, sv.wsum
+        r20, r21, r22 = sv.r20, sv.r21, sv.r22
+        l2, swing = CALF_LENGTH, self.swing
         self.q_des[:] = q_des
         q = state.q.tolist()
         dq = state.dq.tolist()
@@ -528,7 +639,7 @@ class GaitController:
         if self.FORCE_DIST:  # Σf = W; the sway's inertial force moves the centre of pressure by −(h/g)·a
             mh = self.MASS * self.SWAY_H
             ff = self._stance_forces(
-                targets, load_w, self.FF_GAIN * self.MASS * 9.81, -mh * self.sway_acc[1], -mh * self.sway_acc[0]
+                sv.targets, sv.load_w, self.FF_GAIN * self.MASS * 9.81, -mh * self.sway_acc[1], -mh * self.sway_acc[0]
             )
         kps, kds, kpw, kdw = self.KP_STANCE, self.KD_STANCE, self.KP_SWING, self.KD_SWING
         for i in range(4):

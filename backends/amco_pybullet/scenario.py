@@ -590,3 +590,8 @@ def single_terrain(material: str, length: float = 60.0, width: float = 6.0) -> d
 def with_overrides(physics: Physics, overrides: dict[str, float | None]) -> Physics:
     """Physics with a patch's overrides applied."""
     return replace(physics, **overrides)
+
+
+def look_colors(library: dict) -> dict[str, tuple[int, int, int]]:
+    """Each material's base texture colour (sRGB), so figures colour a patch as the camera sees it."""
+    return {name: tuple(int(c) for c in m.look.color) for name, m in library.items()}

@@ -159,7 +159,7 @@ class FootSoil:
     def step_rows(self, pos: list, vel: list, prm: list) -> tuple[list, list]:
         """:meth:`step` on plain rows: ``pos``, ``vel`` one (x, y, z) per toe, ``prm`` one parameter row per toe;
         returns one (fx, fy, fz) per toe for the toes and for the lower legs."""
-        n, b, area = self.n, self.b, self.area
+        n = self.n
         if not any(r[SOFT] or r[DRAG] or r[SNAG] for r in prm):  # rigid ground under every toe: nothing to do
             if any(self._loaded) or any(self._sinkage):
                 self._loaded = [False] * n
@@ -167,103 +167,95 @@ class FootSoil:
                 self._sinkage = [0.0] * n
                 self._soft = [False] * n
             return self._zero, self._zero
-        bb = b * b
-        footprints = self.footprints
-        s_max_l, f_el_l, s_prev_l, peak_l = self._s_max, self._f_el, self._s_prev, self._peak
-        print_l, shear_l, prev_l, loaded_l = self._print_xy, self._shear, self._prev_xy, self._loaded
-        toe_out, leg_out = [None] * n, [None] * n
-        s_max_n, f_el_n, peak_n = [0.0] * n, [0.0] * n, [0.0] * n
-        print_n, shear_n, loaded_n = [None] * n, [None] * n, [False] * n
-        sink_n, normal_n, soft_n = [0.0] * n, [0.0] * n, [False] * n
-        for i in range(n):
-            r = prm[i]
-            x, y, z = pos[i]
-            vx, vy, vz = vel[i]
-            soft = r[SOFT] > 0.0
-            zb = z - b  # toe bottom; every soil surface is at z = 0
-            s = -zb
-            loaded = loaded_l[i]
-            s_max, f_el0, peak = s_max_l[i], f_el_l[i], peak_l[i]
-            px, py = print_l[i]
-            # new footprint: an unloaded toe that moved more than b sideways (or left soft ground)
-            dpx, dpy = x - px, y - py
-            if not loaded and (dpx * dpx + dpy * dpy > bb or not soft):
-                if peak > 0.0:  # a footprint ends: keep its peak load and deepest sinkage
-                    footprints.append((peak, s_max))
-                peak = s_max = f_el0 = 0.0
-                px, py = x, y
-            # elastic-plastic return mapping: an elastic trial F + K_e·dz, capped by Bekker's virgin curve F_v(z),
-            # so loading follows Bekker, unloading and reloading the elastic line, and a foot in a new footprint
-            # below the surface (a trench) is pressed only when it moves down
-            zl, ex = r[SLIN], r[N]
-            sp = s if s >= 0.0 else 0.0
-            f_v = (r[KEQ] * area) * (sp**ex if sp > zl else zl**ex * sp / zl)
-            inside = soft and s > 0.0
-            sp0 = s_prev_l[i]
-            trial = f_el0 + K_ELASTIC * (sp - (sp0 if sp0 >= 0.0 else 0.0))
-            f_el = trial if trial <= f_v else f_v
-            f_el = (f_el if f_el >= 0.0 else 0.0) * inside
-            f_el_n[i] = f_el
-            s_max_n[i] = (s_max if s_max >= s else s) if inside else s_max
-            fd = f_el - DAMPING * vz
-            fn = (fd if fd >= 0.0 else 0.0) * (f_el > 0.0)
-            contact = fn > 0.0
-            peak_n[i] = peak if peak >= fn else fn
-            print_n[i] = (x, y) if contact else (px, py)  # a loaded foot that slides drags its footprint along
-            # Janosi-Hanamoto shear, incremental: dS = (τ_max·A − |S|)/K · dx while the shear grows (exactly
-            # τ = τ_max·(1 − exp(−j/K)) for a monotonic displacement j), a stiff elastic line when it reverses,
-            # |S| ≤ τ_max·A (beyond that the soil fails and the foot slips)
-            tau_a = r[C] * area + fn * r[TANPHI]
-            was = contact and loaded
-            qx, qy = prev_l[i]
-            dx, dy = (x - qx) * was, (y - qy) * was
-            hx, hy = shear_l[i]
-            hx, hy = hx * was, hy * was
-            smag = math.sqrt(hx * hx + hy * hy)
-            if dx * hx + dy * hy >= 0.0:
-                gap = tau_a - smag
-                k_t = (gap if gap >= 0.0 else 0.0) / r[K]
-            else:
-                k_t = K_SHEAR_ELASTIC
-            hx, hy = hx + k_t * dx, hy + k_t * dy
-            smag = math.sqrt(hx * hx + hy * hy)
-            lim = tau_a / (smag if smag >= 1e-9 else 1e-9)
-            cap = (1.0 if 1.0 <= lim else lim) * contact
-            hx, hy = hx * cap, hy * cap
-            shear_n[i] = (hx, hy)
-            damp = SHEAR_DAMPING * contact
-            tx, ty = -hx - damp * vx, -hy - damp * vy
-            # snag: a foot not carried by the soil, swinging below the stem tops
-            h, snag = r[DRAG_H], r[SNAG]
-            if not contact and snag > 0.0 and zb < h:
-                zp = zb if zb >= 0.0 else 0.0
-                frac = 1.0 - zp / (h if h >= 1e-6 else 1e-6)
-                frac = frac if frac >= 0.0 else 0.0
-                frac = frac if frac <= 1.0 else 1.0
-                speed = math.sqrt(vx * vx + vy * vy)
-                g = snag * frac * 1.0 / (speed + SNAG_V0)
-                tx, ty = tx - g * vx, ty - g * vy
-            toe_out[i] = (tx, ty, fn)
-            # drag of stems, water or mud on the lower leg, by how deep the leg is inside it
-            drag = r[DRAG]
-            if drag:
-                depth = h - zb
-                depth = depth if depth >= 0.0 else 0.0
-                depth = depth if depth <= LEG_IN_CANOPY_MAX else LEG_IN_CANOPY_MAX
-                k_d = drag * depth
-                leg_out[i] = (-k_d * vx, -k_d * vy, 0.0)
-            else:
-                leg_out[i] = (0.0, 0.0, 0.0)
-            loaded_n[i] = contact
-            normal_n[i] = fn
-            soft_n[i] = soft
-            sink_n[i] = sp * soft
-        self._s_max, self._f_el, self._peak = s_max_n, f_el_n, peak_n
+        rows = [self._toe(i, prm[i], pos[i], vel[i]) for i in range(n)]
+        (toe_out, leg_out, self._s_max, self._f_el, self._peak, self._print_xy, self._shear, self._loaded,
+         self._normal, self._soft, self._sinkage) = (list(c) for c in zip(*rows, strict=True))
+        b = self.b
         self._s_prev = [-(pos[i][2] - b) for i in range(n)]
-        self._print_xy, self._shear = print_n, shear_n
         self._prev_xy = [(pos[i][0], pos[i][1]) for i in range(n)]
-        self._loaded, self._normal, self._soft, self._sinkage = loaded_n, normal_n, soft_n, sink_n
         return toe_out, leg_out
+
+    def _toe(self, i: int, r: list, p: tuple, v: tuple) -> tuple:
+        """One toe's step: (toe force, leg force, and its new s_max, f_el, peak, print, shear, loaded, normal,
+        soft, sinkage), from its row ``r``, position ``p`` and velocity ``v``."""
+        b, area = self.b, self.area
+        x, y, z = p
+        vx, vy, vz = v
+        soft = r[SOFT] > 0.0
+        zb = z - b  # toe bottom; every soil surface is at z = 0
+        s = -zb
+        loaded = self._loaded[i]
+        s_max, f_el0, peak = self._s_max[i], self._f_el[i], self._peak[i]
+        px, py = self._print_xy[i]
+        # new footprint: an unloaded toe that moved more than b sideways (or left soft ground)
+        dpx, dpy = x - px, y - py
+        if not loaded and (dpx * dpx + dpy * dpy > b * b or not soft):
+            if peak > 0.0:  # a footprint ends: keep its peak load and deepest sinkage
+                self.footprints.append((peak, s_max))
+            peak = s_max = f_el0 = 0.0
+            px, py = x, y
+        # elastic-plastic return mapping: an elastic trial F + K_e·dz, capped by Bekker's virgin curve F_v(z),
+        # so loading follows Bekker, unloading and reloading the elastic line, and a foot in a new footprint
+        # below the surface (a trench) is pressed only when it moves down
+        zl, ex = r[SLIN], r[N]
+        sp = s if s >= 0.0 else 0.0
+        f_v = (r[KEQ] * area) * (sp**ex if sp > zl else zl**ex * sp / zl)
+        inside = soft and s > 0.0
+        sp0 = self._s_prev[i]
+        trial = f_el0 + K_ELASTIC * (sp - (sp0 if sp0 >= 0.0 else 0.0))
+        f_el = trial if trial <= f_v else f_v
+        f_el = (f_el if f_el >= 0.0 else 0.0) * inside
+        s_max_n = (s_max if s_max >= s else s) if inside else s_max
+        fd = f_el - DAMPING * vz
+        fn = (fd if fd >= 0.0 else 0.0) * (f_el > 0.0)
+        contact = fn > 0.0
+        peak_n = peak if peak >= fn else fn
+        print_n = (x, y) if contact else (px, py)  # a loaded foot that slides drags its footprint along
+        hx, hy = self._shear_step(i, r, x, y, fn, contact and loaded)
+        damp = SHEAR_DAMPING * contact
+        tx, ty = -hx - damp * vx, -hy - damp * vy
+        h, snag = r[DRAG_H], r[SNAG]
+        if not contact and snag > 0.0 and zb < h:  # snag: a foot not carried by the soil, swinging below the stems
+            zp = zb if zb >= 0.0 else 0.0
+            frac = 1.0 - zp / (h if h >= 1e-6 else 1e-6)
+            frac = frac if frac >= 0.0 else 0.0
+            frac = frac if frac <= 1.0 else 1.0
+            speed = math.sqrt(vx * vx + vy * vy)
+            g = snag * frac * 1.0 / (speed + SNAG_V0)
+            tx, ty = tx - g * vx, ty - g * vy
+        drag = r[DRAG]
+        if drag:  # drag of stems, water or mud on the lower leg, by how deep the leg is inside it
+            depth = h - zb
+            depth = depth if depth >= 0.0 else 0.0
+            depth = depth if depth <= LEG_IN_CANOPY_MAX else LEG_IN_CANOPY_MAX
+            k_d = drag * depth
+            leg = (-k_d * vx, -k_d * vy, 0.0)
+        else:
+            leg = (0.0, 0.0, 0.0)
+        return ((tx, ty, fn), leg, s_max_n, f_el, peak_n, print_n, (hx, hy), contact, fn, soft, sp * soft)
+
+    def _shear_step(self, i: int, r: list, x: float, y: float, fn: float, was: bool) -> tuple[float, float]:
+        """Janosi-Hanamoto shear, incremental: dS = (τ_max·A − |S|)/K · dx while the shear grows (exactly
+        τ = τ_max·(1 − exp(−j/K)) for a monotonic displacement j), a stiff elastic line when it reverses,
+        |S| ≤ τ_max·A (beyond that the soil fails and the foot slips); ``was``: loaded now and in the last step."""
+        tau_a = r[C] * self.area + fn * r[TANPHI]
+        qx, qy = self._prev_xy[i]
+        dx, dy = (x - qx) * was, (y - qy) * was
+        hx, hy = self._shear[i]
+        hx, hy = hx * was, hy * was
+        smag = math.sqrt(hx * hx + hy * hy)
+        if dx * hx + dy * hy >= 0.0:
+            gap = tau_a - smag
+            k_t = (gap if gap >= 0.0 else 0.0) / r[K]
+        else:
+            k_t = K_SHEAR_ELASTIC
+        hx, hy = hx + k_t * dx, hy + k_t * dy
+        smag = math.sqrt(hx * hx + hy * hy)
+        lim = tau_a / (smag if smag >= 1e-9 else 1e-9)
+        cap = (1.0 if 1.0 <= lim else lim) * (fn > 0.0)
+        return hx * cap, hy * cap
+
+
 
 
 #: The A1 trunk's collision box (a1.urdf, m: length, width, height): the plate that meets the soil.

@@ -52,14 +52,14 @@ from google.protobuf import duration_pb2, timestamp_pb2, wrappers_pb2
 
 from amco_cli.core.datatypes import JOINT_NAMES
 
-from .emulator import (
+from .emulated_robot import (
     IMAGE_SOURCE,
     MAX_COMMAND_DURATION_S,
     ROBOT_SERIAL,
     VISION_T_ODOM,
     ActiveCommand,
+    EmulatedRobot,
     EstopSlot,
-    SpotEmulator,
     gait_of_hint,
 )
 
@@ -116,7 +116,7 @@ def token_of(metadata: Any) -> str:
 class AuthInterceptor(grpc.ServerInterceptor):
     """Refuses every call without a token this robot issued (UNAUTHENTICATED, as a robot's gateway does)."""
 
-    def __init__(self, emu: SpotEmulator) -> None:
+    def __init__(self, emu: EmulatedRobot) -> None:
         self.emu = emu
         self.counts: dict[str, int] = {}
         emu.rpc_counts = self.counts
@@ -168,7 +168,7 @@ def bad_request(response, message: str) -> None:
 
 
 class _Service:
-    def __init__(self, emu: SpotEmulator) -> None:
+    def __init__(self, emu: EmulatedRobot) -> None:
         self.emu = emu
 
     def user(self, context: grpc.ServicerContext) -> str:
@@ -515,7 +515,7 @@ def _vision_t_odom() -> math_helpers.SE3Pose:
     return math_helpers.SE3Pose(x, y, 0.0, math_helpers.Quat.from_yaw(yaw))
 
 
-def camera_t_body_optical(emu: SpotEmulator) -> math_helpers.SE3Pose:
+def camera_t_body_optical(emu: EmulatedRobot) -> math_helpers.SE3Pose:
     """body → camera optical frame (x right, y down, z forward), from perception.camera's mounting."""
     cam = emu.cfg.perception.camera
     pitch = math.radians(cam.pitch_deg)
@@ -527,7 +527,7 @@ def camera_t_body_optical(emu: SpotEmulator) -> math_helpers.SE3Pose:
     return math_helpers.SE3Pose(cam.mount_forward, 0.0, 0.15, math_helpers.Quat.from_matrix(rot))
 
 
-def transforms_snapshot(emu: SpotEmulator, snap, with_camera: bool = False) -> geometry_pb2.FrameTreeSnapshot:
+def transforms_snapshot(emu: EmulatedRobot, snap, with_camera: bool = False) -> geometry_pb2.FrameTreeSnapshot:
     """body (root) → odom, vision, flat_body (and the camera), as a robot fills kinematic_state.transforms_snapshot."""
     odom_t_body = _se3(snap.pos, snap.quat)
     yaw = odom_t_body.rot.to_yaw()
@@ -551,7 +551,7 @@ def _vec3(v) -> geometry_pb2.Vec3:
     return geometry_pb2.Vec3(x=float(v[0]), y=float(v[1]), z=float(v[2]))
 
 
-def robot_state(emu: SpotEmulator) -> robot_state_pb2.RobotState:
+def robot_state(emu: EmulatedRobot) -> robot_state_pb2.RobotState:
     """RobotState of the body now (or the frozen one while ``freeze_state`` holds)."""
     RS = robot_state_pb2
     with emu._lock:
@@ -628,7 +628,7 @@ _MOBILITY_KINDS = {
 class RobotCommandService(_Service, robot_command_service_pb2_grpc.RobotCommandServiceServicer):
     """Mobility commands (velocity, stand, sit, stop, freeze) and full-body stop / freeze / safe power off."""
 
-    def __init__(self, emu: SpotEmulator) -> None:
+    def __init__(self, emu: EmulatedRobot) -> None:
         super().__init__(emu)
         self.kinds: dict[int, tuple[str, str]] = {}
 
@@ -866,7 +866,7 @@ class ImageService(_Service, image_service_pb2_grpc.ImageServiceServicer):
             out.status = out.STATUS_OK
 
 
-def add_services(emu: SpotEmulator, server: grpc.Server) -> None:
+def add_services(emu: EmulatedRobot, server: grpc.Server) -> None:
     """Attach every emulated service to ``server``."""
     auth_service_pb2_grpc.add_AuthServiceServicer_to_server(AuthService(emu), server)
     directory_service_pb2_grpc.add_DirectoryServiceServicer_to_server(DirectoryService(emu), server)
