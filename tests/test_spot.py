@@ -622,6 +622,31 @@ def test_every_command_is_clipped_to_the_hard_limits_and_nan_is_refused(emulator
     assert be.refused_commands == 2
 
 
+def test_spot_clips_every_command_itself_loaded_or_made_directly(emulator, creds):
+    """One clip for Spot, in the backend: ``load_backend`` returns it ungated (it enforces its limits), and a
+    SpotBackend made directly clips the same, every velocity carrying its short end time (docs/safety.md)."""
+    from amco_spot import PLUGIN
+    from amco_spot.backend import SpotBackend
+    from amco_spot.limits import LIMITS
+    from amco_spot.services import BODY_OMEGA_MAX, BODY_V_MAX
+
+    assert PLUGIN.limits is LIMITS and (BODY_V_MAX, BODY_OMEGA_MAX) == (LIMITS.v_max, LIMITS.omega_max)
+    top = [f"backend.spot.v_max={LIMITS.v_max}", f"backend.spot.omega_max={LIMITS.omega_max}"]
+    cfg = spot_config(emulator.port, emulator.ca_cert, *top)
+    loaded = load_backend("spot", cfg)
+    assert type(loaded) is SpotBackend and SpotBackend.enforces_limits  # the gate leaves it as it is
+    for be in (loaded, SpotBackend(cfg)):  # through load_backend, then made directly
+        try:
+            be.reset()
+            obs = be.step(Command(5.0, -3.0, Gait.CRAWL))
+            assert (obs.extra["sent_v"], obs.extra["sent_omega"]) == (LIMITS.v_max, -LIMITS.omega_max)  # as sent
+            last = emulator.received()[-1]
+            assert last.kind == "velocity" and (last.vx, last.vrot) == (pytest.approx(1.6), pytest.approx(-1.0))
+            assert last.end_time is not None and 0.3 < last.end_time - last.t <= cfg.backend.spot.command_timeout_s
+        finally:
+            be.close()
+
+
 def _driving_client(emu: SpotEmulator, name: str):
     """A second real client that acquires the lease, powers on and time-syncs: (robot, command client, lease)."""
     from bosdyn.client.lease import LeaseClient

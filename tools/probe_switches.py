@@ -30,10 +30,12 @@ for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
 
 sys.path.insert(0, os.path.dirname(__file__))
 from amco_pybullet.backend import PybulletBackend  # noqa: E402
+from amco_pybullet.limits import LIMITS  # noqa: E402
 from probe_terrain import course  # noqa: E402
 
 from amco_cli import Command, Gait  # noqa: E402
 from amco_cli.core.config import load_config  # noqa: E402
+from amco_cli.core.motion_gate import limit_motion  # noqa: E402
 
 GAITS = ("trot", "amble", "crawl")
 MATERIALS = ("concrete", "sand", "grass", "sand>concrete")
@@ -94,7 +96,7 @@ def main() -> None:
     cfg = load_config(overrides=["backend.pybullet.camera_hz=0"])
     pl = cfg.planner
     vmax = {"trot": pl.v_max, "amble": pl.v_max_amble, "crawl": pl.v_max_crawl}
-    sim = PybulletBackend(cfg)
+    sim = limit_motion(PybulletBackend(cfg), LIMITS)  # commands held to the A1's limits, as load_backend does
     t0 = time.perf_counter()
     total = 0
     print("| material | switch | ω (rad/s) | falls | max roll after (deg) | max pitch after (deg) |")

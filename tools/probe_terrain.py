@@ -44,11 +44,13 @@ for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(var, "1")
 
 from amco_pybullet.backend import PybulletBackend  # noqa: E402
+from amco_pybullet.limits import LIMITS  # noqa: E402
 from amco_pybullet.robot import TOE_RADIUS  # noqa: E402
 from amco_pybullet.soil import DEPTH, KEQ, SLIN, N, bekker_force, bekker_sinkage  # noqa: E402
 
 from amco_cli import Command, Gait  # noqa: E402
 from amco_cli.core.config import load_config  # noqa: E402
+from amco_cli.core.motion_gate import limit_motion  # noqa: E402
 
 AREA = math.pi * TOE_RADIUS**2
 MATERIALS = ("concrete", "gravel", "rocks", "dirt", "mulch", "sand", "wet_sand", "mud", "deep_mud", "water",
@@ -226,7 +228,8 @@ def main() -> None:
     ap.add_argument("--trunk", action="store_true", help="the trunk-meets-the-soil cases (deep mud) instead")
     ap.add_argument("--depths", nargs="+", type=float, default=[0.10, 0.15, 0.20, 0.25, 0.35])
     args = ap.parse_args()
-    sim = PybulletBackend(load_config(overrides=["backend.pybullet.camera_hz=0"]))
+    # commands held to the A1's limits, as load_backend does
+    sim = limit_motion(PybulletBackend(load_config(overrides=["backend.pybullet.camera_hz=0"])), LIMITS)
     t0 = time.perf_counter()
     if args.trunk:
         gaits = args.gaits if args.gaits != list(RUNS) else ["trot:0.4", "crawl:0.2", "amble:0.4"]

@@ -20,6 +20,7 @@ from typer.core import TyperGroup
 
 from amco_cli.app.console import install_signal_handlers, names, progress_bar, shipped, tidy_help
 from amco_cli.core.config import Config, load_config
+from amco_cli.core.datatypes import GAIT_NAMES
 from amco_cli.core.errors import AmcoError, Terminated, UsageError, interrupt_exit_code
 from amco_cli.core.plugins import plugin
 from amco_cli.core.resources import shipped_input
@@ -133,7 +134,7 @@ def fit_ellipses_cmd(
     model = fit_ellipses([shipped_input(d) for d in data], out, cfg, force=force)
     table = Table(title=f"Ellipse areas ({model.confidence:.0%} confidence; * = best gait)")
     table.add_column("terrain")
-    for g in ("trot", "crawl", "amble"):
+    for g in GAIT_NAMES:
         table.add_column(g, justify="right")
     for row in area_table(model):
         table.add_row(*row)

@@ -14,7 +14,11 @@ a backend in another package can be written against this page alone (docs/backen
   reads no images (a method without vision), so a simulator need not render them; the physics and
   every other sensor must stay the same;
 - exceptions from ``step``: :class:`~amco_cli.core.errors.EndOfLog` when a recorded log has ended,
-  :class:`~amco_cli.core.errors.RobotError` when a real robot cannot go on (link lost, E-stop).
+  :class:`~amco_cli.core.errors.RobotError` when a real robot cannot go on (link lost, E-stop);
+- ``enforces_limits``: False (the default) when the backend leaves its plugin's :class:`MotionLimits` to the
+  gate ``load_backend`` puts in front of it (``core.motion_gate``: every command clipped there, once); True
+  when the backend clips every command itself, also when it is made directly (a real robot: Spot), and the
+  gate then lets it be.
 
 A simulator may also implement :class:`GroundTruth`: what only a simulator knows (the terrain under
 the feet, pixel labels). Evaluation and data collection may read it; no method may.
@@ -110,6 +114,8 @@ class BackendBase:
     """Defaults for the optional members of :class:`Backend`, so a new backend writes only what it has."""
 
     period_s: float = 0.02
+    #: the backend clips every command to its plugin's limits itself (the gate skips it); False: the gate clips
+    enforces_limits: bool = False
 
     def termination(self) -> str | None:
         """Nothing ends an episode on the backend's side unless the backend says so."""
@@ -131,8 +137,10 @@ class BackendBase:
 
 @dataclass(frozen=True)
 class MotionLimits:
-    """Hard limits of the robot a backend drives: no configuration can raise them (checked at load and at
-    every command). ``source`` says where the numbers come from (a spec sheet, a validated controller)."""
+    """Hard limits of the robot a backend drives: no configuration can raise them (checked against the planner
+    when the config loads and again when the backend loads; every command is clipped to ``v_max`` and
+    ``omega_max`` once, by ``load_backend``'s gate or by a backend that enforces its limits itself). The
+    plugin's declaration is the one place the numbers are written. ``source`` says where they come from."""
 
     v_max: float  # m/s, forward
     omega_max: float  # rad/s, yaw
@@ -159,7 +167,8 @@ class BackendPlugin:
     and figures), raising UsageError for a name it does not know. ``recorders`` maps a file suffix
     (``.mcap``) to a :class:`Recorder` factory for ``--record`` (its ``requires`` apply to it too);
     ``commands`` adds subcommands to ``amco`` (typer functions, e.g. ``amco spot-emulator``);
-    ``limits`` are the robot's hard :class:`MotionLimits`, which the planner's settings may not exceed.
+    ``limits`` are the robot's hard :class:`MotionLimits`, which the planner's settings may not exceed and
+    ``load_backend``'s gate clips every command to (the one place the numbers are written).
     """
 
     name: str

@@ -41,7 +41,7 @@ from amco_cli.core.config_schema import RunConfig as RunConfig
 from amco_cli.core.config_schema import ScenarioConfig as ScenarioConfig
 from amco_cli.core.config_schema import positive as positive
 from amco_cli.core.config_schema import ranged as ranged
-from amco_cli.core.datatypes import parse_signal
+from amco_cli.core.datatypes import GAIT_NAMES, parse_signal
 from amco_cli.core.errors import DataError, UsageError
 from amco_cli.core.errors import short_repr as _short
 from amco_cli.core.files import YamlTooLarge, load_yaml_text, read_yaml
@@ -273,7 +273,7 @@ if __name__ == "__main__":
 
 #: How a method picks its gait: from the cost map's patch (eq. 2), the PCA point (ProNav), a random
 #: forest (RFC), or one fixed gait — the names of amco_cli/planning/gaits.py's policies.
-METHOD_GAITS = ("map", "pca", "rfc", "trot", "crawl", "amble")
+METHOD_GAITS = ("map", "pca", "rfc", *GAIT_NAMES)
 
 #: The cost-map layers a method may enable (``method.maps``): amco_cli/mapping/layers.py.
 MAP_LAYERS = ("general", "history", "proprio")

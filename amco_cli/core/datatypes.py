@@ -34,6 +34,12 @@ class Gait(StrEnum):
 
 
 GAITS: tuple[Gait, ...] = (Gait.TROT, Gait.CRAWL, Gait.AMBLE)
+#: The gaits' names in that order ("trot", "crawl", "amble"): CSV columns, tables, the config's fixed gaits.
+GAIT_NAMES: tuple[str, ...] = tuple(g.value for g in GAITS)
+
+#: The physical failures a simulator's ``termination()`` reports, in the order a step checks them (the first that
+#: happened is the episode's failure); the eval report counts them, then ``timeout``, in this order.
+FAILURES: tuple[str, ...] = ("fallen", "collided", "sunk", "stuck")
 
 
 @dataclass(frozen=True)

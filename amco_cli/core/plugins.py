@@ -15,6 +15,7 @@ from pathlib import Path
 from amco_cli.core.backend import Backend, BackendPlugin, Recorder, ScenarioInfo
 from amco_cli.core.config import Config, check_limits, load_config
 from amco_cli.core.errors import UsageError
+from amco_cli.core.motion_gate import limit_motion
 from amco_cli.core.registry import broken_plugins, origin, plugin, plugins
 from amco_cli.core.registry import defaults as defaults
 from amco_cli.core.registry import register_plugin as register_plugin
@@ -89,12 +90,14 @@ def list_backends() -> list[BackendInfo]:
 
 
 def load_backend(name: str, config: Config | None = None) -> Backend:
-    """Create the backend registered as ``name`` (``config=None``: configs/default.yaml)."""
+    """Create the backend registered as ``name`` (``config=None``: configs/default.yaml), behind the gate that
+    clips every command to the plugin's declared ``limits`` (core.motion_gate; a backend that enforces them
+    itself, Spot, comes back as it is)."""
     p = plugin(name)
     check_requirements(p)
     cfg = config if config is not None else load_config()
     check_limits(cfg, name)
-    return p.create(cfg)
+    return limit_motion(p.create(cfg), p.limits)
 
 
 def scenario_info(backend_name: str, scenario: str | None) -> ScenarioInfo | None:

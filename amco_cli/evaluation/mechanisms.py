@@ -16,6 +16,7 @@ from typing import Any
 
 import numpy as np
 
+from amco_cli.core.datatypes import GAIT_NAMES
 from amco_cli.evaluation.records import latest_records
 from amco_cli.evaluation.stats import ALPHA, Stat, _fmt, fisher_p, short, t_interval, welch_p
 
@@ -187,7 +188,7 @@ def gait(records: list[dict[str, Any]]) -> list[str]:
     for m, recs in by.items():
         cells = []
         for g in regions:
-            share = [_nanmean([_region_share(r, g, k) for r in recs]) for k in ("trot", "crawl", "amble")]
+            share = [_nanmean([_region_share(r, g, k) for r in recs]) for k in GAIT_NAMES]
             epm = _stat(recs, lambda r, g=g: _region(r, g, "imu_energy_per_metre"))
             pct = " / ".join("—" if not math.isfinite(v) else f"{100 * v:.0f}" for v in share)
             cells.append(f"{pct} · {_fs(epm)}")

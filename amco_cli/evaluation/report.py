@@ -24,6 +24,7 @@ from typing import Any
 
 import numpy as np
 
+from amco_cli.core.datatypes import GAIT_NAMES
 from amco_cli.core.files import write_text
 from amco_cli.evaluation.findings import (
     Finding,
@@ -100,7 +101,7 @@ def ground_table(rows: list[Row]) -> str | None:
             if x is None:
                 cells.append("—")
                 continue
-            share = " / ".join(f"{100 * x['gait_share'].get(k, 0.0):.0f}" for k in ("trot", "crawl", "amble"))
+            share = " / ".join(f"{100 * x['gait_share'].get(k, 0.0):.0f}" for k in GAIT_NAMES)
             cell = f"{x['s']:.1f} s · {share} · {100 * x['sinkage_m']:.1f} cm · {x['slip_mps']:.2f} m/s"
             epm = x.get("imu_energy_per_metre", math.nan)
             cells.append(cell + (f" · IMU {_fmt(epm)}/m" if math.isfinite(epm) else ""))

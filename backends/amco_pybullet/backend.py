@@ -18,13 +18,12 @@ import pybullet as p
 
 from amco_cli.core.backend import BackendBase, ScenarioInfo
 from amco_cli.core.config import Config, load_config
-from amco_cli.core.datatypes import Command, Gait, Observation
+from amco_cli.core.datatypes import FAILURES, Command, Gait, Observation
 from amco_cli.core.errors import UsageError
 from amco_cli.core.resources import resource
 from amco_cli.core.terrain import Label
 from amco_cli.perception.camera import PinholeCamera
 
-from .limits import LIMITS
 from .locomotion import BODY_HEIGHT, GaitController
 from .quiet import quiet_c_output
 from .robot import TOE_RADIUS, A1Robot, RobotState, configure_physics
@@ -82,8 +81,8 @@ class Truth:
 
     @property
     def failure(self) -> str | None:
-        """The first failure that happened, or None."""
-        for name in ("fallen", "collided", "sunk", "stuck"):
+        """The first failure that happened (in the order of core.datatypes.FAILURES), or None."""
+        for name in FAILURES:
             if getattr(self, name):
                 return name
         return None
@@ -194,7 +193,7 @@ class PybulletBackend(BackendBase):
         self._vel_hist: deque[np.ndarray] = deque(maxlen=5)
         self._progress: deque[tuple[float, float, float, float]] = deque()
         self._sunk_since: float | None = None
-        self._flags = {"fallen": False, "stuck": False, "collided": False, "sunk": False}
+        self._flags = dict.fromkeys(FAILURES, False)
         self.frame: Frame | None = None
         self._next_frame_t = 0.0
         self._next_stereo_t = 0.0
@@ -227,11 +226,12 @@ class PybulletBackend(BackendBase):
         return scenario
 
     def step(self, command: Command) -> Observation:
-        """Apply ``command`` for one step period (1/step_hz) of physics, then observe."""
+        """Apply ``command`` for one step period (1/step_hz) of physics, then observe. The command is applied as
+        given: ``load_backend`` puts the gate in front that clips it to ``LIMITS`` (a backend made directly is
+        not limited; wrap it with ``amco_cli.core.motion_gate.limit_motion(b, LIMITS)``)."""
         if self.robot is None:
             raise UsageError("call reset() before step()")
-        command = LIMITS.clip(command)  # the hard limits hold whatever the planner was configured to
-        self.command = command
+        self.command = command  # already within the plugin's limits: load_backend's gate clipped it
         gait = Gait(command.gait).value
         for _ in range(self.substeps):
             self._physics_step(command, gait)
@@ -378,8 +378,8 @@ class PybulletBackend(BackendBase):
                 f["stuck"] = True
 
     def termination(self) -> str | None:
-        """A physical failure (fallen, collided, sunk, stuck) ends the episode (the contract's termination)."""
-        for name in ("fallen", "collided", "sunk", "stuck"):
+        """A physical failure (core.datatypes.FAILURES: fallen, collided, sunk, stuck) ends the episode."""
+        for name in FAILURES:
             if self._flags.get(name):
                 return name
         return None

@@ -46,9 +46,12 @@ from typing import ClassVar
 
 import numpy as np
 
+from amco_cli.core.datatypes import GAIT_NAMES
+
+from .limits import LIMITS
 from .robot import ABD_OFFSET, CALF_LENGTH, HIP_OFFSETS, KD, KP, THIGH_LENGTH, TRUNK_COM, RobotState
 
-GAITS = ("trot", "crawl", "amble")
+GAITS = GAIT_NAMES  # the controller's gaits: the core's (trot, crawl, amble)
 
 
 def liftoff_offsets(lag: float) -> np.ndarray:
@@ -116,8 +119,10 @@ class GaitController:
     # fastest speed each gait held within ±5 % with no fall on every probe ground, straight and turning
     # (tools/probe_locomotion.py; flat alone: trot 1.0, amble 0.7, crawl 0.35 m/s). The crawl runs at
     # 1.0 Hz (whole cycles in a 2 s feature window); at that rate 0.3 m/s fell once on rocks, and 0.25 fell
-    # entering the wet sand of scenario1 (6 of 6 seeds) while 0.2 crossed it.
-    V_MAX: ClassVar[dict[str, float]] = {"trot": 0.8, "amble": 0.6, "crawl": 0.2}
+    # entering the wet sand of scenario1 (6 of 6 seeds) while 0.2 crossed it. Nothing clips to these: the
+    # trot's, the fastest, is the plugin's hard limit (limits.LIMITS.v_max, which load_backend's gate clips every
+    # command to); the slower gaits' are what planner.v_max_amble and v_max_crawl stay under (docs/backends.md).
+    V_MAX: ClassVar[dict[str, float]] = {"trot": LIMITS.v_max, "amble": 0.6, "crawl": 0.2}
 
     MASS = 12.458  # kg, the A1 URDF
     # joint gains: stance / swing
@@ -190,8 +195,8 @@ class GaitController:
     # filters and ramps
     VEL_FILTER_TAU = 0.05
     RATE_FILTER_TAU = 0.01
-    ACCEL = 1.0  # m/s², command ramp
-    ALPHA_ACCEL = 2.0  # rad/s², command ramp
+    ACCEL = LIMITS.accel_v  # m/s², command ramp (the plugin's declared accel_v)
+    ALPHA_ACCEL = LIMITS.accel_omega  # rad/s², command ramp (the plugin's declared accel_omega)
     SYNC_RATE = 1.5  # phase correction per unit phase error during gait switches
     DUTY_RATE = 0.5  # 1/s
     FREQ_RATE = 2.0  # Hz/s

@@ -4,9 +4,10 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from amco_cli.core.backend import BackendPlugin, MotionLimits
+from amco_cli.core.backend import BackendPlugin
 
 from .config import SpotConfig
+from .limits import LIMITS
 
 
 def create(config: object) -> object:
@@ -31,7 +32,7 @@ PLUGIN = BackendPlugin(
     requires=("bosdyn.client", "cryptography"),
     extra="amco[spot]",
     commands=_commands(),  # type: ignore[arg-type]
-    # Spot's spec sheet: 1.6 m/s; Boston Dynamics publishes no yaw-rate limit, 1.0 rad/s is ours (above the
-    # SDK's wasd.py example's 0.8 rad/s); the same bounds SpotConfig.validate applies to backend.spot
-    limits=MotionLimits(v_max=1.6, omega_max=1.0, source="Spot's spec sheet; yaw rate ours (docs/safety.md)"),
+    # Spot's spec sheet and our yaw-rate bound (limits.py): the bounds SpotConfig.validate applies to backend.spot
+    # and SpotBackend clips every command to itself (it enforces_limits: load_backend's gate leaves it as it is)
+    limits=LIMITS,
 )

@@ -31,7 +31,7 @@ from amco_cli.core.config import Config
 from amco_cli.core.datatypes import JOINT_NAMES, LEGS, Command, Gait, Observation
 from amco_cli.core.errors import RobotError, UsageError
 
-from .config import SPOT_OMEGA_MAX, SPOT_V_MAX
+from .limits import LIMITS
 
 _LOG = logging.getLogger("amco.spot")
 
@@ -161,6 +161,11 @@ class ExternalCamera:
 
 class SpotBackend(BackendBase):
     """Boston Dynamics Spot through bosdyn-client; one ``step`` is ``backend.spot.period_s`` of real time."""
+
+    #: every velocity is clipped here (``_send_velocity``, to ``limits()``), also for a SpotBackend made directly
+    #: rather than by ``load_backend``: the gate (amco_cli.core.motion_gate) leaves this backend as it is, so a
+    #: command is clipped once, here (docs/safety.md)
+    enforces_limits = True
 
     def __init__(self, config: Config) -> None:
         self.cfg = config
@@ -445,13 +450,14 @@ class SpotBackend(BackendBase):
 
     def limits(self) -> tuple[float, float]:
         """(v_max, omega_max) every command is held to: the configured limits, never beyond Spot's hard limits
-        (config.py); a limit that is not a positive finite number (a section changed after validation) is 0."""
+        (limits.LIMITS, the plugin's declaration); a limit that is not a positive finite number (a section changed
+        after validation) is 0."""
 
         def cap(value: float, hard: float) -> float:
             value = float(value)
             return min(value, hard) if math.isfinite(value) and value > 0.0 else 0.0
 
-        return cap(self.sc.v_max, SPOT_V_MAX), cap(self.sc.omega_max, SPOT_OMEGA_MAX)
+        return cap(self.sc.v_max, LIMITS.v_max), cap(self.sc.omega_max, LIMITS.omega_max)
 
     def _send_velocity(self, v: float, w: float, gait: Gait) -> None:
         """One velocity command, the only way a velocity leaves this backend: a non-finite value becomes 0,

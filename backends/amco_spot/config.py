@@ -1,5 +1,5 @@
 """The ``backend.spot`` config section (defaults: defaults.yaml beside this file; credentials come from the
-environment only, docs/spot.md), with the hard limits no config can lift (docs/safety.md)."""
+environment only, docs/spot.md), with the hard limits no config can lift (limits.LIMITS, docs/safety.md)."""
 
 from __future__ import annotations
 
@@ -8,12 +8,8 @@ from dataclasses import dataclass
 
 from amco_cli.core.errors import UsageError
 
-#: Spot's top speed (m/s): Boston Dynamics' Spot spec sheet, "Max speed 1.6 m/s".
-SPOT_V_MAX = 1.6
-#: Yaw-rate bound (rad/s). Boston Dynamics publishes no yaw-rate limit; 1.0 rad/s sits above the 0.8 rad/s the
-#: SDK's own teleoperation example commands (spot-sdk python/examples/wasd/wasd.py, VELOCITY_BASE_ANGULAR) and is
-#: the limit the Spot emulator's body applies.
-SPOT_OMEGA_MAX = 1.0
+from .limits import LIMITS
+
 #: End time of a velocity command (s): a client that dies leaves its robot walking at most this long.
 COMMAND_TIMEOUT_MAX_S = 2.0
 #: Control period bounds (s): faster floods the robot's command service, slower than 1 s is not control.
@@ -65,8 +61,8 @@ class SpotConfig:
             ok = ok and (value > lo if lo_open else value >= lo)
             need(ok, key, f"a finite value in {'(' if lo_open else '['}{lo:g}, {hi:g}] {unit}, got {value!r:.20}")
 
-        bounded("v_max", self.v_max, 0.0, SPOT_V_MAX, "m/s (Spot's top speed, spec sheet)")
-        bounded("omega_max", self.omega_max, 0.0, SPOT_OMEGA_MAX, "rad/s (AMCO's yaw-rate bound for Spot)")
+        bounded("v_max", self.v_max, 0.0, LIMITS.v_max, "m/s (Spot's top speed, spec sheet)")
+        bounded("omega_max", self.omega_max, 0.0, LIMITS.omega_max, "rad/s (AMCO's yaw-rate bound for Spot)")
         bounded("command_timeout_s", self.command_timeout_s, 0.0, COMMAND_TIMEOUT_MAX_S, "s")
         bounded("period_s", self.period_s, PERIOD_MIN_S, PERIOD_MAX_S, "s", lo_open=False)
         bounded("stale_s", self.stale_s, 0.0, STALE_MAX_S, "s")

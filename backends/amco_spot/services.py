@@ -62,6 +62,7 @@ from .emulated_robot import (
     EstopSlot,
     gait_of_hint,
 )
+from .limits import LIMITS
 
 #: (directory name, service type, authority) of every emulated service.
 SERVICES: tuple[tuple[str, str, str], ...] = (
@@ -78,9 +79,9 @@ SERVICES: tuple[tuple[str, str, str], ...] = (
 )
 #: Calls that need no user token (a client authenticates and reads the robot's id first).
 OPEN_METHODS = ("/bosdyn.api.AuthService/", "/bosdyn.api.RobotIdService/")
-#: Hard limits of the emulated body (a Spot's own are about 1.6 m/s and 1 rad/s).
-BODY_V_MAX = 1.6
-BODY_OMEGA_MAX = 1.0
+#: Hard limits of the emulated body: a Spot's own (limits.LIMITS).
+BODY_V_MAX = LIMITS.v_max
+BODY_OMEGA_MAX = LIMITS.omega_max
 TIME_SYNC_SAMPLES = 3
 #: The E-stop endpoint every configuration must have exactly one of, and its longest timeout (s).
 ESTOP_ROOTED_ROLE = "PDB_rooted"
