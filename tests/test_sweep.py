@@ -227,3 +227,16 @@ def test_a_stopped_sweep_keeps_what_finished_and_an_episode_that_raises_is_recor
     assert "stopped part-way" in report and "amco eval sweep --resume DIR" in report
     assert "| pronav | tiny@200 | 0 | RuntimeError: the simulator exploded |" in report
     assert out.resolve() not in files._LOCKS
+
+
+@pytest.mark.parametrize("xs, scale", [([1.0, 5.0, 20.0, 1000.0], "log"), ([0.05, 0.1, 0.35], "linear")])
+def test_sweep_figure_is_on_a_log_axis_over_two_decades(monkeypatch, tmp_path, xs, scale):
+    """A light swept 1-1,000 lux is drawn on a log axis (the low values are where the curves turn); depths not."""
+    from amco_cli.evaluation import figures
+
+    seen = {}
+    monkeypatch.setattr(figures, "_save", lambda fig, path, dpi: seen.update(scales={a.get_xscale() for a in fig.axes}))
+    zeros = ([0.0] * len(xs), [0.0] * len(xs))
+    line = figures.SweepLine("m", xs, [1.0] * len(xs), zeros, [500.0] * len(xs), zeros)
+    figures.plot_sweep([line, line], tmp_path / "s.png", "p", "t")
+    assert seen["scales"] == {scale}

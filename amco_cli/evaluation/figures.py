@@ -364,17 +364,23 @@ def plot_sweep(lines: list[SweepLine], path: str | Path, xlabel: str, title: str
     values that are not numbers."""
     fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4.2), layout="constrained")
     xs = [x for ln in lines for x in ln.x]
+    # values over two decades or more (a light from 1,000 to 1 lux) are drawn on a log axis
+    log_x = not ticks and bool(xs) and min(xs) > 0 and max(xs) / min(xs) >= 100
     span = (max(xs) - min(xs)) if xs else 0.0
     span = span if span > 0 else 1.0
     for j, ln in enumerate(lines):  # a small sideways shift per method, so the error bars do not hide each other
-        x = np.asarray(ln.x, dtype=float) + (j - (len(lines) - 1) / 2) * 0.012 * span
+        shift = (j - (len(lines) - 1) / 2) * 0.012
+        x = np.asarray(ln.x, dtype=float)
+        x = x * 10 ** (shift * np.log10(max(xs) / min(xs))) if log_x else x + shift * span
         left.errorbar(x, ln.rate, yerr=np.asarray(ln.rate_err, dtype=float), marker="o", capsize=3, label=ln.label)
         right.errorbar(x, ln.epm, yerr=np.asarray(ln.epm_err, dtype=float), marker="o", capsize=3, label=ln.label)
     left.set_ylim(-0.05, 1.05)
     left.set_ylabel(f"success rate (Wilson {confidence} interval)", fontsize=9)
     right.set_ylabel(f"IMU energy per metre (successful trials, ± {confidence} CI)", fontsize=9)
     for ax in (left, right):
-        ax.set_xlabel(xlabel, fontsize=9)
+        if log_x:
+            ax.set_xscale("log")
+        ax.set_xlabel(xlabel + (" (log scale)" if log_x else ""), fontsize=9)
         ax.tick_params(labelsize=8)
         ax.grid(alpha=0.3)
         if ticks:

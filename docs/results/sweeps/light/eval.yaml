@@ -70,3 +70,26 @@ runs:
   ran: 120
   errors: 0
   interrupted: false
+- started: '2026-12-23T19:08:27'
+  executor: process
+  workers: 2
+  address: null
+  to_run: 0
+  skipped: 120
+  software:
+    commit: 061dc8fb39b0
+    modified:
+    - amco_cli/evaluation/figures.py
+    python: 3.11.7
+    amco: 0.1.0
+    numpy: 2.4.6
+    pybullet: 3.2.7
+    scikit-learn: 1.9.1
+    torch: 2.13.0+cpu
+    opencv-python-headless: 5.1.0.95
+    machine: x86_64
+  finished: '2026-12-23T19:08:28'
+  wall_s: 0.0
+  ran: 0
+  errors: 0
+  interrupted: false
