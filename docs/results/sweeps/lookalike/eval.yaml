@@ -1,0 +1,72 @@
+plan:
+  methods:
+  - amco
+  - amco-no-history
+  - ganav
+  - pronav
+  scenarios:
+  - /work/runs/sweep-lookalike/scenarios/mech_crossclass@0.02.yaml
+  - /work/runs/sweep-lookalike/scenarios/mech_crossclass@0.05.yaml
+  - /work/runs/sweep-lookalike/scenarios/mech_crossclass@0.08.yaml
+  - /work/runs/sweep-lookalike/scenarios/mech_crossclass@0.12.yaml
+  - /work/runs/sweep-lookalike/scenarios/mech_crossclass@0.16.yaml
+  seeds:
+  - 0
+  - 1
+  - 2
+  - 3
+  - 4
+  overrides: []
+  config_files: []
+  quick: false
+  track_every: 5
+  confidence: 0.95
+inputs:
+  methods:
+    amco: {}
+    amco-no-history:
+      method.name: amco-no-history
+      method.maps:
+      - general
+      - proprio
+    ganav:
+      method.name: ganav
+      method.use_reliability: false
+      method.maps:
+      - general
+      method.gait: trot
+    pronav:
+      method.name: pronav
+      method.use_reliability: false
+      method.maps: []
+      method.surface: false
+      method.gait: pca
+  scenarios:
+    /work/runs/sweep-lookalike/scenarios/mech_crossclass@0.02.yaml: 46d6670894458d30
+    /work/runs/sweep-lookalike/scenarios/mech_crossclass@0.05.yaml: e3a080211736c8d8
+    /work/runs/sweep-lookalike/scenarios/mech_crossclass@0.08.yaml: 339e3b19e64fac52
+    /work/runs/sweep-lookalike/scenarios/mech_crossclass@0.12.yaml: 025c6ccb91cabc0a
+    /work/runs/sweep-lookalike/scenarios/mech_crossclass@0.16.yaml: cefa63acfe5e64eb
+runs:
+- started: '2026-12-23T18:58:09'
+  executor: process
+  workers: 2
+  address: null
+  to_run: 100
+  skipped: 0
+  software:
+    commit: null
+    modified: []
+    python: 3.11.7
+    amco: 0.1.0
+    numpy: 2.4.6
+    pybullet: 3.2.7
+    scikit-learn: 1.9.1
+    torch: 2.13.0+cpu
+    opencv-python-headless: 5.1.0.95
+    machine: x86_64
+  finished: '2026-12-23T19:35:05'
+  wall_s: 2216.67
+  ran: 100
+  errors: 0
+  interrupted: false
