@@ -1,11 +1,12 @@
 """How a gait feels in its steady state, against how the walk began: s (eq. 3's felt reading) of a straight walk
 whose first seconds were another gait, beside the fitted typical s that eq. 3 subtracts.
 
-    python tools/probe_gait_start.py [--terrain concrete,sand] [--gait crawl] [--lead trot] [--lead-s 0,0.5,1,2,4]
-                                     [--seconds 26] [--tail 8]
+    python tools/probe_gait_start.py [--terrain concrete,sand] [--gait crawl,trot] [--starts auto]
+                                     [--controller UNLOAD_DZ=0] [--seconds 26] [--tail 8]
 
-Each run: reset on the single-terrain course, walk the lead gait at its navigation speed for ``lead-s`` seconds
-(0: the gait from the backend's settle, as `amco collect` starts it), then the gait at its navigation speed,
+Each run: reset on the single-terrain course, walk a lead gait at its navigation speed for some seconds (0: the gait
+from the backend's settle, as `amco collect` starts it; ``--starts auto``: the six starts of docs/method.md's
+criterion), then the gait at its navigation speed,
 straight (the heading hold of `amco collect`, y = 0), until ``seconds``. Printed: the mean and standard deviation of
 s over the last ``tail`` seconds (a 2 s window every 0.05 s, against the gait's own stable reference, as navigation
 computes it), the mean knee torques (fl, fr, hl, hr, N·m) over the same tail, and the default model's fitted typical
@@ -50,31 +51,65 @@ def walk(sim: object, model: EllipseModel, terrain: str, gait: Gait, lead: Gait,
     return float(np.mean(ss)), float(np.std(ss)), np.mean(knees, axis=0)
 
 
+def starts_for(gait: Gait, spec: str) -> list[tuple[Gait, float]]:
+    """The (lead gait, seconds) of each walk: ``auto`` is the criterion's six (docs/method.md "Eq. 3"): the other
+    gait (trot; crawl for the trot) for 0, 0.5, 1, 2, 4 s, then the third gait for 3 s; else ``trot:0,0.5;amble:3``."""
+    if spec == "auto":
+        other = Gait.CRAWL if gait == Gait.TROT else Gait.TROT
+        third = next(g for g in (Gait.TROT, Gait.CRAWL, Gait.AMBLE) if g not in (gait, other))
+        return [(other, v) for v in (0.0, 0.5, 1.0, 2.0, 4.0)] + [(third, 3.0)]
+    out = []
+    for part in spec.split(";"):
+        name, _, values = part.partition(":")
+        out += [(Gait.parse(name), float(v)) for v in values.split(",")]
+    return out
+
+
+def set_controller(assignments: list[str]) -> None:
+    """``NAME=VALUE`` of GaitController class constants, for probing a variant (never the shipped default)."""
+    from amco_pybullet.locomotion import GaitController
+
+    for item in assignments:
+        name, _, value = item.partition("=")
+        if not hasattr(GaitController, name):
+            raise SystemExit(f"--controller {item}: GaitController has no {name}")
+        current = getattr(GaitController, name)
+        setattr(GaitController, name, value.lower() in ("1", "true") if isinstance(current, bool) else float(value))
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--terrain", default="concrete")
-    ap.add_argument("--gait", default="crawl")
-    ap.add_argument("--lead", default="trot")
-    ap.add_argument("--lead-s", default="0,0.5,1,2,4")
+    ap.add_argument("--gait", default="crawl", help="one or more, comma-separated")
+    ap.add_argument("--starts", default="auto", help="auto, or e.g. trot:0,0.5,1;amble:3")
+    ap.add_argument("--controller", action="append", default=[], metavar="NAME=VALUE",
+                    help="a GaitController constant for a probed variant (repeatable)")
     ap.add_argument("--seconds", type=float, default=26.0)
     ap.add_argument("--tail", type=float, default=8.0)
     args = ap.parse_args()
+    set_controller(args.controller)
     cfg = load_config()
     cfg.backend.pybullet.camera_hz = 0.0  # proprioception only
     model = EllipseModel.load(resource(cfg.perception.ellipses))
-    gait, lead = Gait.parse(args.gait), Gait.parse(args.lead)
-    speeds = {g: navigation_speed(cfg.planner, g) for g in (gait, lead)}
+    speeds = {g: navigation_speed(cfg.planner, g) for g in (Gait.TROT, Gait.CRAWL, Gait.AMBLE)}
     sim = load_backend("pybullet", cfg)
     print("terrain,gait,lead,lead_s,s_mean,s_sd,typical_s,knee_fl,knee_fr,knee_hl,knee_hr")
+    spreads = []
     try:
-        for terrain in args.terrain.split(","):
-            typical = model.typical_s(parse_terrain(terrain), gait)
-            for lead_s in (float(v) for v in args.lead_s.split(",")):
-                s, sd, kn = walk(sim, model, terrain, gait, lead, lead_s, args.seconds, args.tail, speeds)
-                print(f"{terrain},{gait.value},{lead.value},{lead_s:g},{s:.3f},{sd:.3f},{typical:.3f},"
-                      + ",".join(f"{v:.2f}" for v in kn), flush=True)
+        for gait in (Gait.parse(g) for g in args.gait.split(",")):
+            for terrain in args.terrain.split(","):
+                typical = model.typical_s(parse_terrain(terrain), gait)
+                values = []
+                for lead, lead_s in starts_for(gait, args.starts):
+                    s, sd, kn = walk(sim, model, terrain, gait, lead, lead_s, args.seconds, args.tail, speeds)
+                    values.append(s)
+                    print(f"{terrain},{gait.value},{lead.value},{lead_s:g},{s:.3f},{sd:.3f},{typical:.3f},"
+                          + ",".join(f"{v:.2f}" for v in kn), flush=True)
+                spreads.append(f"# {gait.value} on {terrain}: spread {max(values) - min(values):.3f} "
+                               f"({min(values):.3f}-{max(values):.3f})")
     finally:
         sim.close()
+    print("\n".join(spreads))
 
 
 if __name__ == "__main__":
