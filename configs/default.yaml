@@ -86,6 +86,8 @@ planner:                     # eq. 7–9
   route_lookahead_m: 2.0     # ours: the DWA aims this far along the route (past the 1.5 m its arcs reach)
   route_hysteresis: 0.05     # ours: a new route replaces the old one only if cheaper by this fraction
   route_hz: 10.0             # ours: replans per second (the camera's rate)
+  route_rotate_deg: 90.0     # ours: the look-ahead point farther off the heading than this: turn on the spot towards
+                             # it (Nav2 RPP's rotate-to-heading; 180 = never; docs/method.md "Routes")
 
 method:                      # paper §V-B; presets in configs/methods/
   name: amco

@@ -170,3 +170,29 @@ def test_the_route_prices_every_seen_cell_at_the_present_history_and_xi(monkeypa
     np.testing.assert_allclose(got[n // 2, :5], 0.5 * c_granular)
     h[int(Label.STABLE)] = 300.0  # clipped at 255 before ξ, as eq. 6
     np.testing.assert_allclose(nav._route_costs(11.0)[n // 2 + 1:], 0.5 * 255.0)
+
+
+@pytest.mark.parametrize("route", ["grid", "none"])
+def test_a_route_point_behind_the_robot_turns_it_on_the_spot(route):
+    """planner.route: grid with the look-ahead point more than route_rotate_deg (90°) off the heading: the speed comes
+    down and the yaw rate goes towards the point's side, each at its acceleration limit (the DWA had stood still
+    there, scoring a rotation on the arc ahead); none: the DWA decides as before."""
+    cfg = load_config([ROOT / "configs" / "methods" / "inbuilt.yaml"], [f"planner.route={route}"])
+    nav = Navigator.from_config(cfg, 0.02)
+    pl = cfg.planner
+    z = np.zeros(12)
+    # facing 2 rad to the left of the goal: the goal (and the route's point) lies 115° to the right
+    obs = Observation(1.0, z, z, z, np.ones(4, dtype=bool), 5.0, 48.0, (0.0, 0.0, 2.0))
+    d = nav.act(obs, (5.8, 0.0))
+    if route == "none":
+        assert d.route is None
+        return
+    assert d.command.v == 0.0
+    assert d.command.omega == pytest.approx(-pl.accel_omega * 0.02)  # towards the right, at the limit
+    for k in range(200):
+        d = nav.act(Observation(1.02 + 0.02 * k, z, z, z, np.ones(4, dtype=bool), 5.0, 48.0, (0.0, 0.0, 2.0)),
+                    (5.8, 0.0))
+    assert d.command.omega == pytest.approx(-pl.omega_max) and d.command.v == 0.0
+    # the point ahead again (facing the goal): the DWA decides, and drives forward
+    d = nav.act(Observation(6.0, z, z, z, np.ones(4, dtype=bool), 5.0, 48.0, (0.0, 0.0, 0.0)), (5.8, 0.0))
+    assert d.command.v > 0.0

@@ -247,3 +247,15 @@ def test_the_grid_carries_pixel_labels_to_the_same_cells_and_rolls_them():
     grid.recentre(1.0, 0.5)  # 10 cells on in x, 5 in y: every layer rolls alike
     np.testing.assert_array_equal(grid.pixels["label"][:-10, :-5], before[10:, 5:])
     np.testing.assert_array_equal(np.isfinite(grid.pixels["label"]), np.isfinite(grid.values))
+
+
+def test_a_turn_on_the_spot_slows_down_and_turns_at_the_limits():
+    """DwaPlanner.rotate: v falls by accel_v·period to 0 at most, ω moves by accel_omega·period towards ±ω_max on the
+    goal's side."""
+    cfg = load_config().planner
+    p = DwaPlanner(cfg)
+    r = p.rotate((-1.0, -0.5), 0.3, 0.0, 0.1)
+    assert r.v == pytest.approx(0.3 - cfg.accel_v * 0.1)
+    assert r.omega == pytest.approx(-cfg.accel_omega * 0.1)
+    r = p.rotate((-1.0, 0.5), 0.01, 0.19, 0.1)
+    assert r.v == 0.0 and r.omega == pytest.approx(cfg.omega_max)  # capped at ω_max

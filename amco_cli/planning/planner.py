@@ -222,6 +222,17 @@ class DwaPlanner:
         sur = np.zeros(len(V)) if surface is None else self.surface_cost(px, py, surface)
         return c.beta_goal * goal_term + c.beta_obs * obs_term + c.beta_sur * sur, collide
 
+    def rotate(self, goal: tuple[float, float], v_now: float, w_now: float, period: float) -> Plan:
+        """Turn on the spot towards ``goal`` (robot frame): the speed brought down and the yaw rate taken towards
+        ±ω_max, each at its acceleration limit (the route layer's turn when its point lies behind the robot's
+        side-to-side axis, docs/method.md "Routes")."""
+        c = self.cfg
+        v = max(0.0, v_now - c.accel_v * period)
+        target = math.copysign(c.omega_max, goal[1]) if goal[1] != 0.0 else c.omega_max
+        dw = c.accel_omega * period
+        w = min(max(target, w_now - dw), w_now + dw)
+        return Plan(v, float(np.clip(w, -c.omega_max, c.omega_max)), math.nan, 1, 1)
+
     def plan(
         self,
         goal: tuple[float, float],
