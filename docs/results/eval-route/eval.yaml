@@ -16,6 +16,9 @@ plan:
   - 0
   - 1
   - 2
+  - 3
+  - 4
+  - 5
   overrides: []
   config_files: []
   quick: false
@@ -82,6 +85,28 @@ runs:
     machine: x86_64
   finished: '2026-12-23T21:39:18'
   wall_s: 1653.82
+  ran: 84
+  errors: 0
+  interrupted: false
+- started: '2026-12-23T21:42:20'
+  executor: process
+  workers: 2
+  address: null
+  to_run: 84
+  skipped: 84
+  software:
+    commit: null
+    modified: []
+    python: 3.11.7
+    amco: 0.1.0
+    numpy: 2.4.6
+    pybullet: 3.2.7
+    scikit-learn: 1.9.1
+    torch: 2.13.0+cpu
+    opencv-python-headless: 5.1.0.95
+    machine: x86_64
+  finished: '2026-12-23T22:09:26'
+  wall_s: 1626.35
   ran: 84
   errors: 0
   interrupted: false
