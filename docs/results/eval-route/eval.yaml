@@ -19,6 +19,10 @@ plan:
   - 3
   - 4
   - 5
+  - 6
+  - 7
+  - 8
+  - 9
   overrides: []
   config_files: []
   quick: false
@@ -108,5 +112,27 @@ runs:
   finished: '2026-12-23T22:09:26'
   wall_s: 1626.35
   ran: 84
+  errors: 0
+  interrupted: false
+- started: '2026-12-23T22:12:09'
+  executor: process
+  workers: 2
+  address: null
+  to_run: 112
+  skipped: 168
+  software:
+    commit: null
+    modified: []
+    python: 3.11.7
+    amco: 0.1.0
+    numpy: 2.4.6
+    pybullet: 3.2.7
+    scikit-learn: 1.9.1
+    torch: 2.13.0+cpu
+    opencv-python-headless: 5.1.0.95
+    machine: x86_64
+  finished: '2026-12-23T22:49:03'
+  wall_s: 2213.18
+  ran: 112
   errors: 0
   interrupted: false
