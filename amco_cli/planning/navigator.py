@@ -194,9 +194,9 @@ class Navigator:
         surface = None
         if self.cfg.method.surface:
             surface = GroundView(self.ground, obs.pose, self.mapper.proprio_near(s), self.mapper.scales.range_m)
-        behind = abs(math.atan2(goal_r[1], goal_r[0])) > math.radians(self.cfg.planner.route_rotate_deg)
-        if route is not None and behind:  # the route's point behind the side-to-side axis: no forward arc gains on
-            # it, turn on the spot (docs/method.md "Routes")
+        off = abs(math.atan2(goal_r[1], goal_r[0]))  # the point's bearing from the heading
+        if route is not None and off > math.radians(self.cfg.planner.route_rotate_deg):
+            # the route's point behind the side-to-side axis: no forward arc gains on it, turn on the spot
             plan = self.planner.rotate(goal_r, self.command.v, self.command.omega, period)
         else:
             plan = self.planner.plan(goal_r, self.command.v, self.command.omega, self.gait, period, obstacles, surface)
