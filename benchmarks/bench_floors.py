@@ -48,6 +48,16 @@ class EpisodeCost:
     step_cpu_s: float
     steps: int
     x_end: float
+    sim_cpu_s: float  # inside the backend's step() (physics, controller, soil, sensors, render), reset excluded
+    nav_cpu_s: float  # inside the navigator's act() (perception, maps, route, DWA)
+
+    @property
+    def sim_per_sim_s(self) -> float:
+        return self.sim_cpu_s / self.sim_s
+
+    @property
+    def nav_per_sim_s(self) -> float:
+        return self.nav_cpu_s / self.sim_s
 
     @property
     def per_sim_s(self) -> float:
@@ -83,8 +93,22 @@ def episode(method: str, scenario: str, seconds: float, frames: int) -> tuple[Ep
         acc["n"] += 1
 
     floors: dict[str, float] = {}
+    parts = {"sim": 0.0, "nav": 0.0}
+
+    def timed(fn, key):
+        def wrapper(*args, **kwargs):
+            c0 = time.process_time()
+            try:
+                return fn(*args, **kwargs)
+            finally:
+                parts[key] += time.process_time() - c0
+        return wrapper
+
     try:
         nav = Navigator.from_config(cfg, float(sim.period_s), sim)
+        # the gate's own step (the clip is part of a step's cost); the gate forwards plain assignments to its backend
+        object.__setattr__(sim, "step", timed(sim.step, "sim"))
+        nav.act = timed(nav.act, "nav")
         p.stepSimulation = timed_step
         try:
             c0 = time.process_time()
@@ -95,7 +119,7 @@ def episode(method: str, scenario: str, seconds: float, frames: int) -> tuple[Ep
         steps = acc["n"] - int(0.5 / sim.dt)  # less the reset's settling steps, which the episode time excludes
         settle_cpu = acc["cpu"] * (int(0.5 / sim.dt) / acc["n"])
         cost = EpisodeCost(method, result.metrics["duration_s"], cpu, acc["cpu"] - settle_cpu, steps,
-                           result.steps[-1].x)
+                           result.steps[-1].x, parts["sim"], parts["nav"])
         if nav.vision:
             st = getattr(sim, "_state", None) or sim.robot.read_state()  # (read_state: before issue 31)
             cam = sim.camera
@@ -133,6 +157,11 @@ def main() -> None:
           f"{amco.per_sim_s / floor:4.2f}× | ≤ 1.3×")
     print(f"  (amco's floor: raw stepping {amco.raw_per_sim_s:.3f} + 10 × ({' + '.join(floors)}) "
           f"{10 * sum(floors.values()) / 1e3:.3f})")
+    print("\nwhere it goes, CPU-s per sim-s (the rest: reset, episode loop, records):")
+    print(f"{'method':>8} | simulator step() | of it raw stepping | navigator act() | simulator ÷ raw")
+    for c in (blind, amco):
+        print(f"{c.method:>8} | {c.sim_per_sim_s:16.3f} | {c.raw_per_sim_s:18.3f} | {c.nav_per_sim_s:15.3f} | "
+              f"{c.sim_per_sim_s / c.raw_per_sim_s:5.2f}×")
 
 
 if __name__ == "__main__":
