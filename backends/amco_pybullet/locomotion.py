@@ -192,11 +192,6 @@ class GaitController:
     # a switch lowers the step frequency only once every leg's phase is within SYNC_TOL (cycles) of the new gait's
     # offsets: re-sequencing the legs at 1 Hz left a trot's diagonal pair in the crawl's first steps (an assumption)
     SYNC_TOL = 0.05
-    # touch-down (probed, off in the shipped controller): a swing foot that meets the ground after this fraction of its
-    # swing starts its stance there (1.0: never before the plan); the swing's second half ends this far below the
-    # stance height (m), so that the planned touch-down is met by contact
-    TD_EARLY_S = 1.0
-    TD_DEPTH = 0.0
     # filters and ramps
     VEL_FILTER_TAU = 0.05
     RATE_FILTER_TAU = 0.01
@@ -368,7 +363,7 @@ class GaitController:
         self._blend_gait(gait, prm)
         self._stride(v_cmd, omega_cmd)
         self._height_and_attitude(state)
-        self._foot_targets(state)
+        self._foot_targets()
         self._trunk_shift()
         self._leg_ik()
         return self._joint_torques(state)
@@ -491,7 +486,7 @@ class GaitController:
         sv.c_pitch = k_att * pitch + self.i_att[1] + self.K_ATT_D * rate_f[1]
         sv.z0 = -(h_ref + self.i_h)
 
-    def _foot_targets(self, state: RobotState) -> None:
+    def _foot_targets(self) -> None:
         """Per leg: advance the phase (lift-off, touch-down), place the foot (swing cycloid or stance stride) and
         weigh it for the feed-forward, the load distribution and the support centroid."""
         dt = self.dt
@@ -530,10 +525,6 @@ class GaitController:
             s = ph / swing_len[i]
             if swing[i] and s >= 1.0:  # touch-down
                 swing[i] = False
-            elif swing[i] and s >= self.TD_EARLY_S and state.foot_contact[i]:  # the ground met before the plan
-                swing[i] = False
-                swing_len[i] = ph  # the stance starts now: its ramps count from this touch-down
-                s = 1.0
             nx, ny = _NOM[i]
             if swing[i]:
                 sig = s - sin(_TWO_PI * s) / _TWO_PI
@@ -541,8 +532,6 @@ class GaitController:
                 fx = lx0 + (nx + rx - ws * half * ny - lx0) * sig
                 fy = ly0 + (ny + ry + ws * half * nx - ly0) * sig
                 dz = 0.5 * (lift + self.lift_extra[i]) * (1.0 - cos(_TWO_PI * s))
-                if self.TD_DEPTH:
-                    dz -= self.TD_DEPTH * 0.5 * (1.0 + cos(_TWO_PI * s)) if s > 0.5 else 0.0
                 wgt = 0.0
             else:
                 fx0, fy0 = foot
