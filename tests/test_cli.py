@@ -51,9 +51,13 @@ def test_costmaps_on_the_sample_data_with_proprio(tmp_path):
     assert rows[0]["terrain_ahead"] == "stable" and rows[-1]["terrain_ahead"] == "granular"
     model = EllipseModel.load(DEFAULT_ELLIPSES)
     assert {r["gait"] for r in rows} == {model.best_gait(Label.STABLE).value, model.best_gait(Label.GRANULAR).value}
-    # the wet sand felt worse than sand typically does: positive history on granular cells
+    # the walk's feel on the sand differs from the typical (eq. 3): one class's history, so one sign, on the cells that
+    # hold sand (each cell by its share of granular pixels). The trot's windows on this walk's dry and wet sand read
+    # below the dry sand's typical since the torque is averaged (-10.5 at most; above it on the sampled torque,
+    # docs/method.md "The crawl's steady states")
     last = np.load(out / "maps" / f"{frames[-1]}.npy")
-    assert last[1].max() > 0
+    held = last[1][last[1] != 0]
+    assert held.size >= last[1].size // 4 and (np.all(held < 0) or np.all(held > 0))
     assert load_config(out / "config.yaml") == load_config()
     meta = yaml.safe_load((out / "run.yaml").read_text())
     assert meta["notes"] == [] and meta["cost_scales"]["derived_from_ellipses"] is True

@@ -199,6 +199,7 @@ class PybulletBackend(BackendBase):
         self._next_stereo_t = 0.0
         self._power_acc = 0.0
         self._power_n = 0
+        self._tau_acc = np.zeros(12)
         self._state = self.robot.read_state()
         stop = Command.stop()
         for _ in range(int(SETTLE_S / self.dt)):
@@ -251,6 +252,7 @@ class PybulletBackend(BackendBase):
         p.stepSimulation(physicsClientId=self.client)
         self.sim_t += self.dt
         self._power_acc += self.power.power(applied, st.dq)
+        self._tau_acc += applied
         self._power_n += 1
         if self._keep_motion:
             self._motion.append((st.base_quat, st.base_ang_vel, st.base_lin_vel))
@@ -301,8 +303,14 @@ class PybulletBackend(BackendBase):
             refl = np.array([self._reflectance.get(int(i), 0.0) for i in hit_ids])
             self.stereo_ranges = self.stereo.scan(true_ranges, refl, lux, pb.max_exposure_s)
             self._next_stereo_t += 1.0 / STEREO_HZ
-        power = self._power_acc / max(self._power_n, 1)
+        # what a decimating sensor reads: the means over the physics steps since the last observation. One step's
+        # torque, read at 50 Hz, aliases its millisecond spikes at touch-down and lift-off at instants locked to the
+        # gait clock (every gait's frequency divides 50 Hz): docs/method.md "The crawl's steady states"
+        n = max(self._power_n, 1)
+        power = self._power_acc / n
+        torque = self._tau_acc / n if self._power_n else st.tau.copy()
         self._power_acc, self._power_n = 0.0, 0
+        self._tau_acc = np.zeros(12)
         current, voltage = self.power.current_voltage(power)
         r = rotation(st.base_quat)
         if len(self._vel_hist) >= 2:
@@ -316,7 +324,7 @@ class PybulletBackend(BackendBase):
             t=self.t,
             joint_position=st.q.copy(),
             joint_velocity=st.dq.copy(),
-            joint_torque=st.tau.copy(),
+            joint_torque=torque,
             foot_contact=st.foot_contact.copy(),
             battery_current=float(current),
             battery_voltage=float(voltage),
