@@ -20,7 +20,7 @@ import argparse
 
 import numpy as np
 
-from amco_cli.app.collect import _heading_hold
+from amco_cli.app.collect import HeadingHold
 from amco_cli.core.config import load_config
 from amco_cli.core.datatypes import Command, Gait
 from amco_cli.core.plugins import load_backend
@@ -39,10 +39,11 @@ def walk(sim: object, model: EllipseModel, terrain: str, gait: Gait, lead: Gait,
     n = int(round(model.window_s / sim.period_s))  # type: ignore[attr-defined]
     every = max(1, int(round(0.05 / sim.period_s)))  # type: ignore[attr-defined]
     obs = sim.reset(f"terrain:{terrain}", 0)  # type: ignore[attr-defined]
+    hold = HeadingHold(float(sim.period_s))  # type: ignore[attr-defined]
     t0, buf, ss, knees, k = obs.t, [], [], [], 0
     while obs.t - t0 < seconds:
         g = lead if obs.t - t0 < lead_s else gait
-        obs = sim.step(Command(speeds[g], _heading_hold(obs), g))  # type: ignore[attr-defined]
+        obs = sim.step(Command(speeds[g], hold(obs), g))  # type: ignore[attr-defined]
         buf = [*buf[-(n - 1):], observation_signals(obs, model.signals)]
         k += 1
         if obs.t - t0 > seconds - tail and len(buf) == n and k % every == 0:
