@@ -78,3 +78,8 @@ runs:
     torch: 2.13.0+cpu
     opencv-python-headless: 5.1.0.95
     machine: x86_64
+  finished: '2026-12-23T23:56:07'
+  wall_s: 1107.63
+  ran: 63
+  errors: 0
+  interrupted: false
