@@ -105,3 +105,28 @@ def test_every_way_of_ending_keeps_the_record(inbuilt, fail, failure):
     assert len(r.steps) == 30 and not math.isnan(r.metrics["path_length_m"])
     if failure != "robot_error":  # a simulator/robot that still answers is told to stand still
         assert backend.commands[-1] == Command.stop(backend.commands[-2].gait)
+
+
+@pytest.mark.filterwarnings("ignore::pytest.PytestUnraisableExceptionWarning")  # the swallowed exception itself
+def test_a_stop_swallowed_on_its_way_ends_the_episode_at_the_next_step(inbuilt):
+    """A KeyboardInterrupt raised inside a weakref callback is printed and dropped; the handler noted it, so the
+    loop raises it at its next step (the run stops, the robot is told to stand, the outputs are written)."""
+    import weakref
+
+    from amco_cli.core import interrupts
+
+    class Node:
+        pass
+
+    def ctrl_c() -> None:  # what console._on_interrupt does, landing inside a finalizer
+        raise interrupts.request(KeyboardInterrupt())
+
+    cfg, nav = inbuilt
+    node = Node()
+    weakref.finalize(node, ctrl_c)
+    del node  # the finalizer raises: Python reports it and goes on
+    assert interrupts.pending() is not None
+    backend = Scripted(end_after=200)
+    r = run_episode(backend, nav, nav.model, cfg.episode, scenario=None, seed=0, goal=(50.0, 0.0))
+    assert r.failure == "interrupted" and interrupts.pending() is None
+    assert len(r.steps) == 0 and backend.commands[-1] == Command.stop(backend.commands[-1].gait)

@@ -10,6 +10,7 @@ import typer
 from rich.console import Console
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 
+from amco_cli.core import interrupts
 from amco_cli.core.errors import Terminated
 
 #: The command and parameter types of typer's own command-line parser (typer ships its own copy of click, so
@@ -78,13 +79,20 @@ def _on_signal(signum: int, frame: object) -> None:
     that the clean-up itself cannot be cut short (SIGKILL remains the last resort)."""
     for sig in (signal.SIGTERM, signal.SIGHUP):
         signal.signal(sig, signal.SIG_IGN)
-    raise Terminated(signum)
+    raise interrupts.request(Terminated(signum))
+
+
+def _on_interrupt(signum: int, frame: object) -> None:
+    """Ctrl-C: Python's KeyboardInterrupt, noted so that the episode loop raises it again if it was swallowed."""
+    raise interrupts.request(KeyboardInterrupt())
 
 
 def install_signal_handlers() -> None:
-    """SIGTERM and SIGHUP take the Ctrl-C path in the main thread."""
+    """SIGTERM and SIGHUP take the Ctrl-C path in the main thread; every stop is noted (core.interrupts)."""
     for sig in (signal.SIGTERM, signal.SIGHUP):
         signal.signal(sig, _on_signal)
+    if signal.getsignal(signal.SIGINT) is signal.default_int_handler:  # not where Ctrl-C is ignored or taken
+        signal.signal(signal.SIGINT, _on_interrupt)
 
 
 #: One placeholder style in --help: what a value is, in capitals; flags show none.

@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from amco_cli.core import interrupts
 from amco_cli.core.backend import Backend, GroundTruth, Recorder, ScenarioInfo
 from amco_cli.core.config import EpisodeConfig
 from amco_cli.core.datatypes import GAITS, Command, Observation
@@ -159,6 +160,8 @@ def _drive(
     """Observe, decide and step until the goal is reached, the backend ends the episode or the time is up (the
     watchdog stopping the robot while observations stop arriving), leaving how it ended in ``loop``."""
     while True:
+        if (stop := interrupts.pending()) is not None:  # a stop whose exception was swallowed on its way here
+            raise stop
         now = time.monotonic()
         new = loop.first or loop.obs.t > loop.last_t
         if new:
@@ -247,6 +250,7 @@ def run_episode(
     except RobotError as exc:
         loop.failure, error, exc_out = "robot_error", str(exc), exc
     except KeyboardInterrupt as exc:
+        interrupts.clear()
         loop.failure, error, exc_out = "interrupted", "interrupted by the user", exc
     except Exception as exc:  # recorded, then re-raised by the caller after the outputs are written
         loop.failure, error, exc_out = "error", f"{type(exc).__name__}: {exc}", exc
