@@ -644,7 +644,8 @@ def test_spot_clips_every_command_itself_loaded_or_made_directly(emulator, creds
             assert last.kind == "velocity" and (last.vx, last.vrot) == (pytest.approx(1.6), pytest.approx(-1.0))
             # the SDK moves the end time onto the robot's clock through its time-sync estimate, whose error showed
             # as 0.7 ms past the 0.6 s on a loaded machine (2026-12-24): 10 ms of slack for it
-            assert last.end_time is not None and 0.3 < last.end_time - last.t <= cfg.backend.spot.command_timeout_s + 0.01
+            ahead = last.end_time - last.t if last.end_time is not None else math.nan
+            assert 0.3 < ahead <= cfg.backend.spot.command_timeout_s + 0.01
         finally:
             be.close()
 
