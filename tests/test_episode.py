@@ -107,10 +107,11 @@ def test_every_way_of_ending_keeps_the_record(inbuilt, fail, failure):
         assert backend.commands[-1] == Command.stop(backend.commands[-2].gait)
 
 
-@pytest.mark.filterwarnings("ignore::pytest.PytestUnraisableExceptionWarning")  # the swallowed exception itself
-def test_a_stop_swallowed_on_its_way_ends_the_episode_at_the_next_step(inbuilt):
-    """A KeyboardInterrupt raised inside a weakref callback is printed and dropped; the handler noted it, so the
-    loop raises it at its next step (the run stops, the robot is told to stand, the outputs are written)."""
+@pytest.mark.filterwarnings("ignore::pytest.PytestUnraisableExceptionWarning")  # the dropped exception itself
+def test_a_stop_dropped_on_its_way_ends_the_episode_at_the_next_step(inbuilt, monkeypatch):
+    """A KeyboardInterrupt raised inside a weakref callback is reported and dropped by Python; the CLI's hook
+    (core.interrupts.install) notes it, so the loop raises it at its next step (the robot is told to stand)."""
+    import sys
     import weakref
 
     from amco_cli.core import interrupts
@@ -118,14 +119,16 @@ def test_a_stop_swallowed_on_its_way_ends_the_episode_at_the_next_step(inbuilt):
     class Node:
         pass
 
-    def ctrl_c() -> None:  # what console._on_interrupt does, landing inside a finalizer
-        raise interrupts.request(KeyboardInterrupt())
+    def ctrl_c() -> None:  # Python's Ctrl-C handler, landing inside a finalizer
+        raise KeyboardInterrupt
 
+    monkeypatch.setattr(sys, "unraisablehook", sys.unraisablehook)  # put back after the test
+    interrupts.install()
     cfg, nav = inbuilt
     node = Node()
     weakref.finalize(node, ctrl_c)
     del node  # the finalizer raises: Python reports it and goes on
-    assert interrupts.pending() is not None
+    assert isinstance(interrupts.pending(), KeyboardInterrupt)
     backend = Scripted(end_after=200)
     r = run_episode(backend, nav, nav.model, cfg.episode, scenario=None, seed=0, goal=(50.0, 0.0))
     assert r.failure == "interrupted" and interrupts.pending() is None

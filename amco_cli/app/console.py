@@ -79,20 +79,15 @@ def _on_signal(signum: int, frame: object) -> None:
     that the clean-up itself cannot be cut short (SIGKILL remains the last resort)."""
     for sig in (signal.SIGTERM, signal.SIGHUP):
         signal.signal(sig, signal.SIG_IGN)
-    raise interrupts.request(Terminated(signum))
-
-
-def _on_interrupt(signum: int, frame: object) -> None:
-    """Ctrl-C: Python's KeyboardInterrupt, noted so that the episode loop raises it again if it was swallowed."""
-    raise interrupts.request(KeyboardInterrupt())
+    raise Terminated(signum)
 
 
 def install_signal_handlers() -> None:
-    """SIGTERM and SIGHUP take the Ctrl-C path in the main thread; every stop is noted (core.interrupts)."""
+    """SIGTERM and SIGHUP take the Ctrl-C path in the main thread; a stop that Python drops on its way (raised
+    inside a weakref or ``__del__`` callback) is noted and raised again by the episode loop (core.interrupts)."""
     for sig in (signal.SIGTERM, signal.SIGHUP):
         signal.signal(sig, _on_signal)
-    if signal.getsignal(signal.SIGINT) is signal.default_int_handler:  # not where Ctrl-C is ignored or taken
-        signal.signal(signal.SIGINT, _on_interrupt)
+    interrupts.install()
 
 
 #: One placeholder style in --help: what a value is, in capitals; flags show none.
