@@ -20,7 +20,7 @@ import argparse
 
 import numpy as np
 
-from amco_cli.app.collect import HeadingHold
+from amco_cli.app.collect import HeadingHold, _heading_hold
 from amco_cli.core.config import load_config
 from amco_cli.core.datatypes import Command, Gait
 from amco_cli.core.plugins import load_backend
@@ -34,12 +34,15 @@ KNEES = [2, 5, 8, 11]  # the kn joints in Spot order
 
 
 def walk(sim: object, model: EllipseModel, terrain: str, gait: Gait, lead: Gait, lead_s: float, seconds: float,
-         tail: float, speeds: dict[Gait, float]) -> tuple[float, float, np.ndarray]:
-    """(mean s, sd of s, mean knee torques) over the last ``tail`` seconds of one walk."""
+         tail: float, speeds: dict[Gait, float], steer: str = "hold") -> tuple[float, float, np.ndarray]:
+    """(mean s, sd of s, mean knee torques) over the last ``tail`` seconds of one walk. ``steer``: ``hold`` (the
+    collection's HeadingHold), ``raw`` (the same law on the raw pose, the collection's before 2026-12-23), ``none``
+    (ω = 0)."""
     n = int(round(model.window_s / sim.period_s))  # type: ignore[attr-defined]
     every = max(1, int(round(0.05 / sim.period_s)))  # type: ignore[attr-defined]
     obs = sim.reset(f"terrain:{terrain}", 0)  # type: ignore[attr-defined]
-    hold = HeadingHold(float(sim.period_s))  # type: ignore[attr-defined]
+    filtered = HeadingHold(float(sim.period_s))  # type: ignore[attr-defined]
+    hold = {"hold": filtered, "raw": _heading_hold, "none": lambda _obs: 0.0}[steer]
     t0, buf, ss, knees, k = obs.t, [], [], [], 0
     while obs.t - t0 < seconds:
         g = lead if obs.t - t0 < lead_s else gait
@@ -85,6 +88,8 @@ def main() -> None:
     ap.add_argument("--starts", default="auto", help="auto, or e.g. trot:0,0.5,1;amble:3")
     ap.add_argument("--controller", action="append", default=[], metavar="NAME=VALUE",
                     help="a GaitController constant for a probed variant (repeatable)")
+    ap.add_argument("--steer", choices=("hold", "raw", "none"), default="hold",
+                    help="yaw rate: the collection's HeadingHold, its law on the raw pose, or none (docs/method.md)")
     ap.add_argument("--seconds", type=float, default=26.0)
     ap.add_argument("--tail", type=float, default=8.0)
     args = ap.parse_args()
@@ -102,7 +107,8 @@ def main() -> None:
                 typical = model.typical_s(parse_terrain(terrain), gait)
                 values = []
                 for lead, lead_s in starts_for(gait, args.starts):
-                    s, sd, kn = walk(sim, model, terrain, gait, lead, lead_s, args.seconds, args.tail, speeds)
+                    s, sd, kn = walk(sim, model, terrain, gait, lead, lead_s, args.seconds, args.tail, speeds,
+                                     args.steer)
                     values.append(s)
                     print(f"{terrain},{gait.value},{lead.value},{lead_s:g},{s:.3f},{sd:.3f},{typical:.3f},"
                           + ",".join(f"{v:.2f}" for v in kn), flush=True)
