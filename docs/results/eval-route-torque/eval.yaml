@@ -16,6 +16,9 @@ plan:
   - 0
   - 1
   - 2
+  - 3
+  - 4
+  - 5
   overrides: []
   config_files: []
   quick: false
@@ -85,3 +88,20 @@ runs:
   ran: 84
   errors: 0
   interrupted: false
+- started: '2026-12-24T01:10:42'
+  executor: process
+  workers: 2
+  address: null
+  to_run: 84
+  skipped: 84
+  software:
+    commit: fc346e573fa7
+    modified: []
+    python: 3.11.7
+    amco: 0.1.0
+    numpy: 2.4.6
+    pybullet: 3.2.7
+    scikit-learn: 1.9.1
+    torch: 2.13.0+cpu
+    opencv-python-headless: 5.1.0.95
+    machine: x86_64
