@@ -17,10 +17,11 @@ s of the pair (its collection course: weave, 80–100 % of the speed). The numbe
 from __future__ import annotations
 
 import argparse
+from types import SimpleNamespace
 
 import numpy as np
 
-from amco_cli.app.collect import HeadingHold, _heading_hold
+from amco_cli.app.collect import _heading_hold
 from amco_cli.core.config import load_config
 from amco_cli.core.datatypes import Command, Gait
 from amco_cli.core.plugins import load_backend
@@ -33,16 +34,34 @@ from amco_cli.planning.planner import navigation_speed
 KNEES = [2, 5, 8, 11]  # the kn joints in Spot order
 
 
+class LowPassHold:
+    """A probed variant of the collection's heading hold (``--steer lowpass``, not what `amco collect` uses): the same
+    law on the pose low-passed over ``tau_s``, so that it answers drift and not the gait's own yaw sway
+    (docs/method.md "The crawl's steady states", the withdrawn heading-hold change)."""
+
+    def __init__(self, period_s: float, tau_s: float = 1.0) -> None:
+        self.a = period_s / (tau_s + period_s)
+        self.y: float | None = None
+        self.yaw = 0.0
+
+    def __call__(self, obs: object) -> float:
+        _, y, yaw = obs.pose  # type: ignore[attr-defined]
+        if self.y is None:
+            self.y, self.yaw = float(y), float(yaw)
+        self.y += self.a * (float(y) - self.y)
+        self.yaw += self.a * (float(yaw) - self.yaw)
+        return _heading_hold(SimpleNamespace(pose=(0.0, self.y, self.yaw)))  # type: ignore[arg-type]
+
+
 def walk(sim: object, model: EllipseModel, terrain: str, gait: Gait, lead: Gait, lead_s: float, seconds: float,
          tail: float, speeds: dict[Gait, float], steer: str = "hold") -> tuple[float, float, np.ndarray]:
     """(mean s, sd of s, mean knee torques) over the last ``tail`` seconds of one walk. ``steer``: ``hold`` (the
-    collection's HeadingHold), ``raw`` (the same law on the raw pose, the collection's before 2026-12-23), ``none``
-    (ω = 0)."""
+    collection's heading hold), ``lowpass`` (its law on the pose low-passed over 1 s), ``none`` (ω = 0)."""
     n = int(round(model.window_s / sim.period_s))  # type: ignore[attr-defined]
     every = max(1, int(round(0.05 / sim.period_s)))  # type: ignore[attr-defined]
     obs = sim.reset(f"terrain:{terrain}", 0)  # type: ignore[attr-defined]
-    filtered = HeadingHold(float(sim.period_s))  # type: ignore[attr-defined]
-    hold = {"hold": filtered, "raw": _heading_hold, "none": lambda _obs: 0.0}[steer]
+    lowpass = LowPassHold(float(sim.period_s))  # type: ignore[attr-defined]
+    hold = {"hold": _heading_hold, "lowpass": lowpass, "none": lambda _obs: 0.0}[steer]
     t0, buf, ss, knees, k = obs.t, [], [], [], 0
     while obs.t - t0 < seconds:
         g = lead if obs.t - t0 < lead_s else gait
@@ -88,8 +107,8 @@ def main() -> None:
     ap.add_argument("--starts", default="auto", help="auto, or e.g. trot:0,0.5,1;amble:3")
     ap.add_argument("--controller", action="append", default=[], metavar="NAME=VALUE",
                     help="a GaitController constant for a probed variant (repeatable)")
-    ap.add_argument("--steer", choices=("hold", "raw", "none"), default="hold",
-                    help="yaw rate: the collection's HeadingHold, its law on the raw pose, or none (docs/method.md)")
+    ap.add_argument("--steer", choices=("hold", "lowpass", "none"), default="hold",
+                    help="yaw rate: the collection's heading hold, its law on a low-passed pose, or none")
     ap.add_argument("--seconds", type=float, default=26.0)
     ap.add_argument("--tail", type=float, default=8.0)
     args = ap.parse_args()

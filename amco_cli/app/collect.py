@@ -7,7 +7,6 @@ import csv
 import io
 import math
 from collections.abc import Callable
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -50,32 +49,9 @@ def observation_row(obs: Observation, columns: list[str] | None = None) -> list[
 
 
 def _heading_hold(obs: Observation, y_ref: float = 0.0, omega_max: float = 0.2) -> float:
-    """Yaw rate that keeps the robot on the line y = y_ref, heading +x (odometry pose, as observed)."""
+    """Yaw rate that keeps the robot on the line y = y_ref, heading +x (odometry pose)."""
     x, y, yaw = obs.pose
     return float(np.clip(-0.8 * (y - y_ref) - 1.5 * yaw, -omega_max, omega_max))
-
-
-@dataclass
-class HeadingHold:
-    """The heading hold of data collection: ``_heading_hold``'s law on the pose low-passed over ``tau_s``, so that it
-    corrects drift and not the gait's own yaw sway. On the raw pose it drove the yaw rate at the gait's frequency
-    (sd 0.020 rad/s on a crawl; the navigator's commands: 0.004), and the crawl on concrete then felt s = 0.010
-    against 0.180 under the navigator's commands, so eq. 3's typical was a feel navigation never has
-    (docs/method.md "The crawl's steady states"). ``tau_s`` = 1 s, the slowest gait's cycle (the crawl's)."""
-
-    period_s: float
-    tau_s: float = 1.0
-    _y: float | None = None
-    _yaw: float = 0.0
-
-    def __call__(self, obs: Observation, y_ref: float = 0.0, omega_max: float = 0.2) -> float:
-        _, y, yaw = obs.pose
-        if self._y is None:
-            self._y, self._yaw = float(y), float(yaw)
-        a = self.period_s / (self.tau_s + self.period_s)
-        self._y += a * (float(y) - self._y)
-        self._yaw += a * (float(yaw) - self._yaw)
-        return float(np.clip(-0.8 * (self._y - y_ref) - 1.5 * self._yaw, -omega_max, omega_max))
 
 
 def collect_proprio(
@@ -103,7 +79,6 @@ def collect_proprio(
         refuse_existing([path])
     v = COLLECT_SPEED[gait] if speed is None else speed
     obs = backend.reset(f"terrain:{terrain}", seed)  # type: ignore[attr-defined]
-    hold = HeadingHold(float(backend.period_s))  # type: ignore[attr-defined]
     t0 = obs.t
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
@@ -115,7 +90,7 @@ def collect_proprio(
         # faster than navigation goes.
         y_ref = 0.8 * math.sin(2 * math.pi * obs.pose[0] / 6.0)
         v_now = v * (0.9 + 0.1 * math.sin(2 * math.pi * (obs.t - t0) / 7.0))
-        obs = backend.step(Command(v_now, hold(obs, y_ref), gait))  # type: ignore[attr-defined]
+        obs = backend.step(Command(v_now, _heading_hold(obs, y_ref), gait))  # type: ignore[attr-defined]
         truth = backend.truth()  # type: ignore[attr-defined]
         if truth.failure:
             raise DataError(
@@ -180,7 +155,6 @@ def collect_images(
     stage = new_stage(out, "rgb", "labels")
     rng = np.random.default_rng(seed)
     obs = backend.reset(scenario, seed)  # type: ignore[attr-defined]
-    hold = HeadingHold(float(backend.period_s))  # type: ignore[attr-defined]
     t0 = obs.t
     last_t = None
     stamps = ["image,t"]
@@ -196,7 +170,7 @@ def collect_images(
             if rng.random() < 0.01:
                 gait = [Gait.TROT, Gait.AMBLE, Gait.CRAWL][int(rng.integers(3))]
             v = min(COLLECT_SPEED[gait], 0.35)
-            obs = backend.step(Command(v, hold(obs, y_ref), gait))  # type: ignore[attr-defined]
+            obs = backend.step(Command(v, _heading_hold(obs, y_ref), gait))  # type: ignore[attr-defined]
             truth = backend.truth()  # type: ignore[attr-defined]
             log_w.writerow([*observation_row(obs, columns), truth.terrain, gait.value])
             if truth.failure:
