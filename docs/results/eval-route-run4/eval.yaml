@@ -80,3 +80,8 @@ runs:
     torch: 2.13.0+cpu
     opencv-python-headless: 5.1.0.95
     machine: x86_64
+  finished: '2026-12-24T02:18:01'
+  wall_s: 1430.73
+  ran: 84
+  errors: 0
+  interrupted: false
