@@ -3,13 +3,14 @@ tools/make_sample_data.sh, repeated on other seeds, each fitted alone, and all o
 
     python tools/fit_sensitivity.py --seeds 1,2,3,4 [--seconds 30] [--work runs/fit_sensitivity]
 
-For every seed it runs `amco collect` (the four materials × three gaits, `--features-only`, into WORK/sN; kept, so
-a second call reuses the logs) and `amco fit-ellipses` (WORK/sN.yaml). Seed 0 is the shipped data
+For every seed it runs `amco collect` (the four materials × three gaits, `--features-only`, into WORK/sN; kept, so a
+second call reuses the logs) and `amco fit-ellipses` (WORK/sN.yaml). Seed 0 is the shipped data
 (datasets/sim_proprio, refitted into WORK/s0.yaml, which must equal models/ellipses/default.yaml's areas). "pooled"
-fits every seed's logs together. Printed, one markdown table per reading: each terrain type's best gait g* (eq. 2)
-and its price γ·A_min (GA-Nav's cost, eq. 1 with γ re-derived so that the dearest type costs 255); the scales γ and
-δ = κ; each pair's typical s (eq. 3's subtrahend); and each pair's area relative to its terrain's smallest. The
-numbers behind docs/method.md "The fit's sensitivity to its one log per pair".
+fits every seed's logs together; `--leave-one-out` adds the pool without each seed in turn. Printed, one markdown
+table per reading: each terrain type's best gait g* (eq. 2) and its price γ·A_min (GA-Nav's cost, eq. 1 with γ
+re-derived so that the dearest type costs 255); the scales γ and δ = κ; each pair's typical s (eq. 3's subtrahend); and
+each pair's area relative to its terrain's smallest. The numbers behind docs/method.md "The fit's sensitivity to its
+one log per pair".
 """
 
 from __future__ import annotations
@@ -70,6 +71,7 @@ def main() -> None:
     ap.add_argument("--seeds", default="1,2,3,4", help="collection seeds besides the shipped seed 0")
     ap.add_argument("--seconds", type=float, default=30.0, help="logged seconds per pair (the shipped data: 30)")
     ap.add_argument("--work", type=Path, default=Path("runs/fit_sensitivity"))
+    ap.add_argument("--leave-one-out", action="store_true", help="also fit the pool without each seed in turn")
     a = ap.parse_args()
     seeds = [int(s) for s in a.seeds.split(",") if s.strip()]
     a.work.mkdir(parents=True, exist_ok=True)
@@ -87,7 +89,11 @@ def main() -> None:
         folders.append(folder)
         models[str(seed)] = fit([folder], a.work / f"s{seed}.yaml")
     if seeds:
-        models["pooled"] = fit([resource("datasets/sim_proprio"), *folders], a.work / "pooled.yaml")
+        every = [resource("datasets/sim_proprio"), *folders]
+        models["pooled"] = fit(every, a.work / "pooled.yaml")
+        if a.leave_one_out:
+            for k, seed in enumerate([0, *seeds]):
+                models[f"pooled − {seed}"] = fit(every[:k] + every[k + 1 :], a.work / f"pooled-without-s{seed}.yaml")
 
     scales = {k: CostScales.derive(m, cfg) for k, m in models.items()}
     names = [t.name.lower() for t in TERRAIN_TYPES]
