@@ -15,6 +15,13 @@ plan:
   - 0
   - 1
   - 2
+  - 3
+  - 4
+  - 5
+  - 6
+  - 7
+  - 8
+  - 9
   overrides: []
   config_files: []
   quick: false
@@ -83,3 +90,20 @@ runs:
   ran: 63
   errors: 0
   interrupted: false
+- started: '2026-12-24T02:27:19'
+  executor: process
+  workers: 2
+  address: null
+  to_run: 147
+  skipped: 63
+  software:
+    commit: f1c35adb8fad
+    modified: []
+    python: 3.11.7
+    amco: 0.1.0
+    numpy: 2.4.6
+    pybullet: 3.2.7
+    scikit-learn: 1.9.1
+    torch: 2.13.0+cpu
+    opencv-python-headless: 5.1.0.95
+    machine: x86_64
