@@ -107,3 +107,8 @@ runs:
     torch: 2.13.0+cpu
     opencv-python-headless: 5.1.0.95
     machine: x86_64
+  finished: '2026-12-24T03:08:21'
+  wall_s: 2461.8
+  ran: 147
+  errors: 0
+  interrupted: false
