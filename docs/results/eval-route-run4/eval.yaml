@@ -16,6 +16,13 @@ plan:
   - 0
   - 1
   - 2
+  - 3
+  - 4
+  - 5
+  - 6
+  - 7
+  - 8
+  - 9
   overrides: []
   config_files: []
   quick: false
@@ -85,3 +92,49 @@ runs:
   ran: 84
   errors: 0
   interrupted: false
+- started: '2026-12-24T03:08:47'
+  executor: process
+  workers: 2
+  address: null
+  to_run: 84
+  skipped: 84
+  software:
+    commit: 2cca806ef66c
+    modified: []
+    python: 3.11.7
+    amco: 0.1.0
+    numpy: 2.4.6
+    pybullet: 3.2.7
+    scikit-learn: 1.9.1
+    torch: 2.13.0+cpu
+    opencv-python-headless: 5.1.0.95
+    machine: x86_64
+  finished: '2026-12-24T03:35:19'
+  wall_s: 1592.2
+  ran: 84
+  errors: 0
+  interrupted: false
+- started: '2026-12-24T03:36:23'
+  executor: process
+  workers: 2
+  address: null
+  to_run: 112
+  skipped: 168
+  software:
+    commit: 2a18dabc337a
+    modified:
+    - docs/results/eval-route-run4/eval.yaml
+    - docs/results/eval-route-run4/figures/scenario1.png
+    - docs/results/eval-route-run4/figures/scenario2.png
+    - docs/results/eval-route-run4/figures/scenario3.png
+    - docs/results/eval-route-run4/figures/scenario4.png
+    - docs/results/eval-route-run4/report.md
+    - docs/results/eval-route-run4/results.csv
+    python: 3.11.7
+    amco: 0.1.0
+    numpy: 2.4.6
+    pybullet: 3.2.7
+    scikit-learn: 1.9.1
+    torch: 2.13.0+cpu
+    opencv-python-headless: 5.1.0.95
+    machine: x86_64
