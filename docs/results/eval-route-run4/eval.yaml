@@ -138,3 +138,8 @@ runs:
     torch: 2.13.0+cpu
     opencv-python-headless: 5.1.0.95
     machine: x86_64
+  finished: '2026-12-24T04:12:21'
+  wall_s: 2157.37
+  ran: 112
+  errors: 0
+  interrupted: false
