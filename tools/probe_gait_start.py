@@ -53,24 +53,34 @@ class LowPassHold:
         return _heading_hold(SimpleNamespace(pose=(0.0, self.y, self.yaw)))  # type: ignore[arg-type]
 
 
-def walk(sim: object, model: EllipseModel, terrain: str, gait: Gait, lead: Gait, lead_s: float, seconds: float,
-         tail: float, speeds: dict[Gait, float], steer: str = "hold") -> tuple[float, float, np.ndarray]:
-    """(mean s, sd of s, mean knee torques) over the last ``tail`` seconds of one walk. ``steer``: ``hold`` (the
-    collection's heading hold), ``lowpass`` (its law on the pose low-passed over 1 s), ``none`` (ω = 0)."""
+def tail_windows(sim: object, model: EllipseModel, terrain: str, gait: Gait, lead: Gait, lead_s: float,
+                 seconds: float, tail: float, speeds: dict[Gait, float], steer: str = "hold",
+                 ) -> tuple[np.ndarray, np.ndarray]:
+    """The 2 s feature windows (one every 0.05 s) and the knee torques of the last ``tail`` seconds of one straight
+    walk: ``lead`` for ``lead_s`` seconds, then ``gait``. ``steer``: ``hold`` (the collection's heading hold),
+    ``lowpass`` (its law on the pose low-passed over 1 s), ``none`` (ω = 0)."""
     n = int(round(model.window_s / sim.period_s))  # type: ignore[attr-defined]
     every = max(1, int(round(0.05 / sim.period_s)))  # type: ignore[attr-defined]
     obs = sim.reset(f"terrain:{terrain}", 0)  # type: ignore[attr-defined]
     lowpass = LowPassHold(float(sim.period_s))  # type: ignore[attr-defined]
     hold = {"hold": _heading_hold, "lowpass": lowpass, "none": lambda _obs: 0.0}[steer]
-    t0, buf, ss, knees, k = obs.t, [], [], [], 0
+    t0, buf, windows, knees, k = obs.t, [], [], [], 0
     while obs.t - t0 < seconds:
         g = lead if obs.t - t0 < lead_s else gait
         obs = sim.step(Command(speeds[g], hold(obs), g))  # type: ignore[attr-defined]
         buf = [*buf[-(n - 1):], observation_signals(obs, model.signals)]
         k += 1
         if obs.t - t0 > seconds - tail and len(buf) == n and k % every == 0:
-            ss.append(float(model.s(window_stats(np.stack(buf, axis=1), model.stats), gait)))
+            windows.append(window_stats(np.stack(buf, axis=1), model.stats))
             knees.append(obs.joint_torque[KNEES])
+    return np.stack(windows), np.stack(knees)
+
+
+def walk(sim: object, model: EllipseModel, terrain: str, gait: Gait, lead: Gait, lead_s: float, seconds: float,
+         tail: float, speeds: dict[Gait, float], steer: str = "hold") -> tuple[float, float, np.ndarray]:
+    """(mean s, sd of s, mean knee torques) over the last ``tail`` seconds of one walk (``tail_windows``)."""
+    windows, knees = tail_windows(sim, model, terrain, gait, lead, lead_s, seconds, tail, speeds, steer)
+    ss = model.s(windows, gait)
     return float(np.mean(ss)), float(np.std(ss)), np.mean(knees, axis=0)
 
 

@@ -20,35 +20,16 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-import numpy as np
+from probe_gait_start import tail_windows  # tools/ is on sys.path when this script runs
 
-from amco_cli.app.collect import _heading_hold
 from amco_cli.core.config import load_config
-from amco_cli.core.datatypes import Command, Gait
+from amco_cli.core.datatypes import Gait
 from amco_cli.core.plugins import load_backend
 from amco_cli.core.resources import resource
 from amco_cli.core.terrain import parse_terrain
 from amco_cli.mapping.costmaps import CostScales
-from amco_cli.perception.features import observation_signals, window_stats
 from amco_cli.perception.proprio import EllipseModel
 from amco_cli.planning.planner import navigation_speed
-
-
-def features(sim: object, model: EllipseModel, terrain: str, gait: Gait, speed: float, steer: str, seconds: float,
-             tail: float) -> np.ndarray:
-    """(windows, F) feature vectors of the last ``tail`` seconds of one straight walk."""
-    n = int(round(model.window_s / sim.period_s))  # type: ignore[attr-defined]
-    every = max(1, int(round(0.05 / sim.period_s)))  # type: ignore[attr-defined]
-    yaw_rate = _heading_hold if steer == "hold" else (lambda _obs: 0.0)
-    obs = sim.reset(f"terrain:{terrain}", 0)  # type: ignore[attr-defined]
-    t0, buf, out, k = obs.t, [], [], 0
-    while obs.t - t0 < seconds:
-        obs = sim.step(Command(speed, yaw_rate(obs), gait))  # type: ignore[attr-defined]
-        buf = [*buf[-(n - 1):], observation_signals(obs, model.signals)]
-        k += 1
-        if obs.t - t0 > seconds - tail and len(buf) == n and k % every == 0:
-            out.append(window_stats(np.stack(buf, axis=1), model.stats))
-    return np.stack(out)
 
 
 def main() -> None:
@@ -56,7 +37,7 @@ def main() -> None:
     ap.add_argument("--models", default="models/ellipses/default.yaml", help="comma-separated ellipse models")
     ap.add_argument("--terrain", default="concrete,sand,rocks,grass")
     ap.add_argument("--gait", default="crawl,trot,amble")
-    ap.add_argument("--steer", default="hold,none", help="comma-separated: hold, none")
+    ap.add_argument("--steer", default="hold,none", help="comma-separated: hold, lowpass, none")
     ap.add_argument("--seconds", type=float, default=26.0)
     ap.add_argument("--tail", type=float, default=8.0)
     args = ap.parse_args()
@@ -68,6 +49,7 @@ def main() -> None:
     for m in models.values():
         if (m.signals, m.stats, m.window_s) != (first.signals, first.stats, first.window_s):
             raise SystemExit("--models: every model must read the same signals, statistics and window")
+    speeds = {g: navigation_speed(cfg.planner, g) for g in (Gait.TROT, Gait.CRAWL, Gait.AMBLE)}
     sim = load_backend("pybullet", cfg)
     print("| terrain | gait | steer | " + " | ".join(f"{k}: s, typical, κ·(s − typical)" for k in models) + " |")
     print("|---|---|---|" + "---|" * len(models))
@@ -75,8 +57,7 @@ def main() -> None:
         for gait in (Gait.parse(g) for g in args.gait.split(",")):
             for terrain in args.terrain.split(","):
                 for steer in args.steer.split(","):
-                    x = features(sim, first, terrain, gait, navigation_speed(cfg.planner, gait), steer,
-                                 args.seconds, args.tail)
+                    x, _ = tail_windows(sim, first, terrain, gait, gait, 0.0, args.seconds, args.tail, speeds, steer)
                     cells = []
                     for name, m in models.items():
                         s = float(m.s(x, gait).mean())
