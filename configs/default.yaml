@@ -62,7 +62,7 @@ perception:
 
 planner:                     # eq. 7–9
   v_max: 0.6                 # v_max (paper: 0.6 m/s)
-  v_max_crawl: 0.2           # ours: crawl is slower (tops out near 0.2 m/s in the simulator)
+  v_max_crawl: 0.09          # ours: the crawl is a static walk (issue 40): 0.09 m/s is what it holds
   v_max_amble: 0.55          # ours: the simulator's amble falls on rocks at 0.6 m/s while weaving (0.55 stands)
   omega_max: 0.2             # ω_max (paper: 0.2 rad/s)
   beta_goal: 2.4             # β1 (paper)

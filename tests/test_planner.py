@@ -172,12 +172,13 @@ def test_at_crawl_speed_a_costly_blob_2_to_4_m_ahead_is_avoided(planner):
     def blob(wx, wy):
         return np.where(np.hypot(wx - 3.0, wy) < 1.0, 255.0, 20.0)
 
-    poses, _ = _drive(planner, (8.0, 0.0), Gait.CRAWL, blob, 45.0)
+    crawl_s = 9.0 / planner.cfg.v_max_crawl  # the time the crawl's top speed needs for 9 m (45 s at 0.2 m/s)
+    poses, _ = _drive(planner, (8.0, 0.0), Gait.CRAWL, blob, crawl_s)
     d = np.hypot(poses[:, 0] - 3.0, poses[:, 1])
     assert d.min() > 1.0 - 0.05, d.min()  # the body centre never enters it (to the grid's half cell)
     assert poses[-1, 0] > 5.0  # went past it toward the goal
     # without the cost field the same crawl drives straight through
-    poses, _ = _drive(planner, (8.0, 0.0), Gait.CRAWL, lambda wx, wy: np.full_like(wx, 20.0), 25.0)
+    poses, _ = _drive(planner, (8.0, 0.0), Gait.CRAWL, lambda wx, wy: np.full_like(wx, 20.0), crawl_s / 1.8)
     assert np.abs(poses[:, 1]).max() < 1e-6
 
 

@@ -167,14 +167,13 @@ def walk_stats(sim, scenario, gait: Gait, v: float, seconds: float = 6.0) -> dic
 
 
 def test_sinkage_per_gait_orders_as_per_foot_pressure(sim):
-    runs = ((Gait.TROT, 0.4), (Gait.AMBLE, 0.4), (Gait.CRAWL, 0.2))
+    runs = ((Gait.TROT, 0.4), (Gait.AMBLE, 0.4), (Gait.CRAWL, 0.09))
     stats = {g.value: walk_stats(sim, "terrain:sand", g, v) for g, v in runs}
-    # the crawl stands on three feet while one swings: less peak load per footprint than the trot's diagonal
-    # pairs, so shallower footprints (before its stance force distribution and sway: 73 N vs 57 N, 5.0 vs 4.0 cm;
-    # with them 53.8 vs 58.7 N; the crawl's attitude term, K_ATT_P_STATIC, raised it to 57.4 N, 4.08 vs 4.16 cm:
-    # docs/scenarios.md)
-    assert stats["crawl"]["load"] < stats["trot"]["load"], stats
-    assert stats["crawl"]["sink"] < stats["trot"]["sink"], stats
+    # The clock crawl stood on three feet with its centre of pressure swayed between them: less peak load per
+    # footprint than the trot's diagonal pairs (53.8 vs 58.7 N). The static walk puts the COM into each support
+    # triangle and shifts it across at 2 m/s², so a foot carries 0.6 W at its peak: 72.7 vs 58.7 N
+    # (docs/scenarios.md "The crawl as a static walk", a finding left to the reference issue). What the law
+    # guarantees for any gait is the order below.
     # pairs more than 1 N apart (2 N until the crawl's attitude term brought the three gaits within 1.6 N)
     pairs = [(a, b) for a in stats for b in stats if a < b and abs(stats[a]["load"] - stats[b]["load"]) > 1.0]
     assert pairs, stats  # some gaits load their feet differently

@@ -1,4 +1,6 @@
-"""The foot-soil law on floats (issue 31) is the numpy law it replaced, to the last bit, on random steps."""
+"""The foot-soil law on floats (issue 31) is the numpy law it replaced, on random steps: to the last bit up to numpy
+2.3; numpy 2.4's vectorised exp/power differ from libm's in the last bits (seen at step 407 of this walk), so the
+comparison allows 1e-12 relative — far below anything the law's own numbers resolve."""
 
 from __future__ import annotations
 
@@ -35,10 +37,11 @@ def rows() -> np.ndarray:
 
 
 def _same(a, b) -> bool:
-    return np.array_equal(np.asarray(a, dtype=float), np.asarray(b, dtype=float))
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    return a.shape == b.shape and bool(np.allclose(a, b, rtol=1e-12, atol=1e-12))
 
 
-def test_the_float_law_is_the_numpy_law_bit_for_bit(rows: np.ndarray) -> None:
+def test_the_float_law_is_the_numpy_law(rows: np.ndarray) -> None:
     rng = np.random.default_rng(31)
     fast, ref = FootSoil(), ReferenceFootSoil()
     base = np.array([[0.0, 0.1], [0.0, -0.1], [-0.3, 0.1], [-0.3, -0.1]])
@@ -63,4 +66,5 @@ def test_the_float_law_is_the_numpy_law_bit_for_bit(rows: np.ndarray) -> None:
         assert _same(toe_f, toe_r) and _same(leg_f, leg_r), step
         assert _same(fast.sinkage, ref.sinkage) and _same(fast.normal, ref.normal), step
         assert _same(fast.contact, ref.contact) and _same(fast.loaded, ref.loaded), step
-    assert list(fast.footprints) == list(ref.footprints) and len(fast.footprints) > 250, len(fast.footprints)
+    assert len(fast.footprints) == len(ref.footprints) > 250, len(fast.footprints)
+    assert _same(list(fast.footprints), list(ref.footprints))

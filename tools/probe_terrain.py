@@ -1,7 +1,7 @@
 """Every terrain material x gait at its speeds, over seeds: what the soil law and the canopy do to a walking A1.
 
     python tools/probe_terrain.py                       # the full table (markdown) and the figure
-    python tools/probe_terrain.py --materials sand mud --gaits trot:0.4 crawl:0.2 --seeds 0
+    python tools/probe_terrain.py --materials sand mud --gaits trot:0.4 crawl:0.09 --seeds 0
 
 Each run: a straight course of one material (configs/terrains.yaml, plus the scenario overrides ``wet_sand``
 (scenario1) and ``deep_mud`` (scenario4)), the camera off, ``--seconds`` of walking; measured over the last
@@ -60,7 +60,7 @@ OVERRIDES = {  # the scenario files' hidden variants
                           "friction": 0.5}),
     "deep_mud": ("mud", {"soil_depth": 0.09, "drag": 150.0, "friction": 0.35}),
 }
-RUNS = ("trot:0.4", "trot:0.8", "amble:0.4", "crawl:0.2")
+RUNS = ("trot:0.4", "trot:0.8", "amble:0.4", "crawl:0.09")  # the crawl at its navigation speed (0.2 until issue 40)
 
 
 def course(material: str) -> dict:
@@ -232,7 +232,7 @@ def main() -> None:
     sim = limit_motion(PybulletBackend(load_config(overrides=["backend.pybullet.camera_hz=0"])), LIMITS)
     t0 = time.perf_counter()
     if args.trunk:
-        gaits = args.gaits if args.gaits != list(RUNS) else ["trot:0.4", "crawl:0.2", "amble:0.4"]
+        gaits = args.gaits if args.gaits != list(RUNS) else ["trot:0.4", "crawl:0.09", "amble:0.4"]
         trunk_table(sim, args.depths, gaits, args.seeds, max(args.seconds, 30.0))
         print(f"\n{time.perf_counter() - t0:.0f} s wall", file=sys.stderr)
         sim.close()

@@ -268,6 +268,7 @@ class PybulletBackend(BackendBase):
         pos, vel = st.foot_pos.tolist(), st.foot_vel.tolist()
         toe, leg = self.soil.step_rows(pos, vel, w.soil_rows(pos))
         robot.extra_contact = self.soil.contact_list()
+        robot.extra_force = [f[2] for f in toe]
         apply, body, frame = p.applyExternalForce, robot.body_id, p.WORLD_FRAME
         for k in range(len(pos)):
             f = toe[k]

@@ -1,38 +1,33 @@
-"""A phase-based gait controller for the A1: trot, crawl and amble driven by (v, omega).
+"""A gait controller for the A1: trot, crawl and amble driven by (v, omega).
 
-Structure (vectorised over the four legs, order fl, fr, hl, hr):
+The trot and the amble are dynamic gaits on a clock (this module); the crawl is a static walk driven by events
+(static_walk.StaticWalk): the controller hands the legs to it once every foot stands and takes them back between
+two of its steps.
+
+Structure of the clock gaits (vectorised over the four legs, order fl, fr, hl, hr):
 
 * Gait clock.  A master clock and one phase per leg, counted from lift-off: a leg swings for ``1 - duty`` of the
   cycle, then stands.  Gaits differ by frequency, duty factor, swing height and ``lag``, the delay from a hind leg's
-  lift-off to that of the fore leg on the same side (0.25: lateral-sequence walk, 0.5: trot).  A swing always keeps
-  the duration it started with.  Gait switches are blended: the leg phases converge on the new offsets through a
-  bounded phase correction (each leg at most ±50 % faster or slower, never backwards), and frequency, duty and
-  swing height are rate-limited, so a switch never makes a leg jump or lift off early.
+  lift-off to that of the fore leg on the same side (0.3: the amble, 0.5: trot).  A swing always keeps the duration
+  it started with.  Gait switches are blended: the leg phases converge on the new offsets through a bounded phase
+  correction (each leg at most ±50 % faster or slower, never backwards), and frequency, duty and swing height are
+  rate-limited, so a switch never makes a leg jump or lift off early.  A switch into the crawl lets the swings under
+  way land, lifts no other leg, and starts the static walk when every foot stands.
 * Foot targets, trunk frame, relative to the trunk centre.  A stance foot moves backwards with the stride velocity
   (forward, lateral, yaw); a swing foot goes from its lift-off point to a Raibert foothold (half the stance stride
   plus a gain times the velocity error; laterally the measured velocity) on a cycloid with a raised-cosine lift.
 * Feedback.  A PI loop on the measured forward speed and one on the yaw rate set the stride velocity and the
   differential stride (so that the speed matches the command on soft or draggy ground), bounded by the leg's reach
   (``STRIDE_REACH``; the speed integral stops at the bound), a slow integral removes lateral drift, a roll/pitch-rate
-  term (IMU) shortens or lengthens the stance legs, and an integrator holds the trunk
-  height above the stance feet.  Targets in the trunk frame make stiff stance legs hold the trunk parallel to the
-  stance feet's plane; at crawl duty a proportional roll/pitch term also levels it against gravity, so that a trunk
-  over feet at different depths still lands its swing foot on the ground.
-* Crawl sway.  At crawl duty the trunk sways on sinusoids phase-locked to the legs' own phases (``_sway``), so it
-  follows the legs through a gait switch and cancels out in a trot: laterally once a cycle, away from the side whose
-  legs swing, and fore-aft twice a cycle, back while a fore leg swings and forward while a hind leg swings, so that
-  the centre of pressure (the COM less h/g times its acceleration) stays inside the support triangle of the three
-  feet that stay down.  The sway's rate is removed from the measured velocity that the speed, lateral and Raibert
-  loops use.
+  term (IMU) shortens or lengthens the stance legs, and an integrator holds the trunk height above the stance feet.
+  Targets in the trunk frame make stiff stance legs hold the trunk parallel to the stance feet's plane.
 * Soft ground.  A foot that sank during its stance (world height at first contact minus its lowest height) swings
   that much higher on its next step, so that it comes out of its hole.
 * Joints.  Analytic leg IK, joint PD, plus a feed-forward on the stance legs, τ = Jᵀ f, with f the vertical force of
-  a stance force distribution (``_stance_forces``): the least-norm forces that carry the weight with the moment
-  about the whole robot's COM that the sway's acceleration needs, each foot weighted by a load ramp that vanishes
-  at touch-down and lift-off (three feet down: the static share of a three-legged stance).  Over the same ramp a
+  a stance force distribution (``_stance_forces``): the least-norm forces that carry the weight about the whole
+  robot's COM, each foot weighted by a load ramp that vanishes at touch-down and lift-off.  Over the same ramp a
   leaving foot's target rises by ``UNLOAD_DZ``, so that the position-controlled leg gives its load to the others
-  before it lifts.  The same laws for every gait; only the sway and the attitude's proportional term are tied to
-  the crawl's duty.
+  before it lifts.
 
 The ``t`` argument of :meth:`GaitController.torques` is accepted for the interface; the controller keeps its own
 clock, advanced by ``control_dt`` per call, which keeps it deterministic.
@@ -48,8 +43,10 @@ import numpy as np
 
 from amco_cli.core.datatypes import GAIT_NAMES
 
+from .legs import BODY_HEIGHT, HIP_LIST, NOM, NOMINAL_FEET, leg_ik
 from .limits import LIMITS
-from .robot import ABD_OFFSET, CALF_LENGTH, HIP_OFFSETS, KD, KP, THIGH_LENGTH, TRUNK_COM, RobotState
+from .robot import CALF_LENGTH, KD, KP, RobotState
+from .static_walk import StaticWalk
 
 GAITS = GAIT_NAMES  # the controller's gaits: the core's (trot, crawl, amble)
 
@@ -69,11 +66,8 @@ GAIT_PARAMS: dict[str, dict[str, float]] = {
 _LIFTOFF = {g: liftoff_offsets(v["lag"]) for g, v in GAIT_PARAMS.items()}
 _LIFTOFF_LISTS = {g: v.tolist() for g, v in _LIFTOFF.items()}
 
-BODY_HEIGHT = 0.27  # trunk centre above the toe-sphere centres (m)
-NOMINAL_FEET = np.array([[0.183, 0.132], [0.183, -0.132], [-0.183, 0.132], [-0.183, -0.132]])  # x, y from the trunk
-_HIPS = HIP_OFFSETS - TRUNK_COM  # hip joints relative to the base (inertial) frame that PyBullet reports
-_NOM = [tuple(r) for r in NOMINAL_FEET.tolist()]
-_HIP_LIST = [(*h, d) for h, d in zip(_HIPS.tolist(), ABD_OFFSET.tolist(), strict=True)]
+_NOM = NOM
+_HIP_LIST = HIP_LIST
 _TWO_PI = 2.0 * math.pi
 
 
@@ -105,9 +99,6 @@ class _StepVars:
     z0: float = 0.0  # foot height target below the trunk
     targets: list = field(default_factory=list)  # per leg (x, y, dz, feed-forward weight), trunk frame
     load_w: list = field(default_factory=list)  # per leg load weight of the stance force distribution
-    csum: float = 0.0  # stance centroid weights: sum, and the weighted x and y sums
-    cx: float = 0.0
-    cy: float = 0.0
     legs: list = field(default_factory=list)  # per leg IK results (lx, ly, lz, zp, hip, thigh + knee, weight)
     q_des: list = field(default_factory=list)  # joint set points (12,)
     wsum: float = 0.0  # sum of the stance legs' feed-forward weights
@@ -117,12 +108,13 @@ class GaitController:
     """Joint torques (Spot order) for a commanded forward speed ``v_cmd`` (m/s) and yaw rate ``omega_cmd`` (rad/s)."""
 
     # fastest speed each gait held within ±5 % with no fall on every probe ground, straight and turning
-    # (tools/probe_locomotion.py; flat alone: trot 1.0, amble 0.7, crawl 0.35 m/s). The crawl runs at
-    # 1.0 Hz (whole cycles in a 2 s feature window); at that rate 0.3 m/s fell once on rocks, and 0.25 fell
-    # entering the wet sand of scenario1 (6 of 6 seeds) while 0.2 crossed it. Nothing clips to these: the
-    # trot's, the fastest, is the plugin's hard limit (limits.LIMITS.v_max, which load_backend's gate clips every
-    # command to); the slower gaits' are what planner.v_max_amble and v_max_crawl stay under (docs/backends.md).
-    V_MAX: ClassVar[dict[str, float]] = {"trot": LIMITS.v_max, "amble": 0.6, "crawl": 0.2}
+    # (tools/probe_locomotion.py; flat alone: trot 1.0, amble 0.7). The crawl is a static walk (static_walk.py,
+    # issue 40): its body moves only while four feet stand, and a step's shift, unload and swing take 0.7–0.8 s,
+    # so it tops out at 0.09 m/s on the probe grounds (tools/probe_crawl.py; the clock crawl it replaced ran 0.2).
+    # Nothing clips to these: the trot's, the fastest, is the plugin's hard limit (limits.LIMITS.v_max, which
+    # load_backend's gate clips every command to); the slower gaits' are what planner.v_max_amble and v_max_crawl
+    # stay under (docs/backends.md).
+    V_MAX: ClassVar[dict[str, float]] = {"trot": LIMITS.v_max, "amble": 0.6, "crawl": 0.09}
 
     MASS = 12.458  # kg, the A1 URDF
     # joint gains: stance / swing
@@ -148,25 +140,12 @@ class GaitController:
     STRIDE_REACH = 0.15
     # attitude / height (leg-length corrections)
     K_ATT_P = 0.0  # trunk-frame targets already level the trunk through the stiff stance legs
-    # at crawl duty (blended in with the sway's crawl weight): each leg changes length by this gain × the roll / pitch
-    # angle × its lever arm, so that a trunk over stance feet at different depths (hind feet in sand, fore feet on
-    # firm grass) tilts a third of their plane's tilt, θ = α / (1 + K), and a landing foot reaches the ground. Only
-    # in the static gait, where three feet always carry the trunk: in the trot and the amble the same term rocked
-    # the trunk on its two-foot support (falls, or 1.3-3.3× the IMU variance; docs/scenarios.md). 2.0 is an
-    # assumption: 1.5 crossed the sand's edge with 7.9° of roll, 1.0 fell there
-    K_ATT_P_STATIC = 2.0
     K_ATT_I = 0.0
     K_ATT_D = 0.08
     ATT_I_MAX = 0.25
     K_HEIGHT_I = 2.0
     HEIGHT_I_MAX = 0.05
-    # crawl: body shift towards the support polygon (weighted centroid of the stance feet)
-    K_SHIFT_X = 0.0  # fore-aft share: the fore-aft centroid moves at twice the step rate; following it tips over
-    K_SHIFT = 0.5  # fraction of the centroid offset the trunk follows (crawl duty; none at amble / trot duty)
-    SHIFT_DUTY = (0.7, 0.8)  # duty over which the shift blends in
-    SHIFT_IN = 0.08  # fraction of the stance over which a foot's weight ramps in after touch-down
-    SHIFT_OUT = 0.3  # ... and out before lift-off
-    SHIFT_FLOOR = 0.02
+    # the trunk's shift over the feet (the static walk's sway) decays over this long once the clock gaits walk
     SHIFT_TAU = 0.15
     # stance force distribution: the feed-forward vertical force of each stance foot from the balance of the weight
     # about the whole robot's COM (and the sway's inertial moment) over the stance feet, each foot weighted by a load
@@ -178,17 +157,18 @@ class GaitController:
     LOAD_OUT = 0.08  # ... and out before lift-off (the crawl's four-foot phase is 0.0625 of its stance)
     LOAD_FLOOR = 0.02  # the smallest load weight of a stance foot
     UNLOAD_DZ = 0.02  # m: a stance foot's target rises this much over its load ramp-out before lift-off
-    # crawl (at crawl duty): a trunk sway phase-locked to the legs' phases that puts the centre of pressure inside the
-    # support triangle of the three feet that stay down (_sway); amplitudes of the centre of pressure, m
-    SWAY_Y = 0.045  # the triangle centroid's lateral offset is a third of the half-track, 0.044 m
-    SWAY_X = 0.02  # (its fore-aft offset is ~0.06 m; more than 0.02 made the trunk bounce: tools/probe_terrain.py)
-    SWAY_H = 0.25  # m, the whole robot's COM above the toes (centre-of-pressure term of the sway)
-    SUPPORT_MARGIN = 0.03  # m, with no sway: crawl keeps the COM this far inside the support triangle
+    SWAY_H = 0.25  # m, the whole robot's COM above the toes (the lever of the feet's horizontal forces)
     COM_X = 0.0  # trunk ahead of the feet's centre (m), every gait: the whole robot's COM over the feet
     CRAWL_DROP = 0.0  # the crawl may carry the trunk this much lower (m); 0.03 did not help in wet sand
     # soft ground: a foot that sank during its stance lifts higher by this fraction of its sinkage
     K_SINK_LIFT = 1.0
     SINK_LIFT_MAX = 0.06
+    # the static walk takes the legs once every foot stands on the clock and the stance has settled: three feet or
+    # more on the ground and the trunk within this tilt (rad, 5.7°) — or after SETTLE_MAX_S all the same (a robot
+    # dropped onto rocks starts on two feet, pitched 15°, and a step from there fell)
+    SETTLED_TILT = 0.1
+    SETTLED_V = 0.05  # m/s: ... and the trunk this slow
+    SETTLE_MAX_S = 1.5
     # a switch lowers the step frequency only once every leg's phase is within SYNC_TOL (cycles) of the new gait's
     # offsets: re-sequencing the legs at 1 Hz left a trot's diagonal pair in the crawl's first steps (an assumption)
     SYNC_TOL = 0.05
@@ -233,6 +213,9 @@ class GaitController:
         self.sync_err = 0.0  # the largest phase error of a leg against the gait's offsets, last step (cycles)
         self.started = False
         self.q_des = np.zeros(12)
+        self.walk = StaticWalk(self)  # the crawl: a static walk that takes the legs once they all stand
+        self._hold = False  # the crawl is asked for: no leg lifts off on the clock, until all stand
+        self._held = 0.0  # s the clock's stance has held for the crawl
 
     def _start_gait(self, gait: str) -> None:
         prm = GAIT_PARAMS[gait]
@@ -244,58 +227,6 @@ class GaitController:
         self.phase = np.maximum((self.clock - _LIFTOFF[gait]) % 1.0, 1.0 - self.duty).tolist()
         self.swing = [False] * 4
         self.swing_len = [1.0 - self.duty] * 4
-
-    def _support_target(self, phase: list, swing: list, swing_len: list, targets: list) -> tuple[float, float]:
-        """Where the trunk should be (x, y, trunk frame) for the leg that swings now or lifts next: ``SUPPORT_MARGIN``
-        inside the edge between its two neighbours (the diagonal through the nominal COM), towards its diagonal
-        partner, capped at the triangle's centroid. Static stability with load taken off the diagonal pair."""
-        active, best = 0, -1.0
-        for i in range(4):
-            if swing[i]:
-                active, best = i, 2.0
-                break
-            u = (phase[i] - swing_len[i]) / max(1.0 - swing_len[i], 1e-6)  # stance progress, 1 at lift-off
-            if u > best:
-                active, best = i, u
-        partner = 3 - active  # fl<->hr, fr<->hl
-        e1, e2 = [k for k in range(4) if k not in (active, partner)]
-        ax, ay = targets[e1][0], targets[e1][1]
-        bx, by = targets[e2][0], targets[e2][1]
-        px, py = targets[partner][0], targets[partner][1]
-        ex, ey = bx - ax, by - ay
-        el = math.hypot(ex, ey) or 1.0
-        nx, ny = -ey / el, ex / el
-        dist_p = (px - ax) * nx + (py - ay) * ny  # partner's distance from the edge (signed)
-        if dist_p < 0.0:
-            nx, ny, dist_p = -nx, -ny, -dist_p
-        d0 = -(ax * nx + ay * ny)  # the COM's (origin's) distance from the edge along n
-        m = min(self.SUPPORT_MARGIN, dist_p / 3.0)
-        push = m - d0
-        return push * nx, push * ny
-
-    def _sway(self, phase: list, duty: float, freq: float, crawl_w: float) -> tuple[float, float]:
-        """The crawl's trunk sway (x, y, trunk frame), phase-locked to the legs, that puts the centre of pressure
-        inside the support triangle of the three feet that stay down: laterally once a cycle, away from the side
-        whose legs swing; fore-aft twice a cycle, backwards while a fore leg swings and forwards while a hind leg
-        swings. Each leg contributes a sinusoid of its own phase from mid-swing, ψ (``phase`` less half a swing), so
-        the sway follows the legs through a gait switch (their phases move continuously while they converge on the
-        new gait's) and vanishes where the legs' sinusoids cancel: laterally when the two legs of a side are half a
-        cycle apart, fore-aft when diagonal legs swing together (the trot). A sinusoidal sway of the COM moves the
-        centre of pressure the same way, amplified by 1 + ω²h/g (the trunk's inertial force), so the COM sways by
-        the centre-of-pressure amplitudes ``SWAY_X`` / ``SWAY_Y`` divided by that factor."""
-        half = 0.5 * (1.0 - duty)
-        cy_ = cx_ = 0.0
-        for i, (side, fore) in enumerate(((1.0, 1.0), (-1.0, 1.0), (1.0, -1.0), (-1.0, -1.0))):
-            psi = _TWO_PI * (phase[i] - half)
-            cy_ += side * math.cos(psi)  # left legs at mid-swing: +1 each (right legs half a cycle away)
-            cx_ -= fore * math.cos(2.0 * psi)  # hind legs at mid-swing: +1 each, fore legs: −1
-        norm = 4.0 * math.cos(math.pi * GAIT_PARAMS["crawl"]["lag"])  # the lateral sum in a synced crawl
-        amp = self.SWAY_H / 9.81
-        wy, wx = _TWO_PI * freq, 2.0 * _TWO_PI * freq
-        ty = -self.SWAY_Y / (1.0 + wy * wy * amp) * cy_ / norm
-        tx = self.SWAY_X / (1.0 + wx * wx * amp) * cx_ / 4.0
-        self.sway_acc = (-wx * wx * tx * crawl_w, -wy * wy * ty * crawl_w)
-        return tx * crawl_w, ty * crawl_w
 
     def _stance_forces(self, targets: list, load_w: list, fz: float, mx: float, my: float) -> list[float]:
         """Vertical force per stance foot (N): the weighted least-norm solution of Σf = ``fz``, Σf·(x − c_x) =
@@ -359,14 +290,53 @@ class GaitController:
         if prm is None:
             raise ValueError(f"unknown gait {gait!r}; expected one of {GAITS}")
         self._sense(state)
+        if gait == "crawl" and not self.walk.active:  # the clock stands still while the crawl waits for its feet
+            v_cmd = omega_cmd = 0.0
         self._ramp_commands(v_cmd, omega_cmd)
-        self._blend_gait(gait, prm)
+        walk = self.walk
+        if not (walk.active or self._hold):
+            self._held = 0.0
+        if walk.active:
+            if gait == "crawl" or not walk.can_hand_back():
+                return self._static_step(state, v_cmd, omega_cmd)
+            walk.deactivate()  # every foot stands: the clock gait starts from a four-foot stance
+            self._start_gait(gait)
+            self.gait = gait
+        self._hold = gait == "crawl"
+        if self._hold:  # finish the swings under way on the clock; the static walk starts when every foot stands
+            self._held += self.dt
+            sv = self._sv
+            vx, vy, vz = state.base_lin_vel.tolist()
+            settled = (int(state.foot_contact.sum()) >= 3 and abs(sv.roll) < self.SETTLED_TILT > abs(sv.pitch)
+                       and vx * vx + vy * vy + vz * vz < self.SETTLED_V * self.SETTLED_V)
+            if not any(self.swing) and (settled or self._held >= self.SETTLE_MAX_S):
+                walk.activate(state)
+                return self._static_step(state, v_cmd, omega_cmd)
+            held = self.gait or "trot"
+            self._blend_gait(held, GAIT_PARAMS[held])
+        else:
+            self._blend_gait(gait, prm)
         self._stride(v_cmd, omega_cmd)
+        if self._hold:  # the stance stands still while it waits (a stride without steps would leave the feet behind)
+            sv = self._sv
+            sv.vsx = sv.vsy = sv.ws = sv.rx = sv.ry = 0.0
+            self.i_v = [0.0, 0.0]
+            self.i_w = 0.0
+            self.v_ref = self.w_ref = 0.0
         self._height_and_attitude(state)
         self._foot_targets()
         self._trunk_shift()
         self._leg_ik()
         return self._joint_torques(state)
+
+    def _static_step(self, state: RobotState, v_cmd: float, omega_cmd: float) -> np.ndarray:
+        """The crawl: the static walk's step (static_walk.StaticWalk) on this controller's speed loops."""
+        sv = self._sv
+        self.gait = "crawl"
+        sv.crawl_w = 1.0
+        sv.h_ref = BODY_HEIGHT - self.CRAWL_DROP
+        standing = v_cmd == 0.0 and omega_cmd == 0.0 and abs(self.v_ref) < 0.02 and abs(self.w_ref) < 0.02
+        return np.array(self.walk.control(state, standing))
 
     def _sense(self, state: RobotState) -> None:
         """Attitude from the quaternion (ZYX Euler), and the filtered velocities and body rates in the heading frame."""
@@ -415,11 +385,10 @@ class GaitController:
         self.freq += _clip(prm["freq"] - self.freq, f_down, self.FREQ_RATE * dt)
         self.duty += _clip(prm["duty"] - self.duty, -self.DUTY_RATE * dt, self.DUTY_RATE * dt)
         self.lift += _clip(prm["lift"] - self.lift, -self.LIFT_RATE * dt, self.LIFT_RATE * dt)
-        freq, duty = self.freq, self.duty
-        crawl_w = _clip((duty - self.SHIFT_DUTY[0]) / (self.SHIFT_DUTY[1] - self.SHIFT_DUTY[0]), 0.0, 1.0)
+        freq = self.freq
         sv = self._sv
-        sv.crawl_w = crawl_w
-        sv.h_ref = BODY_HEIGHT - self.CRAWL_DROP * crawl_w
+        sv.crawl_w = 0.0
+        sv.h_ref = BODY_HEIGHT
         self.clock = (self.clock + freq * dt) % 1.0
 
     def _stride(self, v_cmd: float, omega_cmd: float) -> None:
@@ -481,7 +450,7 @@ class GaitController:
         if self.K_ATT_I:
             self.i_att[0] = _clip(self.i_att[0] + self.K_ATT_I * roll * dt, -self.ATT_I_MAX, self.ATT_I_MAX)
             self.i_att[1] = _clip(self.i_att[1] + self.K_ATT_I * pitch * dt, -self.ATT_I_MAX, self.ATT_I_MAX)
-        k_att = self.K_ATT_P + self.K_ATT_P_STATIC * sv.crawl_w
+        k_att = self.K_ATT_P
         sv.c_roll = k_att * roll + self.i_att[0] + self.K_ATT_D * rate_f[0]
         sv.c_pitch = k_att * pitch + self.i_att[1] + self.K_ATT_D * rate_f[1]
         sv.z0 = -(h_ref + self.i_h)
@@ -500,8 +469,6 @@ class GaitController:
         phase, swing, swing_len, feet, lift_xy = self.phase, self.swing, self.swing_len, self.feet, self.lift_xy
         sync, fdt = self.SYNC_RATE, self.freq * dt
         inv_ramp = 1.0 / self.FF_RAMP
-        inv_in, inv_out = 1.0 / self.SHIFT_IN, 1.0 / self.SHIFT_OUT
-        csum = cx = cy_ = 0.0
         targets = [None] * 4
         load_w = [0.0] * 4
         inv_lin, inv_lout = 1.0 / self.LOAD_IN, 1.0 / self.LOAD_OUT
@@ -513,6 +480,8 @@ class GaitController:
                 e_max = a_err
             ph = phase[i] + fdt * (1.0 + _clip(sync * err, -0.5, 0.5))
             foot = feet[i]
+            if ph >= 1.0 and self._hold:  # the crawl is asked for: this leg stands until the static walk starts
+                ph = 1.0 - 1e-9
             if ph >= 1.0:  # lift-off
                 ph -= 1.0
                 swing[i] = True
@@ -546,45 +515,20 @@ class GaitController:
             foot[0] = fx
             foot[1] = fy
             targets[i] = (fx, fy, dz, wgt)
-            if not swing[i]:
-                u = (ph - swing_len[i]) / (1.0 - swing_len[i])
-                ws_i = _clip(min(u * inv_in, (1.0 - u) * inv_out, 1.0), self.SHIFT_FLOOR, 1.0)
-                ws_i = ws_i * ws_i * (3.0 - 2.0 * ws_i)
-                csum += ws_i
-                cx += ws_i * fx
-                cy_ += ws_i * fy
         self.sync_err = e_max
         sv.targets = targets
         sv.load_w = load_w
-        sv.csum = csum
-        sv.cx = cx
-        sv.cy = cy_
 
     def _trunk_shift(self) -> None:
-        """Crawl: move the trunk over the support triangle of the three feet that stay down while the next leg
-        swings (the phase-locked sway, the support target or the stance centroid), and filter its rate."""
+        """The trunk's shift over the feet decays to zero (a static-walk crawl hands the legs back with its last
+        sway), and its rate is filtered for the speed loops."""
         dt = self.dt
         sv = self._sv
-        crawl_w = sv.crawl_w
         sh, shv = self.shift, self.shift_v
         c_sh = dt / (self.SHIFT_TAU + dt)
         self.sway_acc = (0.0, 0.0)
-        if crawl_w <= 0.0:
-            tx = ty = 0.0
-        elif self.SWAY_Y > 0.0 or self.SWAY_X > 0.0:
-            tx, ty = self._sway(self.phase, self.duty, self.freq, crawl_w)
-            c_sh = 1.0
-        elif self.SUPPORT_MARGIN > 0.0:
-            tx, ty = self._support_target(self.phase, self.swing, self.swing_len, sv.targets)
-            tx *= crawl_w
-            ty *= crawl_w
-        else:  # the former lateral-only sway: a fraction of the weighted centroid of the stance feet
-            csum = sv.csum
-            k_sh = self.K_SHIFT * crawl_w
-            tx = k_sh * self.K_SHIFT_X * sv.cx / csum if csum > 0.0 else sh[0]
-            ty = k_sh * sv.cy / csum if csum > 0.0 else sh[1]
-        dx = c_sh * (tx - sh[0])
-        dy = c_sh * (ty - sh[1])
+        dx = -c_sh * sh[0]
+        dy = -c_sh * sh[1]
         sh[0] += dx
         sh[1] += dy
         a = sv.vel_filter
@@ -594,14 +538,11 @@ class GaitController:
     def _leg_ik(self) -> None:
         """Analytic leg IK of every foot target (relative to the shifted trunk, leg lengths set by the height and
         attitude terms) to the joints' set points."""
-        sin, atan2 = math.sin, math.atan2
         sv = self._sv
         targets = sv.targets
         z0, c_roll, c_pitch = sv.z0, sv.c_roll, sv.c_pitch
         sh = self.shift
         shx, shy = sh[0] + self.COM_X, sh[1]
-        l1, l2 = THIGH_LENGTH, CALF_LENGTH
-        k_ik = 1.0 / (2.0 * l1 * l2)
         q_des = [0.0] * 12
         legs = [None] * 4
         wsum = 0.0
@@ -612,12 +553,7 @@ class GaitController:
             lx = fx - shx - hxo
             ly = fy - shy - hyo
             lz = z0 + c_roll * ny - c_pitch * nx + dz - hzo
-            r2 = ly * ly + lz * lz - d * d
-            zp = -math.sqrt(r2 if r2 > 1e-6 else 1e-6)
-            hx = atan2(lz, ly) - atan2(zp, d)
-            c2 = _clip((lx * lx + r2 - (l1 * l1 + l2 * l2)) * k_ik, -1.0, 0.999)
-            kn = -math.acos(c2)
-            hy = atan2(-lx, -zp) - atan2(l2 * sin(kn), l1 + l2 * c2)
+            hx, hy, kn, zp = leg_ik(lx, ly, lz, d)
             q_des[3 * i] = hx
             q_des[3 * i + 1] = hy
             q_des[3 * i + 2] = kn

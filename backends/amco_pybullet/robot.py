@@ -59,6 +59,8 @@ class RobotState:
     foot_contact: np.ndarray = field(default_factory=lambda: np.zeros(4, dtype=bool))
     foot_pos: np.ndarray = field(default_factory=lambda: np.zeros((4, 3)))  # world frame, toe-sphere centres
     foot_vel: np.ndarray = field(default_factory=lambda: np.zeros((4, 3)))  # world frame, toe-sphere centres
+    #: normal force on each toe (N): Bullet's rigid contacts plus the soil law's (the A1's foot force sensors)
+    foot_force: np.ndarray = field(default_factory=lambda: np.zeros(4))
 
 
 def _yaw_quat(yaw: float) -> tuple[float, float, float, float]:
@@ -111,6 +113,8 @@ class A1Robot:
         self._tau = np.zeros(12)
         #: foot contacts that Bullet does not see (the soil law's, set by the backend each step)
         self.extra_contact = [False] * 4
+        #: the soil law's normal force on each toe (N), set by the backend each step with ``extra_contact``
+        self.extra_force = [0.0] * 4
         self.reset(start_pos, start_yaw)
 
     # ------------------------------------------------------------------ control
@@ -147,12 +151,14 @@ class A1Robot:
         ls = p.getLinkStates(body, self.foot_links, computeLinkVelocity=1, computeForwardKinematics=1,
                              physicsClientId=c)
         contact = list(self.extra_contact)
+        force = list(self.extra_force)
         index = self._foot_index
         for cp in p.getContactPoints(bodyA=body, physicsClientId=c):
             if cp[2] != body:  # self-contact does not count
                 i = index.get(cp[3])
                 if i is not None:
                     contact[i] = True
+                    force[i] += cp[9]
         return RobotState(
             q=np.array([s[0] for s in js]),
             dq=np.array([s[1] for s in js]),
@@ -164,4 +170,5 @@ class A1Robot:
             foot_contact=np.array(contact),
             foot_pos=np.array([s[4] for s in ls]),
             foot_vel=np.array([s[6] for s in ls]),
+            foot_force=np.array(force),
         )

@@ -300,7 +300,8 @@ class World:
         self.firm_y = np.round(y0 + FIRM_RES_M * np.arange(int(round((y1 - y0) / FIRM_RES_M)) + 1), 6)
         tops = np.array([-r.physics.soil_depth if r.physics.soil is not None else 0.0 for r in self.regions])
         gx, gy = np.meshgrid(self.firm_x, self.firm_y, indexing="ij")
-        self.firm = firm_heights(tops[self.region_index(gx, gy)], FIRM_RES_M)
+        # the slope read now, not at import: tools/probe_crawl.py varies it
+        self.firm = firm_heights(tops[self.region_index(gx, gy)], FIRM_RES_M, FIRM_EDGE_SLOPE)
 
     def _firm_patch(self, rx0: float, rx1: float, ry0: float, ry1: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Heightfield axes (relative to the rectangle's centre) and heights of the firm layer under a rectangle."""

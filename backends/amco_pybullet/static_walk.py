@@ -1,0 +1,682 @@
+"""The crawl as a static walk: one leg at a time, the COM inside the other three feet's triangle before it lifts.
+
+What a legged-robotics engineer calls a static walk (McGhee & Frank 1968; free_gait's ``BaseAuto``; legged_control's
+``static_walk``; ../shared/DESIGN.md §7 "The crawl as a static walk"), driven by events rather than by a clock
+(docs/scenarios.md "The crawl as a static walk" has the numbers):
+
+1. **Shift.** The body moves only while four feet stand: a minimum-jerk path (peak acceleration ``A_SHIFT``,
+   re-planned at the control rate) that carries the trunk forward by the step's share of the stride and into the
+   triangle of the three feet that stay down — from their *measured* positions — ``SUPPORT_MARGIN`` inside it and
+   where each of them carries ``LOAD_SHARE`` of the weight by statics.
+2. **Gate, unload.** The leg unloads only once the measured COM is ``GATE_MARGIN`` inside (after ``T_WAIT`` the shift
+   is planned again on the feet measured then, at most ``RESHIFTS`` times); its force share ramps to zero over
+   ``T_UNLOAD``, and it lifts once it carries less than ``LIFT_LOAD`` and each of the others ``CARRY_LOAD``.
+3. **Swing**, ``T_SWING`` long, the trunk standing still: a cycloid to a foothold half a stride ahead, its apex
+   ``CLEARANCE`` above where the foot first touched the ground (not where it sank to), so a sunk foot clears its hole.
+4. **Touch-down on load.** The swing ends when the foot carries ``TD_LOAD`` (from ``TD_FROM`` of it on); a foot that
+   finds no ground keeps reaching down at ``REACH_RATE`` for at most ``REACH_MAX``. It stands where it landed.
+5. **Stance by force** (every physics step): the weight and the moment of the legs' horizontal forces are shared
+   over the stance feet by the weighted least-norm solution, support first (``stance_forces``); each stance leg
+   applies its share as τ = Jᵀf with a stiff horizontal impedance (heading frame) and a compliant length: a spring
+   to the posture's length that on four feet leaves the twist to the shared forces, so an uneven foothold does not
+   unload a diagonal; with fewer than three feet loaded nothing lengthens a leg to level the trunk.
+
+The clock gaits (trot, amble) keep their own law (locomotion.GaitController); the controller hands the legs to this
+walk once every foot stands and the stance has settled, and takes them back between two of its steps.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from .legs import HIP_LIST, NOM, leg_fk, leg_ik
+
+TWO_PI = 2.0 * math.pi
+#: the step sequence of a lateral-sequence walk (Spot's crawl "moves only one foot at a time"): hl → fl → hr → fr
+NEXT_LEG = {2: 0, 0: 3, 3: 1, 1: 2}
+
+
+def triangle_margin(px: float, py: float, tri: list[tuple[float, float]], drift: tuple[float, float] = (0.0, 0.0)
+                    ) -> float:
+    """Signed distance (m) of (px, py) to the nearest edge of the triangle ``tri``: positive inside (McGhee & Frank's
+    static stability margin); with ``drift``, the smaller of the margins before and after the point moves by it."""
+    (ax, ay), (bx, by), (cx, cy) = tri
+    sgn = 1.0 if (bx - ax) * (cy - ay) - (by - ay) * (cx - ax) > 0.0 else -1.0
+    out = math.inf
+    for (x0, y0), (x1, y1) in (((ax, ay), (bx, by)), ((bx, by), (cx, cy)), ((cx, cy), (ax, ay))):
+        ex, ey = x1 - x0, y1 - y0
+        el = math.hypot(ex, ey) or 1e-9
+        nx, ny = -sgn * ey / el, sgn * ex / el
+        m = nx * (px - x0) + ny * (py - y0)
+        d = nx * drift[0] + ny * drift[1]
+        m = m + d if d < 0.0 else m
+        out = m if m < out else out
+    return out
+
+
+def support_target(px: float, py: float, tri: list[tuple[float, float]], margin: float, drift: tuple[float, float],
+                   share: float = 0.0) -> tuple[float, float]:
+    """The point nearest (px, py) that lies ``margin`` inside the triangle ``tri`` — and, with ``share``, where each
+    foot carries at least that share of the weight (the point's barycentric coordinates, its static loads) — and
+    stays so when it moves by ``drift``: the triangle's edges moved inwards by the larger of the margin and the
+    share of the opposite vertex's height, and further by the drift's outward component. Where that leaves no room,
+    the triangle's incentre."""
+    (ax, ay), (bx, by), (cx, cy) = tri
+    cross = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax)
+    sgn = 1.0 if cross > 0.0 else -1.0
+    lines = []  # inward unit normal n and offset c of each edge: n·p ≥ c inside
+    for (x0, y0), (x1, y1) in (((ax, ay), (bx, by)), ((bx, by), (cx, cy)), ((cx, cy), (ax, ay))):
+        ex, ey = x1 - x0, y1 - y0
+        el = math.hypot(ex, ey) or 1e-9
+        nx, ny = -sgn * ey / el, sgn * ex / el
+        out_drift = -(nx * drift[0] + ny * drift[1])  # how far the drift carries the point towards this edge
+        m = share * abs(cross) / el  # the opposite vertex's height over this edge, times the share
+        m = margin if margin > m else m
+        lines.append((nx, ny, nx * x0 + ny * y0 + m + (out_drift if out_drift > 0.0 else 0.0)))
+    if all(nx * px + ny * py >= c for nx, ny, c in lines):
+        return px, py
+    verts = []  # the shrunk triangle: pairwise intersections of the moved edges
+    for k in range(3):
+        n1x, n1y, c1 = lines[k]
+        n2x, n2y, c2 = lines[(k + 1) % 3]
+        det = n1x * n2y - n1y * n2x
+        if abs(det) < 1e-12:
+            return _incentre(tri)
+        verts.append(((c1 * n2y - c2 * n1y) / det, (n1x * c2 - n2x * c1) / det))
+    # room is left only if the moved edges' triangle lies on the inner side of all three (past the inradius they
+    # still form a triangle, but one outside every half-plane)
+    gx = (verts[0][0] + verts[1][0] + verts[2][0]) / 3.0
+    gy = (verts[0][1] + verts[1][1] + verts[2][1]) / 3.0
+    if any(nx * gx + ny * gy < c - 1e-12 for nx, ny, c in lines):
+        return _incentre(tri)
+    best, bd = verts[0], math.inf
+    for k in range(3):
+        (x0, y0), (x1, y1) = verts[k], verts[(k + 1) % 3]
+        ex, ey = x1 - x0, y1 - y0
+        ll = ex * ex + ey * ey
+        u = ((px - x0) * ex + (py - y0) * ey) / ll if ll > 0.0 else 0.0
+        u = 0.0 if u < 0.0 else 1.0 if u > 1.0 else u
+        qx, qy = x0 + u * ex, y0 + u * ey
+        d2 = (qx - px) ** 2 + (qy - py) ** 2
+        if d2 < bd:
+            best, bd = (qx, qy), d2
+    return best
+
+
+def _incentre(tri: list[tuple[float, float]]) -> tuple[float, float]:
+    (ax, ay), (bx, by), (cx, cy) = tri
+    a = math.hypot(bx - cx, by - cy)
+    b = math.hypot(ax - cx, ay - cy)
+    c = math.hypot(ax - bx, ay - by)
+    s = a + b + c or 1e-9
+    return (a * ax + b * bx + c * cx) / s, (a * ay + b * by + c * cy) / s
+
+
+def min_jerk_step(p0: float, v0: float, a0: float, p1: float, t_rem: float, dt: float) -> tuple[float, float, float]:
+    """Position, rate and acceleration ``dt`` along the minimum-jerk path (a quintic) from (p0, v0, a0) that comes to
+    rest at ``p1`` in ``t_rem``: the path is planned again from where it is whenever its end point moves, so a
+    target that moves (the feet walk on while the trunk shifts) is followed smoothly."""
+    T = t_rem
+    d = p1 - p0
+    c3 = (20.0 * d - 12.0 * v0 * T - 3.0 * a0 * T * T) / (2.0 * T ** 3)
+    c4 = (-30.0 * d + 16.0 * v0 * T + 3.0 * a0 * T * T) / (2.0 * T ** 4)
+    c5 = (12.0 * d - 6.0 * v0 * T - a0 * T * T) / (2.0 * T ** 5)
+    t = dt if dt < T else T
+    p = p0 + t * (v0 + t * (0.5 * a0 + t * (c3 + t * (c4 + t * c5))))
+    v = v0 + t * (a0 + t * (3.0 * c3 + t * (4.0 * c4 + t * 5.0 * c5)))
+    a = a0 + t * (6.0 * c3 + t * (12.0 * c4 + t * 20.0 * c5))
+    return p, v, a
+
+
+def stance_forces(feet: list[tuple[int, float, float, float]], fz: float, mx: float, my: float,
+                  f_min: float = 0.0) -> list[float]:
+    """Vertical force per foot (N, leg order): the weighted least-norm solution of Σf = ``fz``, Σf·x = ``my``,
+    Σf·y = ``mx`` over ``feet`` = (leg, weight, x, y) with x, y relative to the COM, min Σ f²/w. Support comes
+    first: the moments are scaled down until every foot of full weight keeps ``f_min`` (the centre of pressure stays
+    inside the support polygon, as a balance QP's force bounds keep it), then clipped at 0 and rescaled to ``fz``.
+    Three feet: the forces the moments fix; four: the least-norm share (no diagonal unloaded)."""
+    out = [0.0] * 4
+    s0 = s1 = s2 = s11 = s12 = s22 = 0.0
+    for _, w, x, y in feet:
+        s0 += w
+        s1 += w * x
+        s2 += w * y
+        s11 += w * x * x
+        s12 += w * x * y
+        s22 += w * y * y
+    if s0 <= 0.0:
+        return out
+    s11 += 1e-6 * s0  # (two feet leave the moments' system singular: a regularisation too small to move three)
+    s22 += 1e-6 * s0
+    c00 = s11 * s22 - s12 * s12
+    c01 = s2 * s12 - s1 * s22
+    c02 = s1 * s12 - s2 * s11
+    c11 = s0 * s22 - s2 * s2
+    c12 = s1 * s2 - s0 * s12
+    c22 = s0 * s11 - s1 * s1
+    det = s0 * c00 + s1 * c01 + s2 * c02
+    # the weight's share (λ of (fz, 0, 0)) and the moments' (λ of (0, my, mx)), superposed with a scale α ≤ 1
+    g0, g1, g2 = c00 * fz / det, c01 * fz / det, c02 * fz / det
+    h0 = (c01 * my + c02 * mx) / det
+    h1 = (c11 * my + c12 * mx) / det
+    h2 = (c12 * my + c22 * mx) / det
+    alpha = 1.0
+    for _, w, x, y in feet:
+        if w < 0.999:
+            continue
+        f0 = w * (g0 + g1 * x + g2 * y)
+        f1 = w * (h0 + h1 * x + h2 * y)
+        if f0 + alpha * f1 < f_min and f1 < 0.0:
+            alpha = (f0 - f_min) / -f1 if f0 > f_min else 0.0
+    tot = 0.0
+    for i, w, x, y in feet:
+        f = w * (g0 + alpha * h0 + (g1 + alpha * h1) * x + (g2 + alpha * h2) * y)
+        f = f if f > 0.0 else 0.0
+        out[i] = f
+        tot += f
+    if tot > 0.0:
+        k = fz / tot
+        for i, _, _, _ in feet:
+            out[i] *= k
+    return out
+
+
+@dataclass(slots=True)
+class Step:
+    """The step in progress: which leg, in which phase, since when, and what was planned for it."""
+
+    leg: int = 2
+    phase: str = "shift"  # shift -> unload -> swing -> reach -> (touch-down) shift of the next leg
+    t: float = 0.0  # s in this phase
+    s1: tuple[float, float] = (0.0, 0.0)  # the shift's end point (trunk frame, planned again at the control rate)
+    t_shift: float = 0.0  # when the shift is planned to end (s into the phase)
+    reshifts: int = 0
+    lift_xy: tuple[float, float] = (0.0, 0.0)  # the swing's start (trunk frame, unshifted) and world heights
+    z_lift: float = 0.0
+    z_apex: float = 0.0
+    z_land: float = 0.0
+    z_reach: float = 0.0  # how far below z_land the foot reaches (m)
+    z_first: float | None = None  # world height of the swinging toe at its first contact
+
+
+class StaticWalk:
+    """The crawl's step sequencer and stance law; owned by a GaitController, whose sensing, foot targets (trunk
+    frame), trunk shift and leg IK it shares. Call :meth:`control` once per physics step while active.
+
+    The body moves only while four feet stand (free_gait's order: base motion, then the step): every step's shift
+    carries the trunk forward by the step's share of the stride (``progress``) and sideways into the next support
+    triangle at once; during unload and swing the trunk stands over the three feet, so the static margin it had at
+    lift-off holds through the swing."""
+
+    # --- body shift (McGhee & Frank 1968: the static stability margin; free_gait BaseAuto's supportMargin) -------
+    # m: the planned COM's distance inside the three-foot triangle, at least; issue 40's check asks 2 cm of the
+    # measured COM through every swing, and the whole robot's COM moves ~1 cm with the swing leg
+    SUPPORT_MARGIN = 0.04
+    # ... and where each of the three feet carries this share of the weight by statics (the COM's barycentric
+    # coordinates in the triangle): the check asks 15 % of every stance foot through the swing, whose own motion
+    # moves ±10 % of the weight between the feet. A margin alone did not hold it: with a stride the triangle
+    # stretches, and 5.5 cm of margin left the far foot 17 %. Swept 0.22 / 0.25 / 0.28 on the bank course
+    LOAD_SHARE = 0.25
+    GATE_MARGIN = 0.03  # m: the measured COM's margin a leg waits for before it lifts
+    # m/s²: the shift's peak acceleration. Its inertial force moves the centre of pressure by h/g·a = 0.25/9.81·2
+    # = 5.1 cm, inside the four-foot polygon from a COM 6 cm inside one side (13.2 cm half-track), and needs 0.2·W
+    # of friction, under the 0.45 of the wettest bog (mech_crossclass). Swept 2 / 3 / 4 on the bank course: 3 rolled
+    # the trunk 21° on dry sand (a foot sinking under the shifted load), 2 rolled it 10° (docs/scenarios.md)
+    A_SHIFT = 2.0
+    T_SHIFT_MIN = 0.15  # s
+    T_WAIT = 0.25  # s: how long a leg waits for its gate before the shift is planned again on the feet measured then
+    RESHIFTS = 2  # re-shifts before the leg lifts all the same (a walk that cannot stall)
+    T_REM_MIN = 0.06  # s: a shift past its planned end still follows its end point this fast
+    REPLAN_EVERY = 10  # physics steps: the shift's end point is planned at the 50 Hz control rate (legged_control's
+    # MPC runs at ~100 Hz, its whole-body control at 500 Hz: planning slower than the joint loop, as here)
+    # --- progress: each step's shift carries the trunk this far forward ----------------------------------------------
+    # m: a foot's stride is four steps' progress, and it may reach STRIDE_REACH (0.15 m) fore and aft of its nominal
+    # point: 2·0.15 / 4
+    PROGRESS_MAX = 0.075
+    K_PROGRESS = 0.5  # the step's progress corrects this share of the last steps' speed error
+    # --- lift-off and swing ----------------------------------------------------------------------------------------
+    T_UNLOAD = 0.06  # s: the leaving foot's force share ramps to zero (the clock crawl's LOAD_OUT: 0.08 × 0.8 s)
+    LIFT_LOAD = 0.06  # fraction of the weight the leaving foot may still carry when it lifts ...
+    CARRY_LOAD = 0.18  # ... once each of the other three carries this much (issue 40's check asks 15 % in swing)
+    T_SWING = 0.2  # s: the clock crawl's swing (1 Hz, duty 0.8)
+    CLEARANCE = 0.06  # m: the swing's apex, toe centre above the surface the foot stood on (toe bottom 4 cm)
+    LIFT_MIN = 0.03  # m: the apex is at least this far above the lift-off height
+    LAND_BELOW = 0.01  # m: the swing aims this far below the surface the foot stood on, so it lands on load
+    TD_LOAD = 0.10  # fraction of the weight that ends a swing (from TD_FROM of it on)
+    TD_FROM = 0.6
+    REACH_RATE = 0.25  # m/s: a late foot keeps reaching down ...
+    REACH_MAX = 0.10  # m: ... this far below its planned landing height at most
+    T_LOAD_IN = 0.05  # s: a landed foot's force share ramps in
+    LOADED_N = 3.0  # N: a stance foot carrying more than this is on the ground ...
+    OFF_GROUND_SHARE = 0.2  # ... else its weight in the force distribution is scaled by this (it reaches, lightly)
+    F_MIN = 0.15  # fraction of the weight every loaded stance foot keeps before the horizontal forces' moment is served
+    # --- stance by force: the weight (and the moment of the legs' horizontal forces) distributed over the loaded
+    # feet as feed-forward, the posture held by compliant leg lengths --------------------------------------------
+    # N/m: each stance leg's length spring. Three legs give the trunk 6000 N/m of height stiffness (3.5 Hz with
+    # 12.5 kg) and ~105 N·m/rad of roll stiffness; on four feet a foothold 4 cm off the others' plane moves
+    # K_Z·4/4 cm = 20 N of load (a quarter of the weight is 31 N): an uneven foothold does not unload a diagonal
+    K_Z = 2000.0
+    D_Z = 100.0  # N·s/m: height damping ratio 0.55 on three legs
+    # the trunk levels this share of the stance feet's tilt (the clock crawl's K_ATT_P_STATIC = 2 left a third:
+    # 1 − 1/(1 + 2)); only over three loaded feet or more
+    LEVEL = 2.0 / 3.0
+    T_ZBAR = 0.1  # s: the footholds' mean height is low-passed over this long
+    T_BLEND_IN = 0.3  # s: at the hand-over from the clock the legs' length targets start at their lengths, and
+    # reach the posture's over this long (an unblended hand-over on rocks bounced the robot off the ground)
+    K_XY = 3000.0  # N/m: horizontal foot stiffness, the joint PD's (Kp 200 N·m/rad over a 0.26 m lever)
+    D_XY = 40.0  # N·s/m
+    SLIP_MAX = 0.02  # m: a stance foot this far from its target has slid: the target moves with it (60 N at most)
+    LEG_MAX = 0.36  # m: a stance leg longer than this (hip to toe, vertical) is pulled back (soft limit)
+    K_LEG_MAX = 3000.0  # N/m
+    T_STEP0 = 0.6  # s: the first step's duration estimate
+
+    def __init__(self, ctrl: object) -> None:
+        self.ctrl = ctrl
+        self.active = False
+        self.step = Step()
+        self.t_step = self.T_STEP0  # s: a step's duration (shift to touch-down), averaged
+        self.progress = 0.0  # m: the forward progress planned for this step
+        self.path = [0.0, 0.0]  # the trunk's mean position over the feet (trunk frame, as the shift)
+        self.foot_err = [(0.0, 0.0)] * 4  # measured minus target stance foot (trunk frame) when the step began
+        self.surface = [None] * 4  # world height of each leg's last first contact (toe centre)
+        self.since_td = [1.0] * 4  # s since each leg's touch-down
+        self.time = 0.0
+        self.loads = [0.0] * 4
+        self.shift_rate = [0.0, 0.0]  # the shift's rate and acceleration (trunk frame)
+        self.shift_acc = [0.0, 0.0]
+        self._replan_in = 0
+        self.yaw_step = 0.0  # rad the trunk turns over the feet during this step's shift
+        self.foothold_z = [0.0] * 4  # world height of each stance foot while it was last loaded (m)
+        self.hold_z = [-0.27] * 4  # each stance leg's length target (trunk frame, m)
+        self.zbar = 0.0  # m: the footholds' mean height, low-passed
+        self.z_off = [0.0] * 4  # m: each leg's length target's offset from the hand-over, decaying
+        self._blend_in = False
+        self.step_start = (0.0, 0.0, 0.0)  # time and base x, y when the step began (the achieved speed)
+        self.v_meas = 0.0
+        self._yaw_cs = (1.0, 0.0)
+        self._zs = [0.0] * 4
+
+    # ------------------------------------------------------------------ hand-over
+    def activate(self, state: object) -> None:
+        """Take the legs over from the clock (every leg stands): the first step is the foot furthest behind its
+        nominal point."""
+        c = self.ctrl
+        behind = [NOM[i][0] - c.feet[i][0] for i in range(4)]
+        leg = max(range(4), key=lambda i: behind[i])
+        self.active = True
+        c.swing[:] = [False] * 4
+        feet_h, _ = self._measured(state)  # every foot stands where it is
+        for i in range(4):
+            c.feet[i][0] = feet_h[i][0] + c.shift[0]
+            c.feet[i][1] = feet_h[i][1] + c.shift[1]
+        zs = state.foot_pos[:, 2].tolist()
+        self.foothold_z = list(zs)
+        self.zbar = sum(zs) / 4.0
+        self._blend_in = True
+        for i in range(4):
+            self.surface[i] = c.z_td[i] if c.z_td[i] is not None else zs[i]
+        self.path = [c.shift[0], c.shift[1]]
+        self.shift_rate = [0.0, 0.0]
+        self.shift_acc = [0.0, 0.0]
+        self.v_meas = 0.0
+        self._begin_step(leg, state)
+
+    def can_hand_back(self) -> bool:
+        """Every foot stands: the clock gaits may take the legs."""
+        return self.step.phase in ("shift", "unload")
+
+    def deactivate(self) -> None:
+        self.active = False
+        self.ctrl.swing[:] = [False] * 4
+
+    # ------------------------------------------------------------------ one physics step
+    def control(self, state: object, standing: bool) -> list[float]:
+        """Joint torques (12, Spot order) for this physics step; ``standing``: no motion commanded (no step starts)."""
+        c = self.ctrl
+        dt = c.dt
+        self.time += dt
+        st = self.step
+        st.t += dt
+        loads = self.loads = state.foot_force.tolist()
+        weight = c.MASS * 9.81
+        feet_h, com = self._measured(state)
+        zs = self._zs
+        leg = st.leg
+        swing = c.swing
+        for i in range(4):
+            if not swing[i]:
+                self.since_td[i] += dt
+        # --- the step's events --------------------------------------------------------------------------------
+        if st.phase == "shift":
+            if standing and st.t < 2.0 * dt:  # nothing commanded: stand, and start the step afresh when asked
+                self.progress = 0.0
+                self.yaw_step = 0.0
+            self._replan_in -= 1
+            if self._replan_in <= 0:  # the shift's end point, planned again at the control rate
+                self._replan_in = self.REPLAN_EVERY
+                self._plan_shift(feet_h, com)
+            if st.t >= st.t_shift and not standing:
+                tri = [feet_h[k] for k in range(4) if k != leg]
+                if triangle_margin(com[0], com[1], tri) >= self.GATE_MARGIN or st.reshifts > self.RESHIFTS:
+                    st.phase, st.t = "unload", 0.0
+                elif st.t >= st.t_shift + self.T_WAIT:  # re-shift: on the feet measured now
+                    n = st.reshifts + 1
+                    self._plan_shift(feet_h, com, start=True)
+                    st.reshifts = n
+            elif standing:
+                st.t = 0.0
+        elif st.phase == "unload":
+            carried = all(loads[k] >= self.CARRY_LOAD * weight for k in range(4) if k != leg)
+            if st.t >= self.T_UNLOAD and ((loads[leg] < self.LIFT_LOAD * weight and carried)
+                                          or st.t >= self.T_UNLOAD + self.T_WAIT):
+                self._lift(zs)
+        elif st.phase in ("swing", "reach"):
+            s = st.t / self.T_SWING
+            if st.z_first is None and state.foot_contact[leg] and s >= 0.3:
+                st.z_first = zs[leg]
+            if (s >= self.TD_FROM and loads[leg] >= self.TD_LOAD * weight) or (
+                    st.phase == "reach" and st.z_reach >= self.REACH_MAX):
+                self._touch_down(state, zs)
+            elif st.phase == "swing" and s >= 1.0:
+                st.phase = "reach"
+            if st.phase == "reach":
+                st.z_reach += self.REACH_RATE * dt
+        # --- the trunk shift (a minimum-jerk path to the planned point) and the turn over the feet ---------------
+        st = self.step
+        sh, shv, rate, acc = c.shift, c.shift_v, self.shift_rate, self.shift_acc
+        dyaw = 0.0
+        if st.phase == "shift":
+            t_rem = st.t_shift - st.t
+            t_rem = t_rem if t_rem > self.T_REM_MIN else self.T_REM_MIN
+            for k in (0, 1):
+                sh[k], rate[k], acc[k] = min_jerk_step(sh[k], rate[k], acc[k], st.s1[k], t_rem, dt)
+            if st.t <= st.t_shift:
+                u = st.t / st.t_shift
+                dyaw = self.yaw_step * 30.0 * u * u * (1.0 - u) * (1.0 - u) * dt / st.t_shift
+        else:
+            rate[0] = rate[1] = acc[0] = acc[1] = 0.0
+        shv[0], shv[1] = rate[0], rate[1]
+        c.sway_acc = (acc[0], acc[1])
+        return self._torques(state, feet_h, com, zs, weight, dyaw)
+
+    # ------------------------------------------------------------------ measurement and planning
+    def _measured(self, state: object) -> tuple[list[tuple[float, float]], tuple[float, float]]:
+        """Feet (x, y) in the heading frame relative to the trunk, from their measured positions, and the whole
+        robot's COM there (the A1's at its stand pose)."""
+        c = self.ctrl
+        x, y, z, w = state.base_quat.tolist()
+        yaw = math.atan2(2.0 * (x * y + z * w), 1.0 - 2.0 * (y * y + z * z))
+        cy, sy = math.cos(yaw), math.sin(yaw)
+        self._yaw_cs = (cy, sy)  # (the stance law's heading frame, this step)
+        bx, by, _ = state.base_pos.tolist()
+        feet, zs = [], []
+        for fx, fy, fz in state.foot_pos.tolist():
+            dx, dy = fx - bx, fy - by
+            feet.append((cy * dx + sy * dy, -sy * dx + cy * dy))
+            zs.append(fz)
+        self._zs = zs  # (the feet's world heights, this step)
+        return feet, (c.COM_OFFSET[0], c.COM_OFFSET[1])
+
+    def _begin_step(self, leg: int, state: object) -> None:
+        """A new step of ``leg``: its progress and turn from the commanded speed and yaw rate (corrected by the speed
+        the last steps achieved), and its shift planned on the feet measured now."""
+        c = self.ctrl
+        now = self.time
+        bx, by = float(state.base_pos[0]), float(state.base_pos[1])
+        t0, x0, y0 = self.step_start
+        if now > t0 + 1e-6 and self.active:
+            x, y, z, w = state.base_quat.tolist()
+            yaw = math.atan2(2.0 * (x * y + z * w), 1.0 - 2.0 * (y * y + z * z))
+            v = (math.cos(yaw) * (bx - x0) + math.sin(yaw) * (by - y0)) / (now - t0)
+            self.v_meas += 0.5 * (v - self.v_meas)
+            self.t_step += 0.3 * (min(now - t0, 2.0) - self.t_step)
+        self.step_start = (now, bx, by)
+        v_ref, w_ref = c.v_ref, c.w_ref
+        prog = v_ref * self.t_step + self.K_PROGRESS * (v_ref - self.v_meas) * self.t_step
+        lim = self.PROGRESS_MAX
+        self.progress = -lim if prog < -lim else lim if prog > lim else prog
+        self.yaw_step = w_ref * self.t_step
+        # rebase: the feet targets and the shift relative to the trunk's mean path (keeps the numbers small)
+        px, py = self.path
+        for f in c.feet:
+            f[0] -= px
+            f[1] -= py
+        c.shift[0] -= px
+        c.shift[1] -= py
+        self.path = [self.progress, 0.0]
+        self.step = Step(leg=leg)
+        c.freq = 1.0 / (4.0 * self.t_step)  # what the controller's other readers see: a cycle of four steps
+        c.duty = 1.0 - self.T_SWING / (4.0 * self.t_step)
+        self._plan_shift(*self._measured(state), start=True)
+        self._replan_in = self.REPLAN_EVERY
+
+    def _plan_shift(self, feet_h: list, com: tuple[float, float], start: bool = False) -> None:
+        """The shift's end point for the step's leg: the point nearest the trunk's mean path (the last position
+        advanced by this step's progress) that lies ``SUPPORT_MARGIN`` inside the triangle of the other three
+        measured feet. ``start``: also the shift's duration, from its length at ``A_SHIFT``."""
+        c = self.ctrl
+        st = self.step
+        sh = c.shift
+        # the stance feet relative to the unshifted trunk (where the controller's targets live): their targets, moved
+        # by where they were measured when the step began (or re-shifted) — not measured afresh, which would feed the
+        # trunk's own sway and tilt back into its target
+        feet = c.feet
+        if start:
+            self.foot_err = [(feet_h[k][0] + sh[0] - feet[k][0], feet_h[k][1] + sh[1] - feet[k][1]) for k in range(4)]
+        err = self.foot_err
+        tri = [(feet[k][0] + err[k][0], feet[k][1] + err[k][1]) for k in range(4) if k != st.leg]
+        px, py = support_target(com[0] + self.path[0], com[1] + self.path[1], tri, self.SUPPORT_MARGIN, (0.0, 0.0),
+                                self.LOAD_SHARE)
+        st.s1 = (px - com[0], py - com[1])
+        if start:
+            dist = math.hypot(st.s1[0] - sh[0], st.s1[1] - sh[1])
+            st.t_shift = max(self.T_SHIFT_MIN, math.sqrt(5.7735 * dist / self.A_SHIFT))
+            st.t = 0.0
+
+    def _lift(self, zs: list[float]) -> None:
+        c = self.ctrl
+        st = self.step
+        leg = st.leg
+        surf = self.surface[leg] if self.surface[leg] is not None else zs[leg]
+        st.phase, st.t = "swing", 0.0
+        st.lift_xy = (c.feet[leg][0], c.feet[leg][1])
+        st.z_lift = zs[leg]
+        st.z_apex = max(surf + self.CLEARANCE, zs[leg] + self.LIFT_MIN)
+        st.z_land = surf - self.LAND_BELOW
+        st.z_reach = 0.0
+        st.z_first = None
+        c.swing[leg] = True
+        c.z_td[leg] = None
+        c.sink[leg] = 0.0
+
+    def _touch_down(self, state: object, zs: list[float]) -> None:
+        c = self.ctrl
+        st = self.step
+        leg = st.leg
+        feet_h, _ = self._measured(state)  # the foot stands where it landed (a rock's flank may have stopped it early)
+        c.feet[leg][0] = feet_h[leg][0] + c.shift[0]
+        c.feet[leg][1] = feet_h[leg][1] + c.shift[1]
+        self.surface[leg] = st.z_first if st.z_first is not None else zs[leg]
+        c.z_td[leg] = self.surface[leg]
+        self.foothold_z[leg] = zs[leg]
+        c.swing[leg] = False
+        self.since_td[leg] = 0.0
+        self._begin_step(NEXT_LEG[leg], state)
+
+    # ------------------------------------------------------------------ torques
+    def _torques(self, state: object, feet_h: list, com: tuple[float, float], zs: list[float], weight: float,
+                 dyaw: float) -> list[float]:
+        """Foot targets, then joint torques: joint PD on the swing leg, τ = Jᵀ F on the stance legs (stance by
+        force; F in the trunk frame, from the heading frame's horizontal forces and the world's vertical ones)."""
+        c = self.ctrl
+        sv = c._sv
+        q_swing = self._targets(state, dyaw)
+        q, dq, kin, ff, spring, (cyw, syw) = self._stance(state, feet_h, com, zs, weight)
+        r20, r21, r22 = sv.r20, sv.r21, sv.r22
+        qx, qy, qz, qw = state.base_quat.tolist()
+        r00, r01, r02 = 1.0 - 2.0 * (qy * qy + qz * qz), 2.0 * (qx * qy - qz * qw), 2.0 * (qx * qz + qy * qw)
+        r10, r11, r12 = 2.0 * (qx * qy + qz * qw), 1.0 - 2.0 * (qx * qx + qz * qz), 2.0 * (qy * qz - qx * qw)
+        q_des = c.q_des
+        tau = [0.0] * 12
+        kp, kd = c.KP_SWING, c.KD_SWING
+        for i in range(4):
+            j = 3 * i
+            if kin[i] is None:  # the swing leg
+                for k in (0, 1, 2):
+                    q_des[j + k] = qk = q_swing[i][k]
+                    tau[j + k] = kp * (qk - q[j + k]) - kd * dq[j + k]
+                continue
+            q_des[j:j + 3] = q[j:j + 3]  # (a stance leg is held by force: its set point is where it is)
+            pz, (ja, jb, jc), vzl, hx_, hy_, _ = kin[i]
+            f = ff[i]
+            wx, wy, wz = cyw * hx_ - syw * hy_, syw * hx_ + cyw * hy_, -f  # world frame, then the trunk's: Rᵀ·w
+            fx = r00 * wx + r10 * wy + r20 * wz
+            fy = r01 * wx + r11 * wy + r21 * wz
+            fzl = r02 * wx + r12 * wy + r22 * wz + spring[i] - self.D_Z * vzl
+            if pz < -self.LEG_MAX:
+                fzl += self.K_LEG_MAX * (-self.LEG_MAX - pz)
+            tau[j] = ja[0] * fx + ja[1] * fy + ja[2] * fzl
+            tau[j + 1] = jb[0] * fx + jb[1] * fy + jb[2] * fzl
+            tau[j + 2] = jc[0] * fx + jc[1] * fy + jc[2] * fzl
+        return tau
+
+    def _targets(self, state: object, dyaw: float) -> list:
+        """The swing foot on its path (its joint set points returned, leg order) and the stance feet turned by this
+        step's ``dyaw`` about the trunk's centre."""
+        c = self.ctrl
+        sv = c._sv
+        st = self.step
+        sin, cos = math.sin, math.cos
+        r20, r21, r22 = sv.r20, sv.r21, sv.r22
+        feet, swing = c.feet, c.swing
+        shx, shy = c.shift[0] + c.COM_X, c.shift[1]
+        bz = float(state.base_pos[2])
+        cd, sd = cos(dyaw), sin(dyaw)
+        # the foothold: half a stride (two steps' progress) ahead of the trunk's mean position, turned by two steps'
+        # turn, so the foot's stance is centred on its nominal point
+        ahead, turn = 2.0 * self.progress, 2.0 * self.yaw_step
+        px0, py0 = self.path
+        q_swing: list = [None] * 4
+        for i in range(4):
+            f = feet[i]
+            if swing[i]:
+                nx, ny = NOM[i]
+                s = st.t / self.T_SWING
+                s = 1.0 if s > 1.0 else s
+                sig = s - sin(TWO_PI * s) / TWO_PI
+                lx0, ly0 = st.lift_xy
+                f[0] = lx0 + (nx - turn * ny + px0 + ahead - lx0) * sig
+                f[1] = ly0 + (ny + turn * nx + py0 - ly0) * sig
+                z1 = st.z_lift if s < 0.5 else st.z_land
+                zw = z1 + (st.z_apex - z1) * 0.5 * (1.0 - cos(TWO_PI * s)) - st.z_reach
+                px, py = f[0] - shx, f[1] - shy
+                pz = (zw - bz - r20 * px - r21 * py) / (r22 if r22 > 0.2 else 0.2)
+                hxo, hyo, hzo, d = HIP_LIST[i]
+                q_swing[i] = leg_ik(px - hxo, py - hyo, pz - hzo, d)[:3]
+            elif dyaw:  # the trunk turns over the standing feet: they turn the other way about its centre
+                dx, dy = f[0] - shx, f[1] - shy
+                f[0] = shx + cd * dx + sd * dy
+                f[1] = shy - sd * dx + cd * dy
+        return q_swing
+
+    def _shares(self, state: object, feet_h: list, com: tuple[float, float], zs: list[float]) -> tuple:
+        """Each stance foot's force share (ramped as it leaves or lands, small while off the ground) and length
+        stiffness, whether three feet or more carry the trunk, and the footholds' mean height to hold it over."""
+        c = self.ctrl
+        st = self.step
+        swing, loads = c.swing, self.loads
+        rows, hs, n = [], 0.0, 0
+        kz = [0.0] * 4  # each stance leg's length stiffness: ramped with its force share as it leaves or lands
+        for i in range(4):
+            if swing[i]:
+                continue
+            if st.phase == "unload" and i == st.leg:
+                u = st.t / self.T_UNLOAD
+                w = 1.0 - (u * u * (3.0 - 2.0 * u) if u < 1.0 else 1.0)
+            else:
+                u = self.since_td[i] / self.T_LOAD_IN
+                w = u * u * (3.0 - 2.0 * u) if u < 1.0 else 1.0
+            if loads[i] > self.LOADED_N:
+                self.foothold_z[i] = zs[i]  # where the loaded foot stands (a foot that leaves the ground keeps it)
+                hs += zs[i]
+                n += 1
+            else:  # a stance foot off the ground (a hole, a rock's flank) reaches for it with a small share
+                w *= self.OFF_GROUND_SHARE
+            kz[i] = self.K_Z * w
+            w = w if w > 0.02 else 0.02
+            rows.append((i, w, feet_h[i][0] - com[0], feet_h[i][1] - com[1]))
+        if n:
+            c.h_meas = float(state.base_pos[2]) - hs / n
+        level = n >= 3  # posture by leg length only over three loaded feet or more
+        # the height the trunk is held over: the four footholds' mean (a swinging foot keeps its last), low-passed,
+        # so a foot that lifts or lands does not step the trunk's height target
+        fz_ = self.foothold_z
+        self.zbar += c.dt / (self.T_ZBAR + c.dt) * (0.25 * (fz_[0] + fz_[1] + fz_[2] + fz_[3]) - self.zbar)
+        zbar = self.zbar
+        return rows, kz, level, zbar
+
+    def _stance(self, state: object, feet_h: list, com: tuple[float, float], zs: list[float], weight: float
+                ) -> tuple:
+        """The stance law: each stance leg's force share and length stiffness, its horizontal force (heading frame)
+        and length spring, and the vertical feed-forward forces that carry the weight and balance the horizontal
+        forces' moment over the loaded feet. Returns (q, dq, per-leg kinematics or None, forces, springs, yaw)."""
+        c = self.ctrl
+        sv = c._sv
+        feet, swing, loads = c.feet, c.swing, self.loads
+        shx, shy = c.shift[0] + c.COM_X, c.shift[1]
+        rows, kz, level, zbar = self._shares(state, feet_h, com, zs)
+        # the stance legs' horizontal forces: what each leg pushes its foot with towards its target, in the heading
+        # frame (a stiff horizontal impedance on the foot's position relative to the trunk centre; the trunk's tilt
+        # does not move a standing foot there). The ground's reactions act at the feet, SWAY_H below the COM, and
+        # their moment is balanced by the vertical forces
+        q = state.q.tolist()
+        dq = state.dq.tolist()
+        cyw, syw = self._yaw_cs  # (from this step's _measured)
+        bvx, bvy, _ = state.base_lin_vel.tolist()
+        fvel = state.foot_vel.tolist()
+        kin: list = [None] * 4
+        sfx = sfy = 0.0
+        decay = 1.0 - c.dt / self.T_BLEND_IN
+        for i in range(4):
+            if swing[i]:
+                continue
+            j = 3 * i
+            (_, _, pz), jac = leg_fk(q[j], q[j + 1], q[j + 2], HIP_LIST[i][3])
+            ja, jb, jc = jac
+            vzl = ja[2] * dq[j] + jb[2] * dq[j + 1] + jc[2] * dq[j + 2]
+            rvx, rvy = fvel[i][0] - bvx, fvel[i][1] - bvy
+            hvx, hvy = cyw * rvx + syw * rvy, -syw * rvx + cyw * rvy
+            ex, ey = feet[i][0] - shx - feet_h[i][0], feet[i][1] - shy - feet_h[i][1]
+            e2 = ex * ex + ey * ey
+            if e2 > self.SLIP_MAX * self.SLIP_MAX:  # a foot that slid (a rock's flank): its target follows it, so
+                k = 1.0 - self.SLIP_MAX / math.sqrt(e2)  # the leg does not drag the trunk after it
+                feet[i][0] -= k * ex
+                feet[i][1] -= k * ey
+                ex -= k * ex
+                ey -= k * ey
+            hx_ = self.K_XY * ex - self.D_XY * hvx
+            hy_ = self.K_XY * ey - self.D_XY * hvy
+            if level:  # the leg length that puts the trunk h_ref over the feet, tilted (1 − LEVEL) of their plane
+                z_des = -sv.h_ref + self.LEVEL * (self.foothold_z[i] - zbar)
+            else:  # fewer than three loaded feet: nothing lengthens a leg to level the trunk; each keeps its length
+                z_des = self.hold_z[i]
+            self.hold_z[i] = z_des
+            if self._blend_in:  # the hand-over: each leg's length target starts where the leg is
+                self.z_off[i] = pz - z_des
+            z_des += self.z_off[i]
+            self.z_off[i] *= decay
+            kin[i] = (pz, jac, vzl, hx_, hy_, z_des)
+            sfx += hx_
+            sfy += hy_
+        self._blend_in = False
+        hc = c.SWAY_H
+        ff = stance_forces(rows, weight * c.FF_GAIN, hc * sfy, hc * sfx, self.F_MIN * weight)
+        spring = [kz[i] * (kin[i][5] - kin[i][0]) if kin[i] is not None else 0.0 for i in range(4)]
+        for i in range(4):  # a stance foot off the ground is never drawn up: it only reaches down
+            if spring[i] > 0.0 and loads[i] <= self.LOADED_N:
+                spring[i] = 0.0
+        if not any(swing):  # four feet down: the springs hold heave, roll and pitch, not the twist (fl + hr against
+            tw = 0.25 * (spring[0] - spring[1] - spring[2] + spring[3])  # fr + hl), which the feed-forward shares
+            spring = [spring[0] - tw, spring[1] + tw, spring[2] + tw, spring[3] - tw]
+        return q, dq, kin, ff, spring, (cyw, syw)

@@ -1,0 +1,133 @@
+"""The crawl as a static walk (backends/amco_pybullet/static_walk.py): its geometry and force law against values
+computed by hand, then the walk itself in the simulator: the body over three loaded feet before a leg lifts, one
+leg at a time, and a swing that clears the soil a foot sank into (issue 40's method-free check, small)."""
+
+from __future__ import annotations
+
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from amco_pybullet.legs import HIP_LIST as _HIP_LIST
+from amco_pybullet.legs import leg_fk
+from amco_pybullet.locomotion import GaitController
+from amco_pybullet.static_walk import min_jerk_step, stance_forces, support_target, triangle_margin
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tools"))
+
+TRI = [(0.0, 0.0), (1.0, 0.0), (0.0, 1.0)]
+
+
+def test_triangle_margin_is_the_distance_to_the_nearest_edge():
+    assert triangle_margin(0.25, 0.25, TRI) == pytest.approx(0.25)
+    assert triangle_margin(0.25, 0.25, list(reversed(TRI))) == pytest.approx(0.25)  # either orientation
+    assert triangle_margin(0.45, 0.3, TRI) == pytest.approx((1.0 - 0.75) / math.sqrt(2.0))
+    assert triangle_margin(-0.1, 0.5, TRI) == pytest.approx(-0.1)  # outside: negative
+    # a drift of 0.2 along x carries (0.25, 0.25) to (0.45, 0.25): 0.3 / √2 from the hypotenuse
+    assert triangle_margin(0.25, 0.25, TRI, (0.2, 0.0)) == pytest.approx(0.3 / math.sqrt(2.0))
+
+
+def test_support_target_is_the_nearest_point_with_the_margin():
+    assert support_target(0.2, 0.3, TRI, 0.1, (0.0, 0.0)) == pytest.approx((0.2, 0.3))  # already inside
+    assert support_target(-1.0, 0.3, TRI, 0.1, (0.0, 0.0)) == pytest.approx((0.1, 0.3))
+    # x + y ≤ 1 − 0.1·√2 on the hypotenuse: (1, 1) projects onto its middle
+    half = (1.0 - 0.1 * math.sqrt(2.0)) / 2.0
+    assert support_target(1.0, 1.0, TRI, 0.1, (0.0, 0.0)) == pytest.approx((half, half))
+    # every foot ≥ 30 % by statics: x ≥ 0.3, y ≥ 0.3, x + y ≤ 0.7; (0.3, 0.3) has barycentric (0.4, 0.3, 0.3)
+    assert support_target(-1.0, 0.3, TRI, 0.05, (0.0, 0.0), share=0.3) == pytest.approx((0.3, 0.3))
+    # a drift of 0.1 along +x: the hypotenuse moves in by 0.1/√2, so x + y ≤ 0.9 − 0.1·√2 ... for the drifted point
+    x, y = support_target(1.0, 0.0, TRI, 0.05, (0.1, 0.0))
+    assert triangle_margin(x + 0.1, y, TRI) == pytest.approx(0.05)
+    # no room left: the incentre
+    inc = support_target(5.0, 5.0, TRI, 0.4, (0.0, 0.0))
+    r = (2.0 - math.sqrt(2.0)) / 2.0
+    assert inc == pytest.approx((r, r))
+
+
+def test_min_jerk_step_from_rest():
+    p, v, a = min_jerk_step(0.0, 0.0, 0.0, 1.0, 1.0, 0.5)
+    assert (p, v, a) == pytest.approx((0.5, 1.875, 0.0), abs=1e-12)  # 10u³ − 15u⁴ + 6u⁵ and its rates at u = ½
+    p, v, a = min_jerk_step(0.0, 0.0, 0.0, 1.0, 1.0, 1.0)
+    assert (p, v, a) == pytest.approx((1.0, 0.0, 0.0), abs=1e-12)
+
+
+def test_leg_fk_inverts_the_controllers_ik_and_its_jacobian_is_the_derivative():
+    c = GaitController()
+    sv = c._sv
+    sv.targets = [(0.2, 0.14, 0.0, 1.0), (0.15, -0.12, 0.01, 1.0), (-0.2, 0.10, -0.02, 1.0), (-0.17, -0.15, 0.0, 1.0)]
+    sv.z0, sv.c_roll, sv.c_pitch = -0.27, 0.0, 0.0
+    c._leg_ik()
+    for i in range(4):
+        q = np.array(sv.q_des[3 * i:3 * i + 3])
+        p, jac = leg_fk(*q, _HIP_LIST[i][3])
+        assert p == pytest.approx(sv.legs[i][:3], abs=1e-9)
+        for k in range(3):
+            dq = np.zeros(3)
+            dq[k] = 1e-6
+            p2, _ = leg_fk(*(q + dq), _HIP_LIST[i][3])
+            assert (np.array(p2) - np.array(p)) / 1e-6 == pytest.approx(jac[k], abs=1e-5)
+
+
+def test_stance_forces_carry_the_weight_with_support_first():
+    feet = [(0, 1.0, 0.1, 0.0), (2, 1.0, -0.1, 0.1), (3, 1.0, -0.1, -0.1)]  # fl, hl, hr around the COM
+    assert stance_forces(feet, 100.0, 0.0, 0.0) == pytest.approx([50.0, 0.0, 25.0, 25.0], abs=0.05)
+    # a roll moment of 10 N·m asks hl − hr = 100 N: hr would go to −25; support first keeps it at 10 N (α = 0.3)
+    assert stance_forces(feet, 100.0, 10.0, 0.0, f_min=10.0) == pytest.approx([50.0, 0.0, 40.0, 10.0], abs=0.05)
+
+
+def _crawl_log(scenario: dict, seconds: float, seed: int = 0):
+    """The crawl at its navigation speed along y = 0, logged every physics step (tools/probe_crawl.StepLog)."""
+    import probe_crawl as pc
+    from amco_pybullet.backend import PybulletBackend
+
+    from amco_cli.app.collect import _heading_hold
+    from amco_cli.core.config import load_config
+    from amco_cli.core.datatypes import Command, Gait
+    from amco_cli.planning.planner import navigation_speed
+
+    cfg = load_config(overrides=["backend.pybullet.camera_hz=0"])
+    b = PybulletBackend(cfg)
+    try:
+        o = b.reset(scenario, seed)
+        log = pc.StepLog(b)
+        v = navigation_speed(cfg.planner, "crawl")
+        while o.t < seconds:
+            o = b.step(Command(v, _heading_hold(o), Gait.CRAWL))
+            assert b.truth().failure is None, (o.t, o.pose)
+        return log.rows, b.robot.MASS * 9.81, float(o.pose[0])
+    finally:
+        b.close()
+
+
+def test_the_crawl_lifts_a_leg_only_over_three_loaded_feet():
+    """On flat concrete every swing is one leg's, with the whole robot's COM ≥ 2 cm inside the other three feet's
+    triangle throughout, and at every lift-off those three carry ≥ 15 % of the weight each. The clock crawl this
+    replaced kept the COM 0.7 cm inside at the median, −0.3 cm at worst (docs/scenarios.md)."""
+    import probe_crawl as pc
+
+    rows, weight, x = _crawl_log(pc.flat_course("concrete"), 10.0)
+    swings = pc.swings(rows, weight, 2.0)
+    assert len(swings) >= 8 and x > 0.5, (len(swings), x)
+    assert all(sum(sw) <= 1 for *_, sw in rows[1000:])  # one foot at a time
+    assert min(s["margin"] for s in swings) >= 0.02, [round(s["margin"], 3) for s in swings]
+    lifts = [k for k in range(1001, len(rows)) if sum(rows[k][4]) == 1 and sum(rows[k - 1][4]) == 0]
+    assert lifts
+    for k in lifts:
+        leg = rows[k][4].index(True)
+        load = rows[k - 1][1]
+        assert all(load[i] >= 0.15 * weight for i in range(4) if i != leg), (rows[k][0], load.round(1))
+
+
+def test_a_sunk_foot_clears_the_bog_it_swings_out_of():
+    """In a bog of wet sandy loam whose firm layer lies 6 cm down every toe's swing apex is ≥ 3 cm above the soil's
+    surface (the clock crawl's hind toes never left it: −0.7 … −2.7 cm)."""
+    import probe_crawl as pc
+
+    scenario = pc.bank_course(0.06)
+    scenario["start"] = [1.2, 0.0, 0.0]  # the bog from 1.5 m: in it within a few steps
+    rows, weight, x = _crawl_log(scenario, 16.0)
+    bog = [s for s in pc.swings(rows, weight, 2.0) if pc.BOG[0] + 0.1 < s["x"] < pc.BOG[1] - 0.1]
+    assert len(bog) >= 4, (len(bog), x)
+    assert min(s["apex"] for s in bog) >= 0.03, [round(s["apex"], 3) for s in bog]
