@@ -25,7 +25,7 @@ from amco_pybullet.locomotion import GaitController
 from amco_pybullet.robot import TIME_STEP, A1Robot, configure_physics
 
 GROUNDS = ("flat", "sand", "mud", "rocks", "vegetation")
-COMMANDS = {"trot": 0.5, "amble": 0.4, "crawl": 0.2}
+COMMANDS = {"trot": 0.5, "amble": 0.4, "crawl": 0.09}  # the crawl at its navigation speed (0.2 until issue 40)
 VEG_DRAG = 8.0
 VEG_HEIGHT = 0.15
 
