@@ -15,7 +15,8 @@ same process:
 
 Camera-less target ≤ 2.5× raw stepping; AMCO ≤ 1.3× (raw stepping + 10 renders + 10 × both networks) per
 simulated second (the issue's targets; a lower rate would not be a speed-up). One torch thread, as an eval
-worker runs.
+worker runs. The headline (issue 40): the simulator's own step() against raw stepping (camera-less), with the
+navigator's planning per act() call beside it — planning is not simulation.
 """
 
 from __future__ import annotations
@@ -50,6 +51,7 @@ class EpisodeCost:
     x_end: float
     sim_cpu_s: float  # inside the backend's step() (physics, controller, soil, sensors, render), reset excluded
     nav_cpu_s: float  # inside the navigator's act() (perception, maps, route, DWA)
+    nav_calls: int = 0  # act() calls
 
     @property
     def sim_per_sim_s(self) -> float:
@@ -93,7 +95,7 @@ def episode(method: str, scenario: str, seconds: float, frames: int) -> tuple[Ep
         acc["n"] += 1
 
     floors: dict[str, float] = {}
-    parts = {"sim": 0.0, "nav": 0.0}
+    parts = {"sim": 0.0, "nav": 0.0, "sim_n": 0, "nav_n": 0}
 
     def timed(fn, key):
         def wrapper(*args, **kwargs):
@@ -102,6 +104,7 @@ def episode(method: str, scenario: str, seconds: float, frames: int) -> tuple[Ep
                 return fn(*args, **kwargs)
             finally:
                 parts[key] += time.process_time() - c0
+                parts[key + "_n"] += 1
         return wrapper
 
     try:
@@ -119,7 +122,7 @@ def episode(method: str, scenario: str, seconds: float, frames: int) -> tuple[Ep
         steps = acc["n"] - int(0.5 / sim.dt)  # less the reset's settling steps, which the episode time excludes
         settle_cpu = acc["cpu"] * (int(0.5 / sim.dt) / acc["n"])
         cost = EpisodeCost(method, result.metrics["duration_s"], cpu, acc["cpu"] - settle_cpu, steps,
-                           result.steps[-1].x, parts["sim"], parts["nav"])
+                           result.steps[-1].x, parts["sim"], parts["nav"], int(parts["nav_n"]))
         if nav.vision:
             st = getattr(sim, "_state", None) or sim.robot.read_state()  # (read_state: before issue 31)
             cam = sim.camera
@@ -144,6 +147,11 @@ def main() -> None:
     blind, _ = episode("inbuilt", args.scenario, args.seconds, args.frames)
     amco, floors = episode("amco", args.scenario, args.seconds, args.frames)
     step_us = 1e6 * blind.step_cpu_s / blind.steps
+    # the headline (issue 40): the simulator's own step against raw stepping, camera-less; planning is not simulation
+    print(f"\nheadline: inbuilt's simulator step() {blind.sim_per_sim_s:.3f} CPU-s per sim-s ÷ raw stepping "
+          f"{blind.raw_per_sim_s:.3f} = {blind.sim_per_sim_s / blind.raw_per_sim_s:.2f}× (target ≤ 2.5×); planning "
+          f"beside it: inbuilt {1e3 * blind.nav_cpu_s / max(blind.nav_calls, 1):.1f} ms, amco "
+          f"{1e3 * amco.nav_cpu_s / max(amco.nav_calls, 1):.1f} ms per act() call")
     print(f"\nraw stepping (inside stepSimulation, during the episodes): inbuilt {step_us:.0f} µs, "
           f"amco {1e6 * amco.step_cpu_s / amco.steps:.0f} µs per physics step")
     for name, value in floors.items():

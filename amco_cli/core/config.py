@@ -305,13 +305,14 @@ def _check(cfg: Config) -> None:
     need(pl.grid_size_m / pl.grid_cell_m <= 1000, "planner.grid_size_m",
          "at most 1000 cells of grid_cell_m a side (a 1000 × 1000 grid)")
     steps = pl.horizon_s / pl.dt * (pl.v_max / min(pl.v_max_crawl, pl.v_max_amble))
+    slow = "v_max_crawl" if pl.v_max_crawl <= pl.v_max_amble else "v_max_amble"  # the gait whose rollouts are longest
     need(steps <= 10_000, "planner.dt",
-         "at most 10,000 rollout steps per sample (horizon_s / dt, longer for a slower gait)")
+         f"at most 10,000 rollout steps per sample (horizon_s / dt × v_max / {slow}: got {steps:.0f})")
     # One plan's work is samples × steps: 2,048,000 took 1.3 s and 1.1 GB here (64 × 128 samples, dt 0.01), so a
     # 10 Hz planner falls 13× behind; 500,000 bounds a plan near 0.3 s and 0.3 GB (the default is 6,300).
     need(pl.v_samples * pl.omega_samples * steps <= PLAN_MAX_SAMPLE_STEPS, "planner.v_samples",
          f"v_samples × omega_samples × rollout steps at most {PLAN_MAX_SAMPLE_STEPS:,} "
-         f"(got {pl.v_samples} × {pl.omega_samples} × {steps:.0f})")
+         f"(got {pl.v_samples} × {pl.omega_samples} × {steps:.0f}; steps = horizon_s / dt × v_max / {slow})")
     need(pl.route in ROUTE_MODES, "planner.route", "one of " + ", ".join(ROUTE_MODES))
     need(pl.grid_cell_m <= pl.route_cell_m < pl.grid_size_m / 4, "planner.route_cell_m",
          "a cell size in [grid_cell_m, grid_size_m / 4)")

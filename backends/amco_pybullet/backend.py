@@ -197,6 +197,8 @@ class PybulletBackend(BackendBase):
         self.frame: Frame | None = None
         self._next_frame_t = 0.0
         self._next_stereo_t = 0.0
+        self._next_scan_t = 0.0
+        self._scan: tuple = ()
         self._power_acc = 0.0
         self._power_n = 0
         self._tau_acc = np.zeros(12)
@@ -291,7 +293,10 @@ class PybulletBackend(BackendBase):
     def _observe(self, st: RobotState) -> Observation:
         pb = self.cfg.backend.pybullet
         yaw = yaw_of(st.base_quat)
-        true_ranges, hit_ids = self.lidar.cast(st.base_pos, yaw, self.world.obstacle_ids)
+        if self.t + 1e-9 >= self._next_scan_t:  # a scan at lidar_hz; between scans the latest one is what is read
+            self._scan = self.lidar.cast(st.base_pos, yaw, self.world.obstacle_ids)
+            self._next_scan_t += 1.0 / pb.lidar_hz
+        true_ranges, hit_ids = self._scan
         if self._render and pb.camera_hz > 0 and self.t + 1e-9 >= self._next_frame_t:
             lux = self.scenario.lighting.at(float(st.base_pos[0]))
             rates, vels = self._body_motion()

@@ -7,6 +7,7 @@ step_hz: 50.0            # one step(): a command is applied and an observation r
 camera_hz: 10.0          # RGB + label mask rate (the observation carries the latest frame)
 max_exposure_s: 0.08     # the auto-exposure's cap (s); darker than that, gain up to 16×, then a darker image
 lidar_beams: 72          # obstacle ranges: horizontal ray casts around the body
+lidar_hz: 10.0           # scans a second: the VLP-16's default rotation (600 rpm), the paper's robot's lidar (issue 40)
 lidar_range_m: 6.0
 sunk_load_share: 0.5     # the soil carrying this share of the robot's weight under the trunk for 1 s: sunk
 terrains: configs/terrains.yaml   # terrain library (materials: physics + look)
