@@ -242,6 +242,17 @@ def test_fit_ellipses_bad_log(tmp_path):
     assert not (tmp_path / "e.yaml").exists()
 
 
+def test_fit_ellipses_force_never_replaces_a_folder(tmp_path):
+    """--out naming a folder: one line, and the folder and the figure beside it stay (issue 45: both were deleted)."""
+    fe = tmp_path / "fe"
+    (fe / "dir.yaml").mkdir(parents=True)
+    (fe / "dir.png").write_bytes(b"the user's figure")
+    proc = run_amco("fit-ellipses", "--data", str(SAMPLE_PROPRIO), "--out", str(fe / "dir.yaml"), "--force")
+    one_line_error(proc, 2, "dir.yaml is a folder, not a file")
+    assert (fe / "dir.yaml").is_dir() and (fe / "dir.png").read_bytes() == b"the user's figure"
+    assert sorted(p.name for p in fe.iterdir()) == ["dir.png", "dir.yaml"]  # no stage left behind
+
+
 def test_backends_are_listed_and_loaded_through_entry_points():
     proc = run_amco("backends")
     assert proc.returncode == 0

@@ -389,6 +389,26 @@ def test_cert_dir_is_reused_while_valid(tmp_path):
     assert oct(first.key.stat().st_mode & 0o777) == "0o600"
 
 
+def test_cert_dir_with_a_users_files_is_refused_and_left_as_it_was(tmp_path):
+    """A --cert-dir that already holds a user's own CA and key is never overwritten (issue 45: their md5 changed)."""
+    import hashlib
+
+    from amco_spot.certs import load_or_make_test_pki
+
+    from amco_cli.core.errors import UsageError
+
+    d = tmp_path / "mine"
+    d.mkdir()
+    (d / "ca.pem").write_bytes(b"-----BEGIN CERTIFICATE-----\nmy lab's own CA\n-----END CERTIFICATE-----\n")
+    (d / "lab.key").write_bytes(b"a key of mine")
+    before = {p.name: hashlib.md5(p.read_bytes()).hexdigest() for p in d.iterdir()}
+    with pytest.raises(UsageError, match=r"did not make .*ca\.pem"):
+        load_or_make_test_pki(d)
+    assert {p.name: hashlib.md5(p.read_bytes()).hexdigest() for p in d.iterdir()} == before
+    with pytest.raises(UsageError, match="not a directory"):
+        load_or_make_test_pki(d / "lab.key")
+
+
 def test_serve_prints_address_and_ca_then_stops_on_sigterm(tmp_path):
     env = dict(os.environ, BOSDYN_CLIENT_USERNAME=USER, BOSDYN_CLIENT_PASSWORD=PASSWORD)
     proc, info = spawn_emulator(tmp_path, env, *NO_CAMERA)

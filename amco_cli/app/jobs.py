@@ -52,6 +52,10 @@ def fit_ellipses(data: list[str | Path], out: str | Path, cfg: Config, force: bo
     out = Path(out)
     if out.suffix.lower() not in (".yaml", ".yml"):
         raise UsageError(f"--out {out}: expected a .yaml file (the model; its figure goes beside it as .png)")
+    for path in (out, out.with_suffix(".png")):  # --force replaces a file, never a folder or anything else
+        if path.exists() and not path.is_file():
+            raise UsageError(f"--out {out}: {path} is a {'folder' if path.is_dir() else 'special file'}, not a file "
+                             "(--force replaces a file, never a folder)")
     if not force:
         refuse_existing([out, out.with_suffix(".png")])
     f = cfg.perception.features
@@ -97,7 +101,7 @@ def _write_model_and_figure(model: EllipseModel, out: Path, points: dict) -> Non
             figure.unlink(missing_ok=True)
             raise
     finally:
-        discard_stage(stage, out)
+        discard_stage(stage, stage)  # the stage alone: ``out`` is a file's path, and nothing at it is removed
 
 
 def _write_or_fail(path: Path, write: Callable[[], object]) -> None:

@@ -20,12 +20,14 @@ from cryptography.hazmat.primitives import hashes, serialization
 from cryptography.hazmat.primitives.asymmetric import ec
 from cryptography.x509.oid import ExtendedKeyUsageOID, NameOID
 
-from amco_cli.core.errors import DataError
+from amco_cli.core.errors import DataError, UsageError
 from amco_cli.core.files import read_bounded
 
 CA_FILE = "ca.pem"
 CERT_FILE = "robot.pem"
 KEY_FILE = "robot.key"
+#: the file that marks a folder as the emulator's own (its certificates may be made anew there)
+PKI_MARKER = ".amco-emulator-pki"
 VALID_DAYS = 30
 #: A CA bundle is a few kB (the system's whole trust store is ~200 kB): more is not a certificate file.
 CA_MAX_BYTES = 1024 * 1024
@@ -153,9 +155,13 @@ def make_test_pki(directory: str | Path, common_name: str = "AMCO test robot CA"
 def load_or_make_test_pki(directory: str | Path) -> TestPki:
     """The CA and robot certificate in ``directory`` if all three files are there and still valid, else new ones.
 
-    Keeping a ``--cert-dir`` lets a lab trust the emulator's CA once and reuse it across runs.
+    Keeping a ``--cert-dir`` lets a lab trust the emulator's CA once and reuse it across runs. New ones are written
+    only into a new or empty folder or one the emulator made (``PKI_MARKER``): a folder that holds other files — a
+    user's own CA or keys — is refused, never overwritten (issue 45).
     """
     d = Path(directory)
+    if d.exists() and not d.is_dir():
+        raise UsageError(f"--cert-dir {d}: not a directory")
     pki = TestPki(d / CA_FILE, d / CERT_FILE, d / KEY_FILE)
     if all(p.is_file() for p in (pki.ca_cert, pki.cert, pki.key)):
         try:
@@ -166,4 +172,11 @@ def load_or_make_test_pki(directory: str | Path) -> TestPki:
                 return pki
         except (ValueError, TypeError, InvalidSignature):
             pass
-    return make_test_pki(d)
+    held = sorted(p.name for p in d.iterdir()) if d.is_dir() else []
+    if held and not (d / PKI_MARKER).is_file():
+        shown = ", ".join(held[:3]) + (f" and {len(held) - 3} more" if len(held) > 3 else "")
+        raise UsageError(f"--cert-dir {d}: holds files the emulator did not make ({shown}); give a new or empty "
+                         "folder (nothing in it was changed)")
+    made = make_test_pki(d)
+    (d / PKI_MARKER).write_text("certificates made by `amco spot-emulator`; it may replace them\n")
+    return made
