@@ -253,6 +253,20 @@ def test_fit_ellipses_force_never_replaces_a_folder(tmp_path):
     assert sorted(p.name for p in fe.iterdir()) == ["dir.png", "dir.yaml"]  # no stage left behind
 
 
+def test_navigate_out_through_a_symlink_to_a_folder_writes_there(tmp_path):
+    """--out a link to an empty folder: the run goes into that folder (issue 45: the whole episode ran, then "Not a
+    directory" and the outputs were thrown away); a link loop is one line before any work."""
+    (tmp_path / "real").mkdir()
+    (tmp_path / "link").symlink_to(tmp_path / "real")
+    proc = run_amco("navigate", "--scenario", "flat", "--time-limit", "1", "--out", str(tmp_path / "link"))
+    assert proc.returncode == 0, proc.stderr
+    assert (tmp_path / "link").is_symlink() and (tmp_path / "real" / "metrics.json").is_file()
+    (tmp_path / "a").symlink_to(tmp_path / "b")
+    (tmp_path / "b").symlink_to(tmp_path / "a")
+    one_line_error(run_amco("navigate", "--scenario", "flat", "--time-limit", "1", "--out", str(tmp_path / "a")),
+                   2, "leads nowhere")
+
+
 def test_backends_are_listed_and_loaded_through_entry_points():
     proc = run_amco("backends")
     assert proc.returncode == 0

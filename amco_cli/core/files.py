@@ -238,6 +238,11 @@ def make_run_dir(root: str | Path, command: str, name: str, out: str | Path | No
     """
     if out is not None:
         path = Path(out)
+        if path.is_symlink():  # a link to a folder is that folder: the run is written there, and the link still leads
+            try:  # to it (moving a finished run onto the link itself failed after the whole run: issue 45)
+                path = path.resolve(strict=False)
+            except (RuntimeError, OSError):
+                raise UsageError(f"--out {out}: a symbolic link that leads nowhere (a loop)") from None
         if path.exists() and not path.is_dir():
             raise UsageError(f"--out {path}: exists and is not a directory")
         if path.exists() and any(p.name != LOCK_NAME for p in path.iterdir()):
