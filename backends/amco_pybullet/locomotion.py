@@ -66,8 +66,6 @@ GAIT_PARAMS: dict[str, dict[str, float]] = {
 _LIFTOFF = {g: liftoff_offsets(v["lag"]) for g, v in GAIT_PARAMS.items()}
 _LIFTOFF_LISTS = {g: v.tolist() for g, v in _LIFTOFF.items()}
 
-_NOM = NOM
-_HIP_LIST = HIP_LIST
 _TWO_PI = 2.0 * math.pi
 
 
@@ -86,7 +84,6 @@ class _StepVars:
     roll: float = 0.0
     pitch: float = 0.0
     vel_filter: float = 0.0  # the velocity filter's gain this step, dt / (VEL_FILTER_TAU + dt)
-    crawl_w: float = 0.0  # how far the duty is into the crawl's (0 trot or amble, 1 crawl)
     h_ref: float = 0.0  # trunk height to hold
     vsx: float = 0.0  # stride velocity: forward, lateral, yaw
     vsy: float = 0.0
@@ -148,7 +145,7 @@ class GaitController:
     # the trunk's shift over the feet (the static walk's sway) decays over this long once the clock gaits walk
     SHIFT_TAU = 0.15
     # stance force distribution: the feed-forward vertical force of each stance foot from the balance of the weight
-    # about the whole robot's COM (and the sway's inertial moment) over the stance feet, each foot weighted by a load
+    # about the whole robot's COM over the stance feet, each foot weighted by a load
     # ramp that vanishes at touch-down and lift-off (_stance_forces); over the same ramp a leaving foot's target rises
     # by UNLOAD_DZ, so that the position-controlled leg sheds its load onto the others before it lifts
     FORCE_DIST = True
@@ -205,7 +202,6 @@ class GaitController:
         self.i_h = 0.0
         self.h_meas = BODY_HEIGHT
         self.shift = [0.0, 0.0]
-        self.sway_acc = (0.0, 0.0)  # the sway's planned acceleration (x, y), m/s²
         self.shift_v = [0.0, 0.0]  # filtered rate of the shift (removed from the measured velocity)
         self.z_td = [None] * 4  # world height of each stance foot at its first contact
         self.sink = [0.0] * 4  # how far each stance foot sank since then (m)
@@ -333,7 +329,6 @@ class GaitController:
         """The crawl: the static walk's step (static_walk.StaticWalk) on this controller's speed loops."""
         sv = self._sv
         self.gait = "crawl"
-        sv.crawl_w = 1.0
         sv.h_ref = BODY_HEIGHT - self.CRAWL_DROP
         standing = v_cmd == 0.0 and omega_cmd == 0.0 and abs(self.v_ref) < 0.02 and abs(self.w_ref) < 0.02
         return np.array(self.walk.control(state, standing))
@@ -387,7 +382,6 @@ class GaitController:
         self.lift += _clip(prm["lift"] - self.lift, -self.LIFT_RATE * dt, self.LIFT_RATE * dt)
         freq = self.freq
         sv = self._sv
-        sv.crawl_w = 0.0
         sv.h_ref = BODY_HEIGHT
         self.clock = (self.clock + freq * dt) % 1.0
 
@@ -494,7 +488,7 @@ class GaitController:
             s = ph / swing_len[i]
             if swing[i] and s >= 1.0:  # touch-down
                 swing[i] = False
-            nx, ny = _NOM[i]
+            nx, ny = NOM[i]
             if swing[i]:
                 sig = s - sin(_TWO_PI * s) / _TWO_PI
                 lx0, ly0 = lift_xy[i]
@@ -526,7 +520,6 @@ class GaitController:
         sv = self._sv
         sh, shv = self.shift, self.shift_v
         c_sh = dt / (self.SHIFT_TAU + dt)
-        self.sway_acc = (0.0, 0.0)
         dx = -c_sh * sh[0]
         dy = -c_sh * sh[1]
         sh[0] += dx
@@ -548,8 +541,8 @@ class GaitController:
         wsum = 0.0
         for i in range(4):
             fx, fy, dz, wgt = targets[i]
-            nx, ny = _NOM[i]
-            hxo, hyo, hzo, d = _HIP_LIST[i]
+            nx, ny = NOM[i]
+            hxo, hyo, hzo, d = HIP_LIST[i]
             lx = fx - shx - hxo
             ly = fy - shy - hyo
             lz = z0 + c_roll * ny - c_pitch * nx + dz - hzo
@@ -577,11 +570,8 @@ class GaitController:
         tau = [0.0] * 12
         fscale = self.FF_GAIN * self.MASS * 9.81 / wsum if wsum > 0.0 else 0.0
         ff = None
-        if self.FORCE_DIST:  # Σf = W; the sway's inertial force moves the centre of pressure by −(h/g)·a
-            mh = self.MASS * self.SWAY_H
-            ff = self._stance_forces(
-                sv.targets, sv.load_w, self.FF_GAIN * self.MASS * 9.81, -mh * self.sway_acc[1], -mh * self.sway_acc[0]
-            )
+        if self.FORCE_DIST:  # Σf = W about the whole robot's COM
+            ff = self._stance_forces(sv.targets, sv.load_w, self.FF_GAIN * self.MASS * 9.81, 0.0, 0.0)
         kps, kds, kpw, kdw = self.KP_STANCE, self.KD_STANCE, self.KP_SWING, self.KD_SWING
         for i in range(4):
             lx, ly, lz, zp, hx, a12, wgt = legs[i]

@@ -397,7 +397,6 @@ class StaticWalk:
         else:
             rate[0] = rate[1] = acc[0] = acc[1] = 0.0
         shv[0], shv[1] = rate[0], rate[1]
-        c.sway_acc = (acc[0], acc[1])
         return self._torques(state, feet_h, com, zs, weight, dyaw)
 
     # ------------------------------------------------------------------ measurement and planning
