@@ -24,7 +24,7 @@ perception:
       - joint_torque.hr.kn
       - battery_current
     stats: [mean, std]       # statistics of each signal over a window
-    window_s: 2.0            # window length (s): whole gait cycles (trot 2.5 Hz, amble 2, crawl 1 in the simulator)
+    window_s: 4.0            # window length (s): whole gait cycles (trot 2.5 Hz, amble 2, the static crawl 2.7–3.5 s)
     hop_s: 0.5               # step between windows when fitting (s)
   costs:                     # ours: cost (0–255) of labels that are not terrain
     obstacle: 255.0

@@ -128,10 +128,11 @@ def fit_ellipses_cmd(
     set_: SetOpt = None,
 ) -> None:
     """Fit gait–terrain ellipses (ProNav PCA) from labelled proprio logs."""
-    from amco_cli.app.jobs import area_table, fit_ellipses
+    from amco_cli.app.jobs import area_table, fit_ellipses, stability_path
 
     cfg = _config(config, set_)
-    model = fit_ellipses([shipped_input(d) for d in data], out, cfg, force=force)
+    fit = fit_ellipses([shipped_input(d) for d in data], out, cfg, force=force)
+    model = fit.model
     table = Table(title=f"Ellipse areas ({model.confidence:.0%} confidence; * = best gait)")
     table.add_column("terrain")
     for g in GAIT_NAMES:
@@ -141,7 +142,18 @@ def fit_ellipses_cmd(
     _print_table(table)
     evr = model.explained_variance_ratio
     console.print(f"PCA explains {evr[0]:.1%} + {evr[1]:.1%} of the standardized variance")
-    console.print(f"wrote {out} and {out.with_suffix('.png')}")
+    if isinstance(fit.stability, str):
+        console.print(fit.stability)
+        console.print(f"wrote {out} and {out.with_suffix('.png')}")
+        return
+    st = Table(title=f"Fit stability, leaving out each of {len(fit.stability.folds)} folds")
+    for col in ("type", "g* (pool)", "g* of the folds", "area (pool) ± spread", "price ± spread", "g* stable"):
+        st.add_column(col)
+    for row in fit.stability.rows():
+        st.add_row(*row)
+    _print_table(st)
+    console.print(fit.stability.verdict(), markup=False)
+    console.print(f"wrote {out}, {out.with_suffix('.png')} and {stability_path(out)}")
 
 
 @app.command("costmaps")
@@ -204,6 +216,12 @@ def collect_cmd(
     out: Annotated[Path, typer.Option("--out", help="Folder for the CSV logs.")] = Path("runs/collect"),
     backend: SimBackendOpt = "pybullet",
     seed: Annotated[list[int] | None, typer.Option("--seed", help="Seed(s); repeatable.")] = None,
+    seeds_: Annotated[
+        str | None, typer.Option("--seeds", help="Seeds as a range or list: 0-4, or 0,2,5 (with or instead of --seed).")
+    ] = None,
+    steer: Annotated[
+        str, typer.Option("--steer", help="nav: the planner drives toward a goal ahead, as navigation walks; weave.")
+    ] = "nav",
     speed: Annotated[float | None, typer.Option("--speed", help="Forward speed (default: gait's v_max).")] = None,
     features_only: FeaturesOnlyOpt = False,
     force: ForceOpt = False,
@@ -211,12 +229,16 @@ def collect_cmd(
     set_: SetOpt = None,
 ) -> None:
     """Record labelled proprio logs (the format fit-ellipses reads) on single-terrain courses."""
-    from amco_cli.app.collect import check_seconds, check_speed, collect_proprio, proprio_log_path
+    import dataclasses
+
+    from amco_cli.app.collect import check_seconds, check_speed, check_steer, collect_proprio, proprio_log_path
+    from amco_cli.app.console import seed_list
     from amco_cli.core.datatypes import Gait
     from amco_cli.core.files import refuse_existing
-    from amco_cli.planning.planner import navigation_speed
+    from amco_cli.planning.planner import DwaPlanner, navigation_speed
 
     check_seconds(seconds)  # before any walk: NaN would log nothing and still exit 0
+    check_steer(steer)
     cfg = _config(config, set_)
     check_speed(speed, cfg.planner.v_max)
     terrain = names(terrain)
@@ -224,7 +246,8 @@ def collect_cmd(
         gaits = [Gait.parse(g) for g in names(gait)]
     except ValueError as exc:
         raise UsageError(f"--gait: {exc}") from None
-    seeds = seed or [cfg.run.seed]
+    seeds = list(dict.fromkeys([*(seed or []), *(seed_list(seeds_, "--seeds") if seeds_ is not None else [])]))
+    seeds = seeds or [cfg.run.seed]
     if backend == "pybullet":
         cfg.backend.pybullet.camera_hz = 0.0  # proprio logs need no camera: render nothing, run faster
     jobs = [(t, g, s) for s in seeds for t in terrain for g in gaits]
@@ -241,7 +264,11 @@ def collect_cmd(
 
                 cols = cfg.perception.features.signals if features_only else None
                 v = speed if speed is not None else navigation_speed(cfg.planner, g)
-                path = collect_proprio(sim, t, g, seconds, out, s, v, report, cols, force=force)
+                # nav: the planner's own speed cap of the gait, or --speed in its place
+                key = {Gait.CRAWL: "v_max_crawl", Gait.AMBLE: "v_max_amble"}.get(g, "v_max")
+                planner = DwaPlanner(dataclasses.replace(cfg.planner, **{key: v}))
+                path = collect_proprio(sim, t, g, seconds, out, s, v, report, cols, force=force, steer=steer,
+                                       planner=planner)
                 console.print(f"wrote {path}")
     finally:
         sim.close()

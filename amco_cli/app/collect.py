@@ -16,13 +16,14 @@ from amco_cli.core.datatypes import JOINT_NAMES, LEGS, Command, Gait, Observatio
 from amco_cli.core.errors import DataError, UsageError
 from amco_cli.core.files import commit_stage, discard_stage, new_stage, refuse_existing, write_png, write_text
 from amco_cli.perception.features import observation_signals
+from amco_cli.planning.planner import DwaPlanner, obstacle_points
 
 #: Forward speed of each gait while collecting: its navigation speed (the planner's v_max of the gait,
 #: configs/default.yaml ``planner``), the same on every terrain, so that what the logs learn is the
 #: terrain and the gait at the speed navigation walks it (s and the hip ranges shift with speed).
 #: ``amco collect`` passes the configured speeds; these are the defaults.
 COLLECT_SPEED = {Gait.TROT: 0.6, Gait.AMBLE: 0.55, Gait.CRAWL: 0.2}
-WARMUP_S = 1.5
+WARMUP_S = 6.0  # s walked before logging: the gait walking, not starting (docs/method.md "The reference's recipe", 5)
 
 LOG_COLUMNS = (
     ["t"]
@@ -54,6 +55,49 @@ def _heading_hold(obs: Observation, y_ref: float = 0.0, omega_max: float = 0.2) 
     return float(np.clip(-0.8 * (y - y_ref) - 1.5 * yaw, -omega_max, omega_max))
 
 
+#: How ``collect`` steers: ``nav`` (the default, issue 41 decision 1) drives the walk with the project's own DWA
+#: toward a goal straight ahead, the way navigation walks; ``weave`` is the earlier recipe (a gentle weave at 80–100 %
+#: of the speed), kept as an option.
+STEERS = ("nav", "weave")
+#: nav: the goal's distance ahead of the start (m); far beyond any 30 s walk, so the DWA never slows for it
+NAV_GOAL_AHEAD_M = 50.0
+
+
+class NavSteer:
+    """Steers a collection walk as navigation does: the planner's DWA (eq. 7–9, ``planner`` config) toward a goal
+    straight ahead, the gait fixed, no cost map (sur off) and the lidar's obstacles as navigation reads them, the
+    dynamic window spanning the real time since the last reading (``Navigator.act``'s rule)."""
+
+    def __init__(self, planner: DwaPlanner, period: float, goal: tuple[float, float]) -> None:
+        self.planner = planner
+        self.period = period
+        self.goal = goal
+        self.command = Command.stop()
+        self._last_t: float | None = None
+
+    def __call__(self, obs: Observation, gait: Gait) -> Command:
+        """The command for this observation."""
+        period = self.period
+        if self._last_t is not None and obs.t > self._last_t:
+            period = min(max(obs.t - self._last_t, self.period), 5 * self.period)
+        self._last_t = obs.t
+        x, y, yaw = obs.pose
+        dx, dy = self.goal[0] - x, self.goal[1] - y
+        c, sn = math.cos(yaw), math.sin(yaw)
+        goal_r = (c * dx + sn * dy, -sn * dx + c * dy)
+        range_max = float(obs.extra.get("range_max", math.inf))  # type: ignore[arg-type]
+        obstacles = obstacle_points(obs.ranges, obs.range_angles, range_max)
+        plan = self.planner.plan(goal_r, self.command.v, self.command.omega, gait, period, obstacles, None)
+        self.command = Command(plan.v, plan.omega, gait)
+        return self.command
+
+
+def check_steer(steer: str) -> None:
+    """``--steer``: one of :data:`STEERS`."""
+    if steer not in STEERS:
+        raise UsageError(f"--steer {steer!r}: expected one of {', '.join(STEERS)}")
+
+
 def collect_proprio(
     backend: object,
     terrain: str,
@@ -65,13 +109,20 @@ def collect_proprio(
     progress: Progress | None = None,
     columns: list[str] | None = None,
     force: bool = False,
+    steer: str = "weave",
+    planner: DwaPlanner | None = None,
 ) -> Path:
     """Walk one terrain with one gait and write a labelled proprio log (CSV), never over an existing one.
 
     ``columns``: only these signals (e.g. the feature signals), for small logs; default every one.
+    ``steer``: ``nav`` (``planner`` drives toward a goal straight ahead, as navigation walks; ``amco collect``'s
+    default) or ``weave`` (the heading hold on a gentle weave at 80–100 % of ``speed``).
     """
     check_seconds(seconds)
     check_speed(speed)
+    check_steer(steer)
+    if steer == "nav" and planner is None:
+        raise UsageError("steer 'nav' needs the planner that drives the walk")
     if not isinstance(backend, GroundTruth):
         raise UsageError("data collection needs a simulator backend (one with truth())")
     path = proprio_log_path(out_dir, terrain, gait, seed)
@@ -84,13 +135,21 @@ def collect_proprio(
     w = csv.writer(buf, lineterminator="\n")
     w.writerow([*(LOG_COLUMNS if columns is None else ["t", *columns]), "terrain", "gait"])
     rows = 0
+    nav = None
+    if steer == "nav":
+        x0, y0, yaw0 = obs.pose
+        goal = (x0 + NAV_GOAL_AHEAD_M * math.cos(yaw0), y0 + NAV_GOAL_AHEAD_M * math.sin(yaw0))
+        nav = NavSteer(planner, float(backend.period_s), goal)  # type: ignore[arg-type, attr-defined]
     while obs.t - t0 < WARMUP_S + seconds:
-        # Weave gently (±0.8 m over 6 m) and vary the speed between 80 % and 100 % of v, the same on
-        # every terrain: the logs then cover the turns and slow-downs that navigation makes, never
-        # faster than navigation goes.
-        y_ref = 0.8 * math.sin(2 * math.pi * obs.pose[0] / 6.0)
-        v_now = v * (0.9 + 0.1 * math.sin(2 * math.pi * (obs.t - t0) / 7.0))
-        obs = backend.step(Command(v_now, _heading_hold(obs, y_ref), gait))  # type: ignore[attr-defined]
+        if nav is not None:
+            command = nav(obs, gait)
+        else:
+            # Weave gently (±0.8 m over 6 m) and vary the speed between 80 % and 100 % of v, the same on
+            # every terrain (the recipe of the fits before issue 41).
+            y_ref = 0.8 * math.sin(2 * math.pi * obs.pose[0] / 6.0)
+            v_now = v * (0.9 + 0.1 * math.sin(2 * math.pi * (obs.t - t0) / 7.0))
+            command = Command(v_now, _heading_hold(obs, y_ref), gait)
+        obs = backend.step(command)  # type: ignore[attr-defined]
         truth = backend.truth()  # type: ignore[attr-defined]
         if truth.failure:
             raise DataError(

@@ -11,7 +11,7 @@ from rich.console import Console
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 
 from amco_cli.core import interrupts
-from amco_cli.core.errors import Terminated
+from amco_cli.core.errors import Terminated, UsageError, short_repr
 
 #: The command and parameter types of typer's own command-line parser (typer ships its own copy of click, so
 #: the ``click`` package is not a dependency and its classes are not these).
@@ -72,6 +72,31 @@ def shipped(folder: str) -> str:
 def names(values: list[str]) -> list[str]:
     """Repeated options and comma-separated lists alike: ["a,b", "c"] → ["a", "b", "c"]."""
     return [v.strip() for x in values for v in x.split(",") if v.strip()]
+
+
+#: at most this many seeds in one --seeds (a typo like 0-40000 is refused before any walk)
+MAX_SEEDS = 1000
+
+
+def seed_list(text: str, option: str) -> list[int]:
+    """``--seeds``: a comma-separated list of non-negative seeds and inclusive ranges, "0-4" or "0,2,7-9", in the
+    order given, each once; a one-line UsageError naming ``option`` otherwise."""
+    out: list[int] = []
+    for part in (p.strip() for p in text.split(",")):
+        lo, sep, hi = part.partition("-")
+        try:
+            a = int(lo, 10)
+            b = int(hi, 10) if sep else a
+        except ValueError:
+            a = b = -1
+        if not part or a < 0 or b < a or len(lo) > 9 or len(hi) > 9:
+            raise UsageError(
+                f"{option} {short_repr(text, limit=40)}: expected seeds >= 0 as a list or ranges, e.g. 0-4 or 0,2,7-9"
+            )
+        out.extend(range(a, b + 1))
+        if len(out) > MAX_SEEDS:
+            raise UsageError(f"{option} {short_repr(text, limit=40)}: more than {MAX_SEEDS} seeds")
+    return list(dict.fromkeys(out))
 
 
 def _on_signal(signum: int, frame: object) -> None:

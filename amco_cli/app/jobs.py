@@ -31,8 +31,9 @@ from amco_cli.core.files import (
 from amco_cli.core.resources import resource
 from amco_cli.core.terrain import TERRAIN_TYPES, Label, colorize, parse_terrain
 from amco_cli.evaluation.figures import CostmapPanels, plot_ellipses
-from amco_cli.mapping.costmaps import CostMapResult
-from amco_cli.perception.features import check_header, read_csv_rows, read_log, window_at
+from amco_cli.mapping.costmaps import CostMapResult, CostScales
+from amco_cli.perception.features import Windows, check_header, read_csv_rows, read_log, window_at
+from amco_cli.perception.fit_stability import Stability, fit_stability, write_stability
 from amco_cli.perception.label_files import find_label_file, read_labels
 from amco_cli.perception.proprio import EllipseModel, collect_windows, log_files
 from amco_cli.perception.reliability import estimator_from_config
@@ -47,17 +48,32 @@ Progress = Callable[[int, int, str], None]
 
 
 # ---- fit-ellipses -------------------------------------------------------------------------------
-def fit_ellipses(data: list[str | Path], out: str | Path, cfg: Config, force: bool = False) -> EllipseModel:
-    """Fit the ellipse model on labelled proprio logs; write it (YAML) and its figure (PNG)."""
+def stability_path(out: Path) -> Path:
+    """Where ``fit-ellipses`` writes the fit's stability table beside the model ``out``."""
+    return out.with_name(out.stem + ".stability.md")
+
+
+@dataclass
+class FitResult:
+    """A fitted model and its leave-one-log-out stability (or why there is none: a pair with one log)."""
+
+    model: EllipseModel
+    stability: Stability | str
+
+
+def fit_ellipses(data: list[str | Path], out: str | Path, cfg: Config, force: bool = False) -> FitResult:
+    """Fit the ellipse model on every labelled proprio log given, pooled; write it (YAML), its figure (PNG) and,
+    with ≥ 2 logs of every (terrain, gait) pair, its leave-one-log-out stability table (``.stability.md``)."""
     out = Path(out)
     if out.suffix.lower() not in (".yaml", ".yml"):
         raise UsageError(f"--out {out}: expected a .yaml file (the model; its figure goes beside it as .png)")
-    for path in (out, out.with_suffix(".png")):  # --force replaces a file, never a folder or anything else
+    companions = (out, out.with_suffix(".png"), stability_path(out))
+    for path in companions:  # --force replaces a file, never a folder or anything else
         if path.exists() and not path.is_file():
             raise UsageError(f"--out {out}: {path} is a {'folder' if path.is_dir() else 'special file'}, not a file "
                              "(--force replaces a file, never a folder)")
     if not force:
-        refuse_existing([out, out.with_suffix(".png")])
+        refuse_existing(list(companions))
     f = cfg.perception.features
     paths = log_files(list(data))
     windows = collect_windows(paths, f.signals, f.stats, f.window_s, f.hop_s)
@@ -66,9 +82,16 @@ def fit_ellipses(data: list[str | Path], out: str | Path, cfg: Config, force: bo
         reference = (parse_terrain(ref.terrain), Gait.parse(ref.gait))
     except ValueError as exc:
         raise UsageError(f"config key 'perception.reference': {exc}") from None
-    model = EllipseModel.fit(
-        windows, f.signals, f.stats, f.window_s, f.hop_s, reference, cfg.perception.ellipse_confidence, cfg.run.seed
-    )
+
+    def refit(w: Windows) -> tuple[EllipseModel, float, float]:
+        m = EllipseModel.fit(
+            w, f.signals, f.stats, f.window_s, f.hop_s, reference, cfg.perception.ellipse_confidence, cfg.run.seed
+        )
+        sc = CostScales.derive(m, cfg.perception)
+        return m, sc.gamma, sc.delta
+
+    model = refit(windows)[0]
+    stability = fit_stability(windows, refit)
     model.source = ", ".join(str(p) for p in paths)
     model.hip_reference = hip_reference(paths, reference)
     p = model.project(windows.features)
@@ -78,14 +101,16 @@ def fit_ellipses(data: list[str | Path], out: str | Path, cfg: Config, force: bo
             m = (windows.terrain == int(terrain)) & (windows.gait == gait.value)
             if m.any():
                 points[(terrain, gait)] = p[m]
-    _write_model_and_figure(model, out, points)
-    return model
+    _write_model_and_figure(model, out, points, stability if isinstance(stability, Stability) else None)
+    return FitResult(model, stability)
 
 
-def _write_model_and_figure(model: EllipseModel, out: Path, points: dict) -> None:
-    """Write the model and its figure into a stage beside ``out``, then move both into place: a write that
-    fails (a full disk) is a DataError naming the file and leaves neither, so a rerun is not refused."""
+def _write_model_and_figure(model: EllipseModel, out: Path, points: dict, stability: Stability | None = None) -> None:
+    """Write the model, its figure and its stability table into a stage beside ``out``, then move them into place:
+    a write that fails (a full disk) is a DataError naming the file and leaves none, so a rerun is not refused. A
+    stability table of an earlier fit is removed when this fit has none (it would describe another pool)."""
     figure = out.with_suffix(".png")
+    table = stability_path(out)
     try:
         stage = new_stage(out)
     except OSError as exc:
@@ -93,12 +118,19 @@ def _write_model_and_figure(model: EllipseModel, out: Path, points: dict) -> Non
     try:
         _write_or_fail(out, lambda: model.save(stage / out.name))
         _write_or_fail(figure, lambda: plot_ellipses(model, stage / figure.name, points))
-        # the figure first: a model on disk (what a rerun refuses to replace) always has its figure beside it
+        if stability is not None:
+            _write_or_fail(table, lambda: write_stability(stability, stage / table.name, model.source))
+        # the companions first: a model on disk (what a rerun refuses to replace) always has its figure beside it
         _write_or_fail(figure, lambda: os.replace(stage / figure.name, figure))
+        if stability is not None:
+            _write_or_fail(table, lambda: os.replace(stage / table.name, table))
+        elif table.is_file():
+            table.unlink()
         try:
             _write_or_fail(out, lambda: os.replace(stage / out.name, out))
         except DataError:
             figure.unlink(missing_ok=True)
+            table.unlink(missing_ok=True)
             raise
     finally:
         discard_stage(stage, stage)  # the stage alone: ``out`` is a file's path, and nothing at it is removed

@@ -67,13 +67,14 @@ class CostScales:
     def derive(cls, model: EllipseModel, cfg: PerceptionConfig) -> CostScales:
         """Re-derive γ and δ from the ellipse model (``rescale_units``) or take the configured ones.
 
-        γ maps the worst terrain's smallest area to 255. s_mod is the midpoint of the terrains'
-        typical s (best gait, each against its gait's own stable reference), and δ takes C_p from U
-        at s_mod to 255 at the least stable one. κ = δ: the felt and the typical cost of eq. 3 are
-        both s in the cost units of eq. 5.
+        γ maps the worst terrain's smallest area to 255. s_mod is the midpoint of the terrain types' typical feel
+        s̄_τ (``EllipseModel.typical_feel``: each gait's mean s, against its own stable reference, weighted by
+        1/area; issue 41 decision 3, so that δ does not jump where two gaits' areas tie), and δ takes C_p from U
+        at s_mod to 255 at the least stable type's s̄_τ. κ = δ: the felt and the typical cost of eq. 3 are both
+        s in the cost units of eq. 5.
         """
         areas = np.array([model.min_area(t) for t in TERRAIN_TYPES])
-        s_typ = np.array([model.typical_s(t) for t in TERRAIN_TYPES])
+        s_typ = np.array([model.typical_feel(t) for t in TERRAIN_TYPES])
         if cfg.rescale_units:
             gamma = COST_MAX / float(areas.max()) if areas.max() > 0 else cfg.gamma
         else:

@@ -193,6 +193,16 @@ class EllipseModel:
         e = self.ellipses.get((t, self.best_gait(t) if gait is None else Gait.parse(gait)))
         return math.nan if e is None else e.s_mean
 
+    def typical_feel(self, terrain: Label | int | str) -> float:
+        """A terrain type's typical s that picks no gait (issue 41, decision 3): s̄_τ = Σ_g w_g·s̄(τ, g) over the
+        gaits fitted on τ, w_g ∝ 1/Ar(τ, g). Continuous in the areas, so two gaits that swap places in a near-tie
+        of areas move it by little, where the best gait's s̄ (``typical_s(τ)``) jumps to the other gait's."""
+        t = _terrain(terrain)
+        gaits = self.gaits_for(t)
+        inv = np.array([1.0 / max(self.area(t, g), 1e-300) for g in gaits])
+        s = np.array([self.ellipses[(t, g)].s_mean for g in gaits])
+        return float(np.dot(inv / inv.sum(), s))
+
     def hip_range(self, gait: Gait | str | None = None) -> tuple[np.ndarray, np.ndarray] | None:
         """[min, max] of each hip joint walking ``gait`` on the stable reference terrain (``None``: the
         reference gait's, the literal §V-C reading); None if the model has no such range."""
