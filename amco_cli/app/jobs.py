@@ -119,7 +119,9 @@ def _write_model_and_figure(model: EllipseModel, out: Path, points: dict, stabil
         _write_or_fail(out, lambda: model.save(stage / out.name))
         _write_or_fail(figure, lambda: plot_ellipses(model, stage / figure.name, points))
         if stability is not None:
-            _write_or_fail(table, lambda: write_stability(stability, stage / table.name, model.source))
+            folders = sorted({str(Path(x.strip()).parent) for x in model.source.split(", ")})
+            pool = f"{len(model.source.split(', '))} logs in {', '.join(folders)}"
+            _write_or_fail(table, lambda: write_stability(stability, stage / table.name, pool))
         # the companions first: a model on disk (what a rerun refuses to replace) always has its figure beside it
         _write_or_fail(figure, lambda: os.replace(stage / figure.name, figure))
         if stability is not None:
