@@ -5,7 +5,7 @@ from __future__ import annotations
 import ast
 
 from amco_cli.core.config import METHOD_GAITS
-from amco_cli.core.datatypes import FAILURES, GAIT_NAMES, GAITS, Gait
+from amco_cli.core.datatypes import FAILURES, FROZEN, GAIT_NAMES, GAITS, Gait
 from amco_cli.evaluation import stats
 from amco_cli.evaluation.stats import results_csv
 
@@ -33,7 +33,7 @@ def vocabulary_literals(words: set[str]) -> list[str]:
 def test_the_vocabularies_are_the_cores():
     assert GAIT_NAMES == ("trot", "crawl", "amble") == tuple(g.value for g in GAITS) == tuple(Gait)
     assert FAILURES == ("fallen", "collided", "sunk", "stuck")
-    assert stats.GAIT_NAMES is GAIT_NAMES and stats.FAILURES == (*FAILURES, "timeout")
+    assert stats.GAIT_NAMES is GAIT_NAMES and stats.FAILURES == (*FAILURES, FROZEN, "timeout")
     assert METHOD_GAITS == ("map", "pca", "rfc", *GAIT_NAMES)
 
 
@@ -57,6 +57,6 @@ def test_no_other_module_spells_them_out():
 
 def test_results_csv_columns_keep_their_order():
     header = results_csv([]).strip().split(",")
-    assert header[-12:] == ["failures_fallen", "failures_collided", "failures_sunk", "failures_stuck",
-                            "failures_timeout", "failures_other", "gait_share_trot", "gait_share_crawl",
-                            "gait_share_amble", "xi_mean", "wall_s_mean", "cpu_s_mean"]
+    assert header[-13:] == ["failures_fallen", "failures_collided", "failures_sunk", "failures_stuck",
+                            "failures_frozen", "failures_timeout", "failures_other", "gait_share_trot",
+                            "gait_share_crawl", "gait_share_amble", "xi_mean", "wall_s_mean", "cpu_s_mean"]

@@ -461,6 +461,8 @@ def navigate_cmd(
         f"{m['final_distance_m']:.2f} m from the goal; wall {r.wall_s:.1f} s)"
     )
     console.print(f"wrote {run.run_dir}")
+    if r.freeze is not None:
+        console.print(_freeze_line(r.freeze, run.run_dir), highlight=False)
     if isinstance(r.exception, KeyboardInterrupt):  # typer would turn it into a bare "Aborted!"
         err_console.print("amco: interrupted: the robot was stopped and the outputs written")
         raise typer.Exit(interrupt_exit_code(r.exception))
@@ -468,6 +470,15 @@ def navigate_cmd(
         raise r.exception
     if code:
         raise typer.Exit(code)
+
+
+def _freeze_line(view: dict, run_dir: Path) -> str:
+    """The one line `amco navigate` prints about a freeze: when, where, and the file with the planner's view."""
+    from amco_cli.runtime.records import FREEZE_FILE
+
+    x, y, _ = view["pose"]
+    where = run_dir / FREEZE_FILE
+    return f"the planner froze at t {view['t']:.1f} s at ({x:.2f}, {y:.2f}): its view then is in {where}"
 
 
 MethodsOpt = Annotated[

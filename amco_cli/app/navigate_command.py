@@ -1,5 +1,6 @@
 """`amco navigate` as a library call: one episode on any backend, and its run directory
-(metrics.json, trajectory.csv, perception.csv, trajectory.png, config.yaml, optional frames/).
+(metrics.json, trajectory.csv, perception.csv, trajectory.png, config.yaml, optional frames/; freeze.json where the
+planner froze: its view at that moment).
 
 A signal at any moment leaves the finished run directory or nothing: the episode itself may be interrupted
 (run_episode stops the robot and returns), but while the run directory is reserved, written, committed or
@@ -36,7 +37,7 @@ from amco_cli.core.plugins import (
 from amco_cli.core.terrain import colorize
 from amco_cli.planning.navigator import Decision, Navigator
 from amco_cli.runtime.episode import EpisodeResult, FrameRecord, Recorder, StepRecord, run_episode
-from amco_cli.runtime.records import dumps, outcome_of, result_record
+from amco_cli.runtime.records import FREEZE_FILE, dumps, outcome_of, result_record, take_freeze
 
 
 @dataclass
@@ -77,7 +78,8 @@ def _named(exc: OSError, path: Path) -> OSError:
 
 def write_outputs(stage: Path, cfg: Config, result: EpisodeResult, meta: dict, info: ScenarioInfo | None,
                   shown: Path | None = None) -> None:
-    """metrics.json, trajectory.csv, perception.csv, trajectory.png and config.yaml into ``stage``.
+    """metrics.json, trajectory.csv, perception.csv, trajectory.png and config.yaml into ``stage`` (and freeze.json,
+    the planner's view, where it froze).
 
     An OSError (a full disk, a quota) names the file it was writing, as ``shown / NAME`` when ``shown`` (the
     run directory the stage becomes) is given: the stage is hidden and removed on failure.
@@ -92,7 +94,11 @@ def write_outputs(stage: Path, cfg: Config, result: EpisodeResult, meta: dict, i
         except OSError as exc:
             raise _named(exc, where / name) from None
 
-    put("metrics.json", dumps({**meta, **result_record(result)}, indent=2) + "\n")
+    rec = {**meta, **result_record(result)}
+    view = take_freeze(rec, FREEZE_FILE)
+    if view is not None:
+        put(FREEZE_FILE, dumps(view) + "\n")
+    put("metrics.json", dumps(rec, indent=2) + "\n")
     put("trajectory.csv", _csv(result.steps, StepRecord))
     put("perception.csv", _csv(result.frames, FrameRecord))
     put("config.yaml", cfg.to_yaml())

@@ -70,6 +70,9 @@ class ScenarioInfo:
     layout: GroundLayout | None = None
     colors: Mapping[str, tuple[int, int, int]] = field(default_factory=dict)  # material → the RGB it looks like
     extra: Mapping[str, Any] = field(default_factory=dict)
+    #: s: the window over which the episode judges a freeze (runtime/freeze.py; the simulator's stuck window);
+    #: None: the backend names none and no freeze is judged (a replayed log, a real robot)
+    stuck_s: float | None = None
 
 
 @runtime_checkable

@@ -40,6 +40,9 @@ GAIT_NAMES: tuple[str, ...] = tuple(g.value for g in GAITS)
 #: The physical failures a simulator's ``termination()`` reports, in the order a step checks them (the first that
 #: happened is the episode's failure); the eval report counts them, then ``timeout``, in this order.
 FAILURES: tuple[str, ...] = ("fallen", "collided", "sunk", "stuck")
+#: The planner's failure the episode loop names (runtime/freeze.py): commanded to stand, neither moving nor turning
+#: toward the goal, for the stuck window, while some arc the planner sampled is free of obstacles.
+FROZEN = "frozen"
 
 
 @dataclass(frozen=True)

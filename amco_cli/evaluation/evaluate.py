@@ -28,7 +28,7 @@ from typing import Any
 
 from amco_cli.core.config import Config, load_config
 from amco_cli.core.errors import UsageError
-from amco_cli.core.files import lock_run_dir, make_run_dir, unlock_run_dir, write_text
+from amco_cli.core.files import _slug, lock_run_dir, make_run_dir, unlock_run_dir, write_text
 from amco_cli.evaluation.executors import _run_inline, _run_process, _run_ray, check_executor
 from amco_cli.evaluation.plan import (
     EVAL_BACKEND,
@@ -53,6 +53,11 @@ from amco_cli.evaluation.records import (
     record_key,
     software,
 )
+from amco_cli.runtime.records import dumps, take_freeze
+
+#: The folder of an eval directory that holds each freeze's explanation (the planner's view when it froze), one JSON
+#: file per episode, named by its method, scenario and seed; the episode's record names its file ("explanation").
+FREEZES = "freezes"
 
 __all__ = [
     "EPISODES",
@@ -147,6 +152,10 @@ class _Sink:
     def __call__(self, rec: dict[str, Any]) -> None:
         if rec.get("failure") == "interrupted":  # a stopped episode is not a result; resume runs it again
             return
+        name = f"{FREEZES}/{_slug(rec['method'])}__{_slug(Path(str(rec['scenario'])).stem)}__seed{rec['seed']}.json"
+        view = take_freeze(rec, name)
+        if view is not None:  # the planner's view when it froze, beside the records (written before the record)
+            write_text(self.log.path.parent / name, dumps(view) + "\n")
         self.log.append(rec)
         self.ran += 1
         if self.progress is not None:

@@ -13,12 +13,14 @@ from typing import Any
 import numpy as np
 
 from amco_cli.core.datatypes import FAILURES as PHYSICAL_FAILURES
+from amco_cli.core.datatypes import FROZEN
 from amco_cli.core.datatypes import GAIT_NAMES as GAIT_NAMES
 from amco_cli.evaluation.plan import EvalPlan
 from amco_cli.evaluation.records import latest_records
 
-#: Failure kinds the report counts (anything else is "other"): the simulator's physical failures, then the time limit.
-FAILURES = (*PHYSICAL_FAILURES, "timeout")
+#: Failure kinds the report counts (anything else is "other"): the simulator's physical failures, a freeze (from
+#: issue 42 on: earlier records counted a freeze as the timeout it ran into), then the time limit.
+FAILURES = (*PHYSICAL_FAILURES, FROZEN, "timeout")
 
 
 #: The paper's methods, in Table II's spirit: AMCO, its ablations, then the baselines.

@@ -43,6 +43,18 @@ class Decision:
     labels: np.ndarray | None = None  # that frame's segmentation
     route: Route | None = None  # the route the DWA follows (planner.route: grid), odometry frame
     target: tuple[float, float] | None = None  # the point of it the DWA aimed at (odometry frame)
+    #: the DWA's collision-free samples this step (0: an obstacle blocks every arc); None: the rotate rule turned
+    feasible: int | None = None
+
+
+@dataclass(frozen=True)
+class RotateState:
+    """The route layer's rotate rule at the last step: the bearing of the route's point from the heading, the
+    threshold beyond which the robot turns on the spot (planner.route_rotate_deg), and whether it did."""
+
+    bearing_deg: float
+    threshold_deg: float
+    active: bool
 
 
 def uses_vision(cfg: Config) -> bool:
@@ -94,6 +106,7 @@ class Navigator:
         self.gait = first_gait(m)
         self._next_gait_t = model.window_s  # the first decision waits for a full window
         self._last_t: float | None = None
+        self.rotate_state: RotateState | None = None  # None: no route layer
 
     @property
     def mapper(self) -> CostMapper:
@@ -195,7 +208,10 @@ class Navigator:
         if self.cfg.method.surface:
             surface = GroundView(self.ground, obs.pose, self.mapper.proprio_near(s), self.mapper.scales.range_m)
         off = abs(math.atan2(goal_r[1], goal_r[0]))  # the point's bearing from the heading
-        if route is not None and off > math.radians(self.cfg.planner.route_rotate_deg):
+        rotating = route is not None and off > math.radians(self.cfg.planner.route_rotate_deg)
+        if route is not None:
+            self.rotate_state = RotateState(math.degrees(off), self.cfg.planner.route_rotate_deg, rotating)
+        if rotating:
             # the route's point behind the side-to-side axis: no forward arc gains on it, turn on the spot
             plan = self.planner.rotate(goal_r, self.command.v, self.command.omega, period)
         else:
@@ -203,7 +219,45 @@ class Navigator:
         self.command = Command(plan.v, plan.omega, self.gait)
         xi = self.maps.xi if (self.vision and self.maps is not None) else math.nan
         distance = math.hypot(goal[0] - x, goal[1] - y)
-        return Decision(self.command, xi, s, self.maps, distance, new_frame, labels, route, target)
+        return Decision(self.command, xi, s, self.maps, distance, new_frame, labels, route, target,
+                        None if rotating else plan.feasible)
+
+    def explain(self, obs: Observation, goal: tuple[float, float], decision: Decision,
+                radius_m: float = 3.0, samples: int = 5) -> dict[str, object]:
+        """The planner's view now, as a freeze's explanation file holds it (issue 42): the route (its cost and
+        points), the ground grid's cost within ``radius_m`` of the robot (rows along x, NaN: never seen), the
+        ``samples`` best DWA samples with each term of J, and the rotate rule's state. Built once, when asked."""
+        x, y, yaw = (float(v) for v in obs.pose)
+        route = decision.route
+        g = self.ground
+        k = max(1, int(round(radius_m / g.cell)))
+        ix, iy = math.floor(x / g.cell) - g.origin[0], math.floor(y / g.cell) - g.origin[1]
+        lo_x, lo_y = max(ix - k, 0), max(iy - k, 0)
+        crop = g.values[lo_x:ix + k + 1, lo_y:iy + k + 1]
+        ev = self.planner.last
+        c = self.cfg.planner
+        rot = self.rotate_state
+        return {
+            "t": float(obs.t), "pose": [x, y, yaw], "goal": [float(goal[0]), float(goal[1])],
+            "target": None if decision.target is None else [float(v) for v in decision.target],
+            "distance_to_goal_m": float(decision.distance_to_goal),
+            "method": self.cfg.method.name, "gait": self.gait.value,
+            "command": {"v": float(decision.command.v), "omega": float(decision.command.omega)},
+            "weights": {"beta_goal": c.beta_goal, "beta_obs": c.beta_obs, "beta_sur": c.beta_sur,
+                        "heading_weight": c.heading_weight},
+            "route": None if route is None else {
+                "cost": float(route.cost), "reaches_goal": bool(route.reaches_goal),
+                "xy": np.round(route.xy, 3).tolist()},
+            "ground": {
+                "cell_m": g.cell, "corner": [(g.origin[0] + lo_x) * g.cell, (g.origin[1] + lo_y) * g.cell],
+                "layout": "values[i][j]: the cell whose lower corner is corner + (i, j) · cell_m; null: never seen",
+                "values": np.round(crop, 2).tolist()},
+            "dwa": None if ev is None else {
+                "evaluated": decision.feasible is not None, "samples": int(len(ev.v)),
+                "feasible": int((~ev.collide).sum()), "best": ev.best(samples)},
+            "rotate": None if rot is None else {"bearing_deg": rot.bearing_deg, "threshold_deg": rot.threshold_deg,
+                                                "active": rot.active},
+        }
 
     def _route_costs(self, t: float) -> np.ndarray | None:
         """The ground grid's vision cost as of now, cell by cell, at the pixels' resolution: each ground cell's label

@@ -43,6 +43,36 @@ class Plan:
 
 
 @dataclass(frozen=True)
+class Evaluation:
+    """The DWA's last look at its window, term by term (kept by :class:`DwaPlanner` as ``last``; the arrays are the
+    ones J was computed from, so keeping them costs nothing): what a freeze's explanation shows (issue 42)."""
+
+    v: np.ndarray  # (K,) the samples' speeds (m/s)
+    omega: np.ndarray  # (K,) their yaw rates (rad/s)
+    goal_m: np.ndarray  # (K,) distance of the rollout's end to the goal (m)
+    heading_rad: np.ndarray  # (K,) |heading error| at the rollout's end (rad)
+    obs_m: np.ndarray  # (K,) intrusion into the obstacle horizon (m)
+    sur: np.ndarray  # (K,) mean cost along the path (cost units)
+    total: np.ndarray  # (K,) J (collisions included: the mask says which)
+    collide: np.ndarray  # (K,) bool
+    weights: tuple[float, float, float, float]  # β_goal, β_obs, β_sur, heading_weight
+
+    def best(self, count: int = 5) -> list[dict[str, float | bool]]:
+        """The ``count`` samples of least J (collision-free first), each with every term of J: its raw value and its
+        share β·term, so that which term holds the robot reads off one row."""
+        b_goal, b_obs, b_sur, hw = self.weights
+        order = np.lexsort((self.total, self.collide))[:count]
+        return [{
+            "v": float(self.v[k]), "omega": float(self.omega[k]), "J": float(self.total[k]),
+            "collides": bool(self.collide[k]),
+            "goal_m": float(self.goal_m[k]), "heading_rad": float(self.heading_rad[k]),
+            "obs_m": float(self.obs_m[k]), "sur": float(self.sur[k]),
+            "J_goal": float(b_goal * self.goal_m[k]), "J_heading": float(b_goal * hw * self.heading_rad[k]),
+            "J_obs": float(b_obs * self.obs_m[k]), "J_sur": float(b_sur * self.sur[k]),
+        } for k in order]
+
+
+@dataclass(frozen=True)
 class GroundView:
     """What sur reads: the ground grid at the robot's odometry pose, and C_p (eq. 5) as it is now."""
 
@@ -110,6 +140,8 @@ class DwaPlanner:
 
     def __init__(self, cfg: PlannerConfig) -> None:
         self.cfg = cfg
+        #: the last window :meth:`objective` scored, term by term (None before the first)
+        self.last: Evaluation | None = None
 
     def v_max(self, gait: Gait) -> float:
         """Speed limit of a gait (crawl is slower)."""
@@ -176,13 +208,20 @@ class DwaPlanner:
             return vision
         return vision + view.c_p_near * ground_fade(x, y, view.c_p_range_m).mean(axis=1)
 
-    def goal_cost(self, x: np.ndarray, y: np.ndarray, W: np.ndarray, T: float, goal: tuple[float, float]) -> np.ndarray:
-        """goal (m): distance of the rollout's end to the goal + heading_weight·|heading error| there."""
+    @staticmethod
+    def goal_terms(x: np.ndarray, y: np.ndarray, W: np.ndarray, T: float,
+                   goal: tuple[float, float]) -> tuple[np.ndarray, np.ndarray]:
+        """The goal term's two parts: distance of the rollout's end to the goal (m), |heading error| there (rad)."""
         gx, gy = goal
         ex, ey = gx - x[:, -1], gy - y[:, -1]
         err = np.arctan2(ey, ex) - W * T  # the end heading of an arc is ω·ΔT
         err = np.abs((err + np.pi) % (2.0 * np.pi) - np.pi)
-        return np.hypot(ex, ey) + self.cfg.heading_weight * err
+        return np.hypot(ex, ey), err
+
+    def goal_cost(self, x: np.ndarray, y: np.ndarray, W: np.ndarray, T: float, goal: tuple[float, float]) -> np.ndarray:
+        """goal (m): distance of the rollout's end to the goal + heading_weight·|heading error| there."""
+        dist, err = self.goal_terms(x, y, W, T, goal)
+        return dist + self.cfg.heading_weight * err
 
     def objective(
         self,
@@ -197,7 +236,8 @@ class DwaPlanner:
         c = self.cfg
         dt = self.step(gait)
         x, y = rollouts(V, W, self.horizon(gait), dt)
-        goal_term = self.goal_cost(x, y, W, x.shape[1] * dt, goal)
+        dist, heading = self.goal_terms(x, y, W, x.shape[1] * dt, goal)
+        goal_term = dist + c.heading_weight * heading
         # obstacles and surface are scored on the path each sample commits to (its arc over the gait's
         # path length, which holds every rollout of the window), so that neither depends on the speed
         length = self.path_length(gait)
@@ -220,7 +260,10 @@ class DwaPlanner:
         collide = clearance < ROBOT_RADIUS
         obs_term = np.clip(OBS_HORIZON - clearance, 0.0, None)  # m of intrusion into the obstacle horizon
         sur = np.zeros(len(V)) if surface is None else self.surface_cost(px, py, surface)
-        return c.beta_goal * goal_term + c.beta_obs * obs_term + c.beta_sur * sur, collide
+        total = c.beta_goal * goal_term + c.beta_obs * obs_term + c.beta_sur * sur
+        self.last = Evaluation(V, W, dist, heading, obs_term, sur, total, collide,
+                               (c.beta_goal, c.beta_obs, c.beta_sur, c.heading_weight))
+        return total, collide
 
     def rotate(self, goal: tuple[float, float], v_now: float, w_now: float, period: float) -> Plan:
         """Turn on the spot towards ``goal`` (robot frame): the speed brought down and the yaw rate taken towards

@@ -1,6 +1,8 @@
 """One episode, gymnasium-style: reset the backend, then observation → navigator → command → step
-until the goal is reached, the time is up, the backend reports a failure, its data ends, or the
-user stops it. Whatever ends the episode, the record is returned, so outputs are never lost.
+until the goal is reached, the time is up, the backend reports a failure, the planner freezes (runtime/freeze.py:
+on a backend whose scenario names a stuck window), its data ends, or the user stops it. Whatever ends the episode,
+the record is returned, so outputs are never lost; a freeze's record holds the planner's view at that moment
+(``EpisodeResult.freeze``).
 
 A watchdog guards real robots: when no new observation arrives (``obs.t`` does not advance) for
 ``episode.stale_observation_s`` of wall-clock time, the command becomes zero velocity.
@@ -18,11 +20,12 @@ import numpy as np
 from amco_cli.core import interrupts
 from amco_cli.core.backend import Backend, GroundTruth, Recorder, ScenarioInfo
 from amco_cli.core.config import EpisodeConfig
-from amco_cli.core.datatypes import GAITS, Command, Observation
+from amco_cli.core.datatypes import FROZEN, GAITS, Command, Observation
 from amco_cli.core.errors import EndOfLog, RobotError
 from amco_cli.perception.features import observation_signals
 from amco_cli.perception.proprio import EllipseModel
 from amco_cli.planning.navigator import Decision, Navigator
+from amco_cli.runtime.freeze import FreezeWatch
 from amco_cli.runtime.ground import GroundLog
 from amco_cli.runtime.metrics import Episode, episode_metrics
 
@@ -67,7 +70,7 @@ class EpisodeResult:
     goal: tuple[float, float]
     start: tuple[float, float]
     success: bool
-    failure: str | None  # fallen, stuck, collided, sunk, timeout, log_end, robot_error, interrupted, error
+    failure: str | None  # fallen, stuck, collided, sunk, frozen, timeout, log_end, robot_error, interrupted, error
     error: str | None  # the message of what raised, when something did
     steps: list[StepRecord]
     frames: list[FrameRecord]
@@ -78,6 +81,8 @@ class EpisodeResult:
     exception: BaseException | None = field(default=None, repr=False)
     #: CPU seconds of this process (all its threads) over the episode: beside wall_s it shows a shared or slow host
     cpu_s: float = math.nan
+    #: a freeze's explanation: the planner's view when it was detected (Navigator.explain); None without a freeze
+    freeze: dict[str, object] | None = None
 
 
 def _nan(value: object) -> float:
@@ -101,6 +106,8 @@ class _Loop:
     success: bool = False
     failure: str | None = None
     stale_stops: int = 0
+    watch: FreezeWatch | None = None  # the freeze rule, where the scenario names a stuck window
+    freeze: dict[str, object] | None = None  # the planner's view when it froze
     ts: list[float] = field(default_factory=list)
     xy: list[tuple[float, float]] = field(default_factory=list)
     accel: list[np.ndarray] = field(default_factory=list)
@@ -164,6 +171,7 @@ def _drive(
             raise stop
         now = time.monotonic()
         new = loop.first or loop.obs.t > loop.last_t
+        frozen = False
         if new:
             loop.last_t, loop.last_new_wall = loop.obs.t, now
             walking = loop.command
@@ -177,6 +185,9 @@ def _drive(
             if decision.distance_to_goal < limits.goal_tolerance_m:
                 loop.success = True
                 break
+            if loop.watch is not None:
+                frozen = loop.watch.add(loop.obs.t, loop.command.v, decision.distance_to_goal,
+                                        float(loop.obs.pose[2]), decision.feasible)
         elif now - loop.last_new_wall > limits.stale_observation_s:
             if loop.command.v != 0.0 or loop.command.omega != 0.0:
                 loop.stale_stops += 1
@@ -184,6 +195,10 @@ def _drive(
         loop.first = False
         if (why := backend.termination()) is not None:
             loop.failure = why
+            break
+        if frozen:
+            loop.failure, loop.freeze = FROZEN, navigator.explain(loop.obs, goal, decision)
+            loop.freeze["t"] = loop.obs.t - loop.t0  # the episode's time, as trajectory.csv counts it
             break
         if loop.obs.t - loop.t0 >= limit:
             loop.failure = "timeout"
@@ -236,12 +251,15 @@ def run_episode(
     wall0, cpu0 = time.monotonic(), time.process_time()
     # a method without vision reads no images: the simulator need not render them (unless they are recorded)
     obs = backend.reset(scenario, seed, {"camera": bool(navigator.vision or recorder is not None)})
-    goal, limit = _goal_and_limit(backend.scenario_info(), goal, time_limit_s)
+    info = backend.scenario_info()
+    goal, limit = _goal_and_limit(info, goal, time_limit_s)
     hips_default = [f"joint_position.{leg}.hx" for leg in ("fl", "fr", "hl", "hr")]
     hip_signals = (model.hip_reference or {}).get("signals") or hips_default
     loop = _Loop(obs, obs.t, (float(obs.pose[0]), float(obs.pose[1])), hip_signals,
                  GroundLog(backend.period_s) if isinstance(backend, GroundTruth) else None)
     loop.last_t, loop.last_new_wall = obs.t, time.monotonic()
+    if info is not None and info.stuck_s is not None:
+        loop.watch = FreezeWatch(float(info.stuck_s))
     error, exc_out = None, None
     try:
         _drive(loop, backend, navigator, limits, goal, limit, on_step, recorder)
@@ -264,4 +282,4 @@ def run_episode(
     return EpisodeResult(goal, loop.start, loop.success, loop.failure, error, loop.steps, loop.frames, metrics,
                          time.monotonic() - wall0, loop.stale_stops,
                          ground.summary(ep.imu_accel, ep.xy) if ground else None, exc_out,
-                         time.process_time() - cpu0)
+                         time.process_time() - cpu0, loop.freeze)

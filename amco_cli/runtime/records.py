@@ -28,6 +28,23 @@ def dumps(record: dict[str, Any], indent: int | None = None) -> str:
     return json.dumps(clean_json(record), indent=indent, allow_nan=False)
 
 
+#: The key of a record that holds a freeze's explanation on its way to its file (``take_freeze``), and the key
+#: that names that file, relative to the record's folder, once written.
+FREEZE_KEY = "freeze"
+EXPLANATION_KEY = "explanation"
+#: The file beside a navigate run's metrics.json that explains a freeze.
+FREEZE_FILE = "freeze.json"
+
+
+def take_freeze(rec: dict[str, Any], name: str) -> dict[str, Any] | None:
+    """Move a freeze's explanation out of ``rec`` (it goes into a file of its own): the record then names that file,
+    ``name``, under "explanation". None (and ``rec`` unchanged) without a freeze."""
+    view = rec.pop(FREEZE_KEY, None)
+    if view is not None:
+        rec[EXPLANATION_KEY] = name
+    return view
+
+
 def result_record(result: EpisodeResult, *, track_every: int | None = None,
                   time_limit_s: float | None = None) -> dict[str, Any]:
     """Outcome, the §V-C metrics, mean ξ, timing and (with ``track_every``) the path, thinned to every Nth step."""
@@ -50,6 +67,8 @@ def result_record(result: EpisodeResult, *, track_every: int | None = None,
     }
     if result.ground is not None:
         rec["ground"] = result.ground
+    if result.freeze is not None:  # the planner's view when it froze: the writer moves it into a file of its own
+        rec[FREEZE_KEY] = result.freeze
     if track_every is not None:
         idx = list(range(0, len(steps), max(1, track_every)))
         if steps and idx[-1] != len(steps) - 1:
@@ -67,7 +86,7 @@ def result_record(result: EpisodeResult, *, track_every: int | None = None,
 
 
 #: ``amco navigate`` exit codes (README, docs/navigation.md): 0 reached the goal, or ended as asked (the log
-#: ended, --time-limit reached); 4 the episode failed (fell, stuck, sank, collided, the scenario's own time
+#: ended, --time-limit reached); 4 the episode failed (fell, stuck, sank, collided, froze, the scenario's own time
 #: limit); 1/2 bad data/usage; 3 the robot or its link failed; 130/143/129 interrupted by SIGINT/TERM/HUP.
 EPISODE_FAILED = 4
 

@@ -36,7 +36,7 @@ def describe_scenario(name: str) -> ScenarioInfo:
 
     library = load_library()
     sc = load_scenario(name, library)
-    return ScenarioInfo(sc.name, sc.goal, sc.time_limit_s, sc, look_colors(library))
+    return ScenarioInfo(sc.name, sc.goal, sc.time_limit_s, sc, look_colors(library), stuck_s=sc.stuck_s)
 
 
 PLUGIN = BackendPlugin(

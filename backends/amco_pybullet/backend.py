@@ -401,7 +401,8 @@ class PybulletBackend(BackendBase):
     def scenario_info(self) -> ScenarioInfo | None:
         """The goal, time limit and layout of the scenario of the last reset."""
         sc = self.scenario
-        return None if sc is None else ScenarioInfo(sc.name, sc.goal, sc.time_limit_s, sc, look_colors(self.library))
+        return None if sc is None else ScenarioInfo(sc.name, sc.goal, sc.time_limit_s, sc, look_colors(self.library),
+                                                  stuck_s=sc.stuck_s)
 
     def truth(self) -> Truth:
         """The simulator's ground truth now (never for a method)."""
