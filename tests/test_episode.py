@@ -79,11 +79,33 @@ def test_time_limit(inbuilt):
     assert r.metrics["path_length_m"] == pytest.approx(0.5, abs=0.011)  # 50 steps of 1 cm
 
 
+def test_a_time_limit_asked_for_is_a_stop_and_the_scenarios_a_failure(inbuilt):
+    """Issue 43: --time-limit (time_limit_asked) ends the episode "stopped" (reason time_limit), not "timeout"."""
+    from amco_cli.runtime.records import outcome_of, result_record
+
+    cfg, nav = inbuilt
+    r = run_episode(Scripted(), nav, nav.model, cfg.episode, scenario=None, seed=0, goal=(50.0, 0.0),
+                    time_limit_s=0.5, time_limit_asked=True)
+    assert r.outcome == "stopped" and r.stopped == "time_limit" and r.failure is None and not r.success
+    rec = result_record(r)
+    assert (rec["outcome"], rec["stop_reason"], rec["success"], rec["failure"]) == ("stopped", "time_limit", False,
+                                                                                    None)
+    assert outcome_of(r.success, r.failure, r.stopped) == ("stopped: the time limit asked for (--time-limit) reached",
+                                                           0)
+    r = run_episode(Scripted(), nav, nav.model, cfg.episode, scenario=None, seed=0, goal=(50.0, 0.0),
+                    time_limit_s=0.5)
+    assert r.outcome == "failed" and r.failure == "timeout" and r.stopped is None
+    assert result_record(r)["outcome"] == "failed" and result_record(r)["stop_reason"] is None
+    assert outcome_of(r.success, r.failure, r.stopped) == ("failed: the scenario's time limit ran out", 4)
+    assert outcome_of(False, None, "log_end") == ("stopped: the log ended", 0)
+
+
 def test_watchdog_zero_velocity_then_log_end(inbuilt):
     cfg, nav = inbuilt
     backend = Scripted(freeze_after=40, end_after=200)
     r = run_episode(backend, nav, nav.model, cfg.episode, scenario=None, seed=0, goal=(50.0, 0.0))
-    assert r.failure == "log_end"
+    # the log's end is a stop, not a failure of the robot (issue 43)
+    assert r.failure is None and r.stopped == "log_end" and r.outcome == "stopped" and not r.success
     moving = [c for c in backend.commands[:40] if c.v > 0]
     assert moving, "the navigator drove while readings were fresh"
     # stale_observation_s = 50 ms of wall time: the last commands sent on the frozen reading are zero

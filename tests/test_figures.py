@@ -28,6 +28,24 @@ def test_gait_legend_lists_the_gaits_walked_and_failure_only_when_one_failed():
     assert _labels(_gait_handles([crawl, failed])) == ["path: trot", "path: crawl", "failed here"]
 
 
+def test_a_stop_as_asked_is_drawn_as_a_stop_not_a_failure(tmp_path):
+    """Issue 43: a track that ended as the user asked (--time-limit, the log's end) gets "stopped here", no ×."""
+    stopped = Track(xy=np.array([[0.0, 0.0], [1.0, 0.0]]), gaits=["trot", "trot"], stopped=True)
+    assert _labels(_gait_handles([stopped])) == ["path: trot", "stopped here (as asked)"]
+    failed = Track(xy=np.array([[0.0, 0.0], [1.0, 0.0]]), gaits=["trot", "trot"], failed=True)
+    assert _labels(_gait_handles([failed])) == ["path: trot", "failed here"]
+    fig, ax = plt.subplots()
+    try:
+        from amco_cli.evaluation.figures import _draw_track
+
+        _draw_track(ax, stopped)
+        markers = [ln.get_marker() for ln in ax.get_lines()]
+        colours = [ln.get_color() for ln in ax.get_lines()]
+    finally:
+        plt.close(fig)
+    assert "x" not in markers and "|" in markers and "r" not in colours
+
+
 def test_ground_legend_names_each_thing_once():
     fig, ax = plt.subplots()
     try:

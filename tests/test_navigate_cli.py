@@ -24,7 +24,10 @@ def test_navigate_writes_the_run_directory(tmp_path):
     for key in ("success", "failure", "normalized_trajectory_length", "imu_energy_density", "vibration_cost",
                 "duration_s"):
         assert key in m
-    assert m["failure"] == "timeout" and m["success"] is False and m["seed"] == 3 and m["method"] == "amco"
+    # --time-limit is a stop the user asked for: no failure of the robot (issue 43)
+    assert m["outcome"] == "stopped" and m["stop_reason"] == "time_limit" and m["failure"] is None
+    assert m["success"] is False and m["seed"] == 3 and m["method"] == "amco"
+    assert "stopped: the time limit asked for (--time-limit) reached" in proc.stdout and "failed" not in proc.stdout
     assert m["oracle_segmenter"] is False
     rows = list(csv.DictReader((out / "trajectory.csv").open()))
     assert list(rows[0]) == ["t", "x", "y", "yaw", "v", "omega", "gait", "xi"]

@@ -4,6 +4,7 @@ perception (ξ), gait and planned velocities frame by frame, and what the robot 
 from __future__ import annotations
 
 import csv
+import json
 
 import pytest
 
@@ -26,6 +27,10 @@ def test_navigate_record_then_replay_gives_the_same_perception(tmp_path):
     proc = run_amco("navigate", "--backend", "replay", "--set", f"backend.replay.path={bag}", "--goal", "10,0",
                     "--out", str(d2))
     assert proc.returncode == 0, proc.stderr
+    # both ends are stops as asked, not failures (issue 43): --time-limit, then the log's end
+    for d, reason in ((d1, "time_limit"), (d2, "log_end")):
+        m = json.loads((d / "metrics.json").read_text())
+        assert (m["outcome"], m["stop_reason"], m["failure"]) == ("stopped", reason, None)
     sim, rep = rows(d1 / "perception.csv"), rows(d2 / "perception.csv")
     assert len(sim) >= 35 and len(rep) == len(sim)  # 10 Hz camera over 4 s
     for a, b in zip(sim, rep, strict=True):

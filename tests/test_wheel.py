@@ -119,7 +119,7 @@ def test_navigate(installed: Installed) -> None:
     proc = installed.run("navigate", "--scenario", "flat", "--time-limit", "2", "--out", str(out))
     assert proc.returncode == 0, proc.stderr
     m = json.loads((out / "metrics.json").read_text())
-    assert m["method"] == "amco" and m["failure"] == "timeout"  # amco: the shipped segmenter, blur net, ellipses
+    assert m["method"] == "amco" and m["outcome"] == "stopped"  # amco: the shipped segmenter, blur net, ellipses
     _no_checkout_paths(out / "config.yaml")
 
 

@@ -453,8 +453,8 @@ def navigate_cmd(
     r, m = run.result, run.result.metrics
     from amco_cli.runtime.records import outcome_of
 
-    words, code = outcome_of(r.success, r.failure, asked_limit=time_limit is not None)
-    colour = "green" if code == 0 else "red"
+    words, code = outcome_of(r.success, r.failure, r.stopped)
+    colour = "green" if r.success else "yellow" if code == 0 else "red"  # yellow: stopped as asked
     console.print(
         f"{cfg.method.name} on {scenario or backend}: [{colour}]{words}[/{colour}] in {m['duration_s']:.1f} s "
         f"(path {m['path_length_m']:.2f} m, normalized {m['normalized_trajectory_length']:.2f}, "

@@ -104,12 +104,13 @@ def write_outputs(stage: Path, cfg: Config, result: EpisodeResult, meta: dict, i
     put("config.yaml", cfg.to_yaml())
     xy = [(s.x, s.y) for s in result.steps] or [result.start]
     gaits = [s.gait for s in result.steps] or ["trot"]
-    outcome, _ = outcome_of(result.success, result.failure, asked_limit=meta.get("time_limit_asked", False))
+    outcome, _ = outcome_of(result.success, result.failure, result.stopped)
     title_where = scenario_title(meta["scenario"]) or meta["backend"]
     title = f"{meta['method']} on {title_where} (seed {meta['seed']}): {outcome}"
     try:
         plot_trajectory(info.layout if info else None,
-                        Track(xy=np.asarray(xy), gaits=gaits, failed=not result.success),
+                        Track(xy=np.asarray(xy), gaits=gaits, failed=result.outcome == "failed",
+                              stopped=result.stopped is not None),
                         stage / "trajectory.png", title, dict(info.colors) if info else None)
     except OSError as exc:
         raise _named(exc, where / "trajectory.png") from None
@@ -251,6 +252,7 @@ def _run(
         result = run_episode(
             backend, navigator, model, cfg.episode, scenario=scenario, seed=cfg.run.seed, goal=goal,
             time_limit_s=time_limit_s or cfg.episode.time_limit_s, on_step=frame_cb, recorder=recorder,
+            time_limit_asked=time_limit_s is not None,
         )
     except BaseException:
         if recorder is not None:

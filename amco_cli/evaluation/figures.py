@@ -186,7 +186,8 @@ class Track:
     xy: np.ndarray  # (N, 2)
     gaits: list[str]
     label: str = ""
-    failed: bool = False
+    failed: bool = False  # a red × "failed here" at its end
+    stopped: bool = False  # ended as the user asked (--time-limit, the log's end): a black bar "stopped here"
 
 
 #: Obstacles drawn by kind: face colour and the legend's name.
@@ -267,14 +268,20 @@ def _draw_track(ax: plt.Axes, track: Track, linewidth: float = 2.0, style: str =
             start = i
     if track.failed:
         ax.plot([xy[-1, 0]], [xy[-1, 1]], "rx", ms=9, mew=2)
+    elif track.stopped:
+        ax.plot([xy[-1, 0]], [xy[-1, 1]], "|", color="black", ms=11, mew=2.5)
 
 
 def _gait_handles(tracks: list[Track]) -> list:
-    """Legend entries for the gaits the tracks walk, and "failed here" only when one of them failed."""
+    """Legend entries for the gaits the tracks walk, "failed here" only when one of them failed and "stopped here"
+    only when one ended as the user asked."""
     walked = {Gait.parse(g) if g else Gait.TROT for t in tracks if len(t.xy) >= 2 for g in t.gaits}
     handles = [Line2D([], [], color=GAIT_COLORS[g], lw=2.5, label=f"path: {g.value}") for g in GAITS if g in walked]
     if any(t.failed for t in tracks):
         handles.append(Line2D([], [], color="r", marker="x", ls="", mew=2, label="failed here"))
+    if any(t.stopped and not t.failed for t in tracks):
+        handles.append(Line2D([], [], color="black", marker="|", ls="", ms=10, mew=2.5,
+                              label="stopped here (as asked)"))
     return handles
 
 

@@ -255,7 +255,9 @@ def write_figures(out: Path, records: list[dict[str, Any]], plan: EvalPlan,
             rs = sorted((r for r in latest if r["scenario"] == sc and r["method"] == m), key=lambda r: r["seed"])
             tracks[label(m)] = [
                 Track(xy=np.column_stack([r["track"]["x"], r["track"]["y"]]) if r["track"]["x"] else np.zeros((0, 2)),
-                      gaits=list(r["track"]["gait"]), label=f"seed {r['seed']}", failed=not r.get("success"))
+                      gaits=list(r["track"]["gait"]), label=f"seed {r['seed']}",
+                      failed=not r.get("success") and r.get("outcome") != "stopped",
+                      stopped=r.get("outcome") == "stopped")
                 for r in rs
             ]
         if not tracks:

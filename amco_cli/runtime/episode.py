@@ -70,7 +70,7 @@ class EpisodeResult:
     goal: tuple[float, float]
     start: tuple[float, float]
     success: bool
-    failure: str | None  # fallen, stuck, collided, sunk, frozen, timeout, log_end, robot_error, interrupted, error
+    failure: str | None  # fallen, stuck, collided, sunk, frozen, timeout, robot_error, interrupted, error
     error: str | None  # the message of what raised, when something did
     steps: list[StepRecord]
     frames: list[FrameRecord]
@@ -83,6 +83,14 @@ class EpisodeResult:
     cpu_s: float = math.nan
     #: a freeze's explanation: the planner's view when it was detected (Navigator.explain); None without a freeze
     freeze: dict[str, object] | None = None
+    #: why the episode ended as asked, which is neither a success nor a failure (issue 43): ``time_limit`` (the
+    #: caller's own limit, navigate's --time-limit) or ``log_end`` (a replayed log ran out); None otherwise
+    stopped: str | None = None
+
+    @property
+    def outcome(self) -> str:
+        """``reached`` (the goal), ``stopped`` (as asked: :attr:`stopped` says why) or ``failed`` (:attr:`failure`)."""
+        return "reached" if self.success else "stopped" if self.stopped is not None else "failed"
 
 
 def _nan(value: object) -> float:
@@ -105,6 +113,7 @@ class _Loop:
     last_new_wall: float = 0.0
     success: bool = False
     failure: str | None = None
+    stopped: str | None = None  # the reason of an end the caller asked for (time_limit, log_end)
     stale_stops: int = 0
     watch: FreezeWatch | None = None  # the freeze rule, where the scenario names a stuck window
     freeze: dict[str, object] | None = None  # the planner's view when it froze
@@ -161,6 +170,7 @@ def _drive(
     limits: EpisodeConfig,
     goal: tuple[float, float],
     limit: float,
+    limit_asked: bool,
     on_step: Callable[[Observation, Decision], None] | None,
     recorder: Recorder | None,
 ) -> None:
@@ -201,7 +211,10 @@ def _drive(
             loop.freeze["t"] = loop.obs.t - loop.t0  # the episode's time, as trajectory.csv counts it
             break
         if loop.obs.t - loop.t0 >= limit:
-            loop.failure = "timeout"
+            if limit_asked:  # the caller's own limit: a stop as asked, not a failure of the robot
+                loop.stopped = "time_limit"
+            else:
+                loop.failure = "timeout"
             break
         loop.obs = backend.step(loop.command)  # type: ignore[attr-defined]
 
@@ -246,8 +259,13 @@ def run_episode(
     time_limit_s: float | None = None,
     on_step: Callable[[Observation, Decision], None] | None = None,
     recorder: Recorder | None = None,
+    time_limit_asked: bool = False,
 ) -> EpisodeResult:
-    """Run one episode. ``goal=None`` takes the goal of the backend's scenario (simulators)."""
+    """Run one episode. ``goal=None`` takes the goal of the backend's scenario (simulators).
+
+    ``time_limit_asked``: ``time_limit_s`` is a stop the user asked for (navigate's --time-limit), so reaching it ends
+    the episode ``stopped`` (reason ``time_limit``); otherwise (an eval's scenario limit) it is the failure
+    ``timeout``. A replayed log's end is always a stop (reason ``log_end``)."""
     wall0, cpu0 = time.monotonic(), time.process_time()
     # a method without vision reads no images: the simulator need not render them (unless they are recorded)
     obs = backend.reset(scenario, seed, {"camera": bool(navigator.vision or recorder is not None)})
@@ -262,9 +280,9 @@ def run_episode(
         loop.watch = FreezeWatch(float(info.stuck_s))
     error, exc_out = None, None
     try:
-        _drive(loop, backend, navigator, limits, goal, limit, on_step, recorder)
+        _drive(loop, backend, navigator, limits, goal, limit, time_limit_asked, on_step, recorder)
     except EndOfLog:
-        loop.failure = "log_end"
+        loop.stopped = "log_end"
     except RobotError as exc:
         loop.failure, error, exc_out = "robot_error", str(exc), exc
     except KeyboardInterrupt as exc:
@@ -282,4 +300,4 @@ def run_episode(
     return EpisodeResult(goal, loop.start, loop.success, loop.failure, error, loop.steps, loop.frames, metrics,
                          time.monotonic() - wall0, loop.stale_stops,
                          ground.summary(ep.imu_accel, ep.xy) if ground else None, exc_out,
-                         time.process_time() - cpu0, loop.freeze)
+                         time.process_time() - cpu0, loop.freeze, loop.stopped)

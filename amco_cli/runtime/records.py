@@ -47,10 +47,15 @@ def take_freeze(rec: dict[str, Any], name: str) -> dict[str, Any] | None:
 
 def result_record(result: EpisodeResult, *, track_every: int | None = None,
                   time_limit_s: float | None = None) -> dict[str, Any]:
-    """Outcome, the §V-C metrics, mean ξ, timing and (with ``track_every``) the path, thinned to every Nth step."""
+    """Outcome, the §V-C metrics, mean ξ, timing and (with ``track_every``) the path, thinned to every Nth step.
+
+    ``outcome`` is ``reached``, ``stopped`` (an end the user asked for, ``stop_reason``: ``time_limit`` or
+    ``log_end``; then ``failure`` is null) or ``failed`` (``failure`` names how)."""
     steps = result.steps
     xis = [s.xi for s in steps if isinstance(s.xi, float) and math.isfinite(s.xi)]
     rec: dict[str, Any] = {
+        "outcome": result.outcome,
+        "stop_reason": result.stopped,
         "success": bool(result.success),
         "failure": result.failure,
         "error": result.error,
@@ -85,18 +90,22 @@ def result_record(result: EpisodeResult, *, track_every: int | None = None,
     return rec
 
 
-#: ``amco navigate`` exit codes (README, docs/navigation.md): 0 reached the goal, or ended as asked (the log
+#: ``amco navigate`` exit codes (README, docs/navigation.md): 0 reached the goal, or stopped as asked (the log
 #: ended, --time-limit reached); 4 the episode failed (fell, stuck, sank, collided, froze, the scenario's own time
 #: limit); 1/2 bad data/usage; 3 the robot or its link failed; 130/143/129 interrupted by SIGINT/TERM/HUP.
 EPISODE_FAILED = 4
 
+#: How the printed line and the figure's title name each reason of a stop the user asked for.
+STOP_WORDS = {"time_limit": "the time limit asked for (--time-limit) reached", "log_end": "the log ended"}
 
-def outcome_of(success: bool, failure: str | None, asked_limit: bool) -> tuple[str, int]:
-    """What to tell the user about an episode's end, and the exit code it earns."""
+
+def outcome_of(success: bool, failure: str | None, stopped: str | None = None) -> tuple[str, int]:
+    """What to tell the user about an episode's end, and the exit code it earns: a stop the user asked for
+    (``stopped``) is no failure of the robot (exit 0), the scenario's own time limit is (``timeout``, exit 4)."""
     if success:
         return "reached the goal", 0
-    if failure == "log_end":
-        return "log ended", 0
+    if stopped is not None:
+        return f"stopped: {STOP_WORDS.get(stopped, stopped)}", 0
     if failure == "timeout":
-        return ("time limit reached", 0) if asked_limit else ("failed: the scenario's time limit ran out", 4)
+        return "failed: the scenario's time limit ran out", EPISODE_FAILED
     return f"failed: {failure}", EPISODE_FAILED
