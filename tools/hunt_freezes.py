@@ -1,0 +1,97 @@
+"""The freeze hunt (issue 42 item 3): seeded random courses, the methods driven across them, and every episode that
+froze, got stuck or ran out of time listed with its course, seed and the planner's view when it froze.
+
+    python tools/hunt_freezes.py --courses 100 --seed 0 [--methods amco,amco-no-history,ganav] [--trials 1]
+                                 [--time-limit 60] [--executor process] [--workers N] [--out DIR]
+
+Course k of seed S is ``backends/amco_pybullet/random_courses.py``'s ``random_course(S, k)``, written to
+``OUT/courses/random-S-k.yaml`` (rerun one with ``amco navigate --scenario OUT/courses/random-S-k.yaml``). The
+episodes run as an eval in ``OUT/eval`` (episodes.jsonl, results.csv, report.md; ``freezes/`` holds each freeze's
+explanation), resumable: a second call with the same arguments runs only what is missing. ``OUT/hunt.md`` and
+``OUT/hunt.csv`` list every frozen, stuck and timed-out episode. The full hunt (≥ 100 courses × 3 methods) takes
+hours of CPU: run it on a machine of its own.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import io
+from pathlib import Path
+from typing import Any
+
+from amco_pybullet.random_courses import write_courses
+
+from amco_cli.core.files import write_text
+from amco_cli.evaluation.evaluate import EPISODES, make_plan, read_episodes, run_eval
+from amco_cli.evaluation.records import latest_records
+
+#: The methods the hunt drives by default (issue 42): AMCO, AMCO without history, GA-Nav.
+METHODS = ("amco", "amco-no-history", "ganav")
+#: The outcomes the hunt lists.
+HUNTED = ("frozen", "stuck", "timeout")
+COLUMNS = ("course", "method", "seed", "failure", "duration_s", "final_distance_m", "explanation")
+
+
+def hunted(records: list[dict[str, Any]]) -> list[dict[str, Any]]:
+    """One row per episode (its last record) that froze, got stuck or ran out of time, in course, method, seed order."""
+    rows = [{"course": Path(str(r["scenario"])).stem, "method": r["method"], "seed": r["seed"],
+             "failure": r.get("failure"), "duration_s": r.get("duration_s"),
+             "final_distance_m": r.get("final_distance_m"), "explanation": r.get("explanation") or ""}
+            for r in latest_records(records).values() if r.get("failure") in HUNTED]
+    return sorted(rows, key=lambda r: (r["course"], r["method"], r["seed"]))
+
+
+def tables(rows: list[dict[str, Any]], episodes: int) -> tuple[str, str]:
+    """hunt.csv and hunt.md of the hunted rows (``episodes``: how many ran, for the counts' line)."""
+    buf = io.StringIO()
+    w = csv.DictWriter(buf, COLUMNS, lineterminator="\n")
+    w.writeheader()
+    w.writerows(rows)
+    counts = {f: sum(r["failure"] == f for r in rows) for f in HUNTED}
+    md = [f"# Freeze hunt: {episodes} episodes; " + ", ".join(f"{v} {k}" for k, v in counts.items()), "",
+          "| course | method | seed | failure | t (s) | to goal (m) | explanation |", "|---|---|---|---|---|---|---|"]
+    for r in rows:
+        t, d = r["duration_s"], r["final_distance_m"]
+        md.append(f"| {r['course']} | {r['method']} | {r['seed']} | {r['failure']} | "
+                  f"{'' if t is None else f'{t:.1f}'} | {'' if d is None else f'{d:.2f}'} | {r['explanation']} |")
+    return buf.getvalue(), "\n".join(md) + "\n"
+
+
+def hunt(out: str | Path, courses: int, seed: int, methods: list[str], trials: int = 1, time_limit_s: float = 60.0,
+         executor: str = "process", workers: int | None = None, overrides: list[str] | None = None) -> list[dict]:
+    """Write the courses into ``out/courses``, run (or resume) the eval over them in ``out/eval``, write hunt.csv and
+    hunt.md into ``out``; the rows."""
+    out = Path(out)
+    paths = write_courses(out / "courses", courses, seed, time_limit_s=time_limit_s)  # the same bytes every call
+    plan = make_plan(methods, [str(p) for p in paths], trials, overrides=overrides)
+    where = out / "eval"
+    resume = (where / EPISODES).is_file()
+    run_eval(plan, **({"resume": where} if resume else {"out": where}), executor=executor, workers=workers,
+             figures=False)
+    records = read_episodes(where / EPISODES)
+    rows = hunted(records)
+    text_csv, text_md = tables(rows, len(latest_records(records)))
+    write_text(out / "hunt.csv", text_csv)
+    write_text(out / "hunt.md", text_md)
+    return rows
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--courses", type=int, default=100)
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--methods", default=",".join(METHODS))
+    ap.add_argument("--trials", type=int, default=1)
+    ap.add_argument("--time-limit", type=float, default=60.0)
+    ap.add_argument("--executor", default="process")
+    ap.add_argument("--workers", type=int, default=None)
+    ap.add_argument("--out", default="runs/freeze_hunt")
+    ap.add_argument("--set", action="append", default=[], help="a config override, key=value (repeatable)")
+    a = ap.parse_args()
+    rows = hunt(a.out, a.courses, a.seed, a.methods.split(","), a.trials, a.time_limit, a.executor, a.workers, a.set)
+    print(f"{len(rows)} frozen / stuck / timed-out episodes: {Path(a.out) / 'hunt.md'}")
+
+
+if __name__ == "__main__":
+    main()
