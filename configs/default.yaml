@@ -106,7 +106,7 @@ backend:
   # a third-party backend registers its own): `amco backends` lists them
 
 scenario:
-  name: scenario1
+  name: null                 # null: the backend's own (pybullet: scenario1; another backend: whatever it does)
   goal: null                 # [x, y] in the odometry frame; null: the scenario's own goal
 
 episode:

@@ -415,7 +415,7 @@ def navigate_cmd(
     from rich.live import Live
     from rich.text import Text
 
-    from amco_cli.app.navigate_command import navigate
+    from amco_cli.app.navigate_command import blind_note, navigate
     from amco_cli.core.config import method_config_path
 
     if time_limit is not None and not (math.isfinite(time_limit) and time_limit > 0):
@@ -428,8 +428,8 @@ def navigate_cmd(
     if goal is not None:
         overrides.append(f"scenario.goal={_parse_goal(goal)}")
     cfg = load_config([method_config_path(method)] + ([config] if config else []), overrides)
-    if scenario is None and plugin(backend).scenario is not None:
-        scenario = cfg.scenario.name  # a backend that knows scenarios runs the configured one
+    if scenario is None:  # the configured one, else the backend's own default (a plugin's: None, its own)
+        scenario = cfg.scenario.name or plugin(backend).default_scenario
     live = Live(Text(""), console=err_console, transient=True, auto_refresh=False)
     last = [0.0]
     t0: list[float] = []
@@ -438,6 +438,8 @@ def navigate_cmd(
         now = time.monotonic()
         if not t0:
             t0.append(obs.t)  # a robot's clock is the epoch: show time since the start
+            if (note := blind_note(obs, cfg.method.obstacles)) is not None:
+                err_console.print(note, highlight=False, soft_wrap=True)
         if now - last[0] < 0.2:
             return
         last[0] = now

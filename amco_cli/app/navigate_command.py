@@ -59,6 +59,16 @@ def resolve_goal(cfg: Config, backend_name: str, scenario: str | None) -> tuple[
     raise UsageError(f"no goal for backend {backend_name!r}: pass --goal X,Y (metres, odometry frame)")
 
 
+def blind_note(obs: Observation, obstacles: str) -> str | None:
+    """One line when the first reading carries no obstacle ranges the method reads (``obs.ranges``, and with
+    ``method.obstacles: stereo`` also ``extra["stereo_ranges"]``): the planner then avoids nothing; else None."""
+    stereo = obs.extra.get("stereo_ranges") if obstacles == "stereo" else None
+    if obs.ranges is not None or stereo is not None:
+        return None
+    return ("amco: warning: the backend reports no obstacle ranges (Observation.ranges and extra['stereo_ranges'] "
+            "are None): the planner drives blind to obstacles")
+
+
 def _csv(rows: list, cls: type) -> str:
     buf = io.StringIO()
     names = [f.name for f in fields(cls)]

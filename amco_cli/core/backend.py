@@ -169,6 +169,8 @@ class BackendPlugin:
     ``commands`` adds subcommands to ``amco`` (typer functions, e.g. ``amco spot-emulator``);
     ``limits`` are the robot's hard :class:`MotionLimits`, which the planner's settings may not exceed and
     ``load_backend``'s gate clips every command to (the one place the numbers are written).
+    ``default_scenario`` is what ``amco navigate`` resets it to when neither ``--scenario`` nor
+    ``scenario.name`` names one (None: the backend's own default, "whatever the robot is doing").
     """
 
     name: str
@@ -182,6 +184,7 @@ class BackendPlugin:
     recorders: Mapping[str, Callable[[Path, Config], Recorder]] = field(default_factory=dict)
     commands: Mapping[str, Callable[..., Any]] = field(default_factory=dict)
     limits: MotionLimits | None = None
+    default_scenario: str | None = None
 
 
 @runtime_checkable

@@ -225,9 +225,9 @@ class BackendConfig:
 
 @dataclass
 class ScenarioConfig:
-    """The scenario to run and an optional goal (x, y) in the odometry frame."""
+    """The scenario to run (None: the backend's own default) and an optional goal (x, y) in the odometry frame."""
 
-    name: str
+    name: str | None
     goal: list[float] | None
 
 

@@ -48,4 +48,5 @@ PLUGIN = BackendPlugin(
     requires=("pybullet",),
     scenario=describe_scenario,
     limits=LIMITS,
+    default_scenario="scenario1",  # the paper's scenario 1: what `amco navigate` runs without --scenario
 )
