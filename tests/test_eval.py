@@ -314,3 +314,51 @@ def test_cpu_time_is_carried_beside_wall_time():
     assert _cpu_line(rows) == ("- episode time: 90 s wall, 42 s CPU in the workers (wall / CPU 2.14: above 1 an "
                                "episode waited for a core, as on a shared or oversubscribed host)")
     assert _cpu_line(aggregate([rec("amco", "flat", 0)])) is None  # records from before: no line
+
+
+# ---- the report's words (issue 43, item 4) --------------------------------------------------------------------
+
+
+def _quick_like(tmp_path):
+    """What `eval --quick` left: one trial each on scenario1, AMCO fell, GA-Nav and Inbuilt reached the goal."""
+    plan = EvalPlan(["amco", "ganav", "inbuilt"], ["scenario1"], [0], quick=True)
+    out = tmp_path / "e"
+    out.mkdir()
+    log = EpisodeLog(out / "episodes.jsonl")
+    for r in (rec("amco", "scenario1", 0, success=False, failure="fallen"), rec("ganav", "scenario1", 0, imu=90.0),
+              rec("inbuilt", "scenario1", 0, imu=80.0)):
+        log.append(r)
+    log.close()
+    write_all(out, plan, [{"executor": "inline", "workers": 1, "ran": 3, "wall_s": 3.0}], figures=False)
+    return (out / "report.md").read_text()
+
+
+def test_a_claim_reads_the_papers_claim_our_figure_the_verdict(tmp_path):
+    report = _quick_like(tmp_path)
+    # never the paper's claim stated as a fact and contradicted in the same sentence
+    assert "AMCO has the highest success rate: AMCO reached" not in report
+    assert ("The paper: AMCO has the highest success rate. Ours: AMCO reached the goal in 0/1 trial, below "
+            "GA-Nav (1/1), Inbuilt (1/1)") in report
+    assert "Verdict: **disagrees (not significant)**." in report
+    assert "| scenario | the paper's claim | our figure | verdict |" in report
+    row = next(line for line in report.splitlines() if line.startswith("| scenario1 | AMCO has the highest"))
+    assert row.endswith("| disagrees (not significant) |")
+    assert "0/1 trials" not in report and "1/1 trials" not in report
+
+
+def test_counts_are_singular_or_plural_as_they_are():
+    from amco_cli.evaluation.findings import Finding, Traits, _paragraph
+    from amco_cli.evaluation.report import tally_line
+
+    one = [Finding("s", "AMCO has the highest success rate", "AMCO reached the goal in 0/1 trial",
+                   "disagrees (not significant)")]
+    text = _paragraph(Traits("s"), one)
+    assert ("Of 1 expectation checked, 0 agree with the paper's shape and 1 does not; 1 of these is within what "
+            "chance gives") in text
+    two = [*one, Finding("s", "x", "y", "agrees")]
+    assert "Of 2 expectations checked, 1 agrees with the paper's shape and 1 does not; 1 of these is" in \
+        _paragraph(Traits("s"), two)
+    assert tally_line(1, 0, 0, 1) == "In all: 0 of 1 expectation agree (0 significantly), 1 disagrees."
+    assert tally_line(5, 1, 1, 2) == ("In all: 1 of 5 expectations agrees (1 significantly), 2 disagree, the other 2 "
+                                      "are ties or not measurable.")
+    assert tally_line(3, 2, 1, 0).endswith("0 disagree, the other is a tie or not measurable.")

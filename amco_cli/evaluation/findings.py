@@ -66,6 +66,16 @@ class Finding:
     verdict: str  # agrees | disagrees | tie | not measurable, with "(not significant)" where p ≥ α
 
 
+def plural(k: int, word: str, many: str | None = None) -> str:
+    """``1 trial``, ``0 trials``, ``2 trials`` (``many``: the plural when it is not word + s)."""
+    return f"{k} {word if k == 1 else (many or word + 's')}"
+
+
+def _trials(r: Row) -> str:
+    """``3/10 trials``, ``0/1 trial``: a row's successes over its valid trials."""
+    return f"{r.successes}/{r.n} trial{'s' * (r.n != 1)}"
+
+
 def _sig(p: float) -> str:
     if not math.isfinite(p):
         return ""
@@ -138,7 +148,7 @@ def _leads_success(s: str, by: dict[str, Row], traits: Traits) -> Finding | None
     best = max(others, key=lambda r: r.rate)
     p = fisher_p(a.successes, a.n, best.successes, best.n)
     if a.rate > best.rate:
-        ours = (f"AMCO reached the goal in {a.successes}/{a.n} trials, ahead of the next best, {short(best.method)} "
+        ours = (f"AMCO reached the goal in {_trials(a)}, ahead of the next best, {short(best.method)} "
                 f"at {best.successes}/{best.n}{_sig(p)}")
         return Finding(s, expectation, ours, _verdict(True, p))
     above = sorted((r for r in others if r.rate > a.rate), key=lambda r: -r.rate)
@@ -150,7 +160,7 @@ def _leads_success(s: str, by: dict[str, Row], traits: Traits) -> Finding | None
         return Finding(s, expectation, f"AMCO ({a.successes}/{a.n}) ties with {who} for the highest success rate",
                        "tie")
     who = ", ".join(f"{short(r.method)} ({r.successes}/{r.n})" for r in above)
-    ours = (f"AMCO reached the goal in {a.successes}/{a.n} trials, below {who}{_sig(p)}; "
+    ours = (f"AMCO reached the goal in {_trials(a)}, below {who}{_sig(p)}; "
             f"AMCO's failures: {failures_text(a)}{_timeout_note(a, traits)}{_crawl_note(a, above[0])}"
             f"{ground_note(a, above[0])}")
     return Finding(s, expectation, ours, _verdict(False, p))
@@ -197,7 +207,7 @@ def _suffers(s: str, by: dict[str, Row], m: str, expectation: str, context: str,
                        f"AMCO's failures: {failures_text(a)}{_timeout_note(a, traits)}{context}", "not measurable")
     better, p = _success_vs(a, b)
     if better is not None:
-        ours = (f"{short(m)} reached the goal in {b.successes}/{b.n} trials, AMCO in {a.successes}/{a.n}{_sig(p)}; "
+        ours = (f"{short(m)} reached the goal in {_trials(b)}, AMCO in {a.successes}/{a.n}{_sig(p)}; "
                 f"{short(m)}'s failures: {failures_text(b)}{_timeout_note(b, traits)}{context}")
         if not better:
             ours += ground_note(a, b)
@@ -259,11 +269,23 @@ def _paragraph(traits: Traits, found: list[Finding]) -> str:
     if traits.hidden:
         what.append(f"look-alike terrain hides other physics ({', '.join(traits.hidden)})")
     intro = (f"Here {' and '.join(what)}. " if what else "")
-    body = " ".join(f"{f.expectation[0].upper() + f.expectation[1:]}: {f.ours} — **{f.verdict}**." for f in found)
-    tally = (f"Of {len(found)} expectations checked, {len(agree)} agree with the paper's shape and "
-             f"{len(disagree)} do not")
+    body = " ".join(claim_sentence(f) for f in found)
+    verb = "agrees" if len(agree) == 1 else "agree"
+    tally = (f"Of {plural(len(found), 'expectation')} checked, {len(agree)} {verb} with the paper's shape and "
+             f"{len(disagree)} {'does' if len(disagree) == 1 else 'do'} not")
+    rest = len(found) - len(agree) - len(disagree)
+    if rest:
+        other = "the other is a tie or not measurable" if rest == 1 else f"the other {rest}: ties or not measurable"
+        tally += f" ({other})"
     weak = sum("not significant" in f.verdict for f in found)
     if weak:
-        tally += f"; {weak} of the differences are within what chance gives at these trial counts"
+        tally += (f"; {weak} of these {'is' if weak == 1 else 'are'} within what chance gives at these trial "
+                  "counts")
     return f"{intro}{body} {tally}."
 
+
+def claim_sentence(f: Finding) -> str:
+    """One expectation in words, in the order the paper's claim, our figure, the verdict: the claim is the
+    paper's, never stated as ours (``The paper: AMCO has the highest success rate. Ours: … Verdict: …``)."""
+    ours = (f.ours[0].upper() + f.ours[1:]).rstrip(".")
+    return f"The paper: {f.expectation}. Ours: {ours}. Verdict: **{f.verdict}**."

@@ -31,6 +31,7 @@ from amco_cli.evaluation.findings import (
     Traits,
     _paragraph,
     findings,
+    plural,
     scenario_traits,
 )
 from amco_cli.evaluation.mechanisms import mechanism_sections
@@ -216,15 +217,14 @@ def render_report(rows: list[Row], plan: EvalPlan, runs: list[dict[str, Any]], f
     out += mechanisms or []
     if all_found:
         out += ["## Agreement with the paper's shape", "",
-                "| scenario | expectation | ours | verdict |", "|---|---|---|---|"]
+                "| scenario | the paper's claim | our figure | verdict |", "|---|---|---|---|"]
         for f in all_found:
             sc = Path(f.scenario).stem if f.scenario.endswith((".yaml", ".yml")) else f.scenario
             out.append(f"| {sc} | {f.expectation} | {f.ours} | {f.verdict} |")
         agree = sum(f.verdict.startswith("agrees") for f in all_found)
         significant = sum(f.verdict == "agrees" for f in all_found)
         against = sum(f.verdict.startswith("disagrees") for f in all_found)
-        out += ["", f"In all: {agree} of {len(all_found)} expectations agree ({significant} significantly), "
-                f"{against} disagree, the rest are ties or not measurable.", ""]
+        out += ["", tally_line(len(all_found), agree, significant, against), ""]
     if errors:
         out += ["## Episodes that raised", "",
                 "Recorded with their error and left out of the statistics; `amco eval scenarios --resume DIR` "
@@ -234,6 +234,17 @@ def render_report(rows: list[Row], plan: EvalPlan, runs: list[dict[str, Any]], f
             out.append(f"| {e['method']} | {e['scenario']} | {e['seed']} | {msg} |")
         out.append("")
     return "\n".join(out)
+
+
+def tally_line(n: int, agree: int, significant: int, against: int) -> str:
+    """The closing count of the agreement table, singular and plural right, naming only what there is."""
+    rest = n - agree - against
+    text = (f"In all: {agree} of {plural(n, 'expectation')} {'agrees' if agree == 1 else 'agree'} "
+            f"({significant} significantly), {against} {'disagrees' if against == 1 else 'disagree'}")
+    if rest:
+        text += (", the other is a tie or not measurable" if rest == 1
+                 else f", the other {rest} are ties or not measurable")
+    return text + "."
 
 
 def _slug(text: str) -> str:
