@@ -362,3 +362,52 @@ def test_counts_are_singular_or_plural_as_they_are():
     assert tally_line(5, 1, 1, 2) == ("In all: 1 of 5 expectations agrees (1 significantly), 2 disagree, the other 2 "
                                       "are ties or not measurable.")
     assert tally_line(3, 2, 1, 0).endswith("0 disagree, the other is a tie or not measurable.")
+
+
+# ---- a live line while episodes run (issue 43, item 5) --------------------------------------------------------
+
+
+def test_a_running_episode_reports_its_simulated_time(tmp_path, monkeypatch):
+    monkeypatch.setattr(executors, "TICK_S", 0.0)  # every control step
+    heard: list = []
+    plan = EvalPlan(["inbuilt"], ["flat"], [0], overrides=["episode.time_limit_s=1"])
+    run_eval(plan, out=tmp_path / "e", executor="inline", figures=False,
+             running=lambda spec, t: heard.append((spec.key, t)))
+    assert heard and {k for k, _ in heard} == {("inbuilt", "flat", 0)}
+    ts = [t for _, t in heard]
+    assert ts == sorted(ts) and ts[-1] == pytest.approx(1.0, abs=0.05)
+
+
+def test_process_workers_send_their_episodes_time(tmp_path, monkeypatch):
+    monkeypatch.setattr(executors, "limit_threads", lambda: None)
+
+    def run(self, spec, tick=None):
+        for t in (1.0, 2.0):
+            tick(spec, t)
+        return rec(spec.method, spec.scenario, spec.seed)
+
+    monkeypatch.setattr(executors.EpisodeRunner, "run", run)
+    heard: list = []
+    plan = EvalPlan(["amco", "ganav"], ["flat"], [0])
+    r = run_eval(plan, out=tmp_path / "e", executor="process", workers=2, start_method="fork", figures=False,
+                 running=lambda spec, t: heard.append((spec.method, t)))
+    assert r.ran == 2 and r.errors == 0
+    assert sorted(heard) == [("amco", 1.0), ("amco", 2.0), ("ganav", 1.0), ("ganav", 2.0)]
+
+
+def test_the_eval_line_shows_what_runs_and_what_ended():
+    import io
+
+    from rich.console import Console
+
+    from amco_cli.app.cli import EvalProgress
+    from amco_cli.app.console import progress_bar
+
+    shown = EvalProgress(progress_bar(Console(file=io.StringIO())), 4)
+    shown.report(0, 4, None)
+    shown.running(EpisodeSpec("amco", "scenario1", 0), 35.2)
+    shown.running(EpisodeSpec("ganav", "scenario1", 0), 40.0)
+    assert shown.item() == "running: amco · scenario1 · seed 0 t 35 s, ganav · scenario1 · seed 0 t 40 s"
+    shown.report(1, 4, rec("ganav", "scenario1", 0))
+    assert shown.item() == "running: amco · scenario1 · seed 0 t 35 s  last: ganav · scenario1 · seed 0: goal"
+    shown.prog.stop()

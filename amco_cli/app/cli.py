@@ -493,29 +493,48 @@ def _check_eval_options(resume: Path | None, out: Path | None, workers: int | No
         raise UsageError("--address is the address of a Ray cluster: use it with --executor ray")
 
 
-def _episode_progress(prog: Progress, total: int | None = None, name=str):
-    """The progress callback of an eval: episodes done / total (those done before this run count as done, not as
-    speed), the last episode's outcome, and a line for each episode that raised. ``name``: a scenario as shown."""
-    task = prog.add_task("episodes", total=total, item="")
-    first = [True]
+class EvalProgress:
+    """What an eval shows while it runs: episodes done / total (those done before this run count as done, not as
+    speed), the last episode's outcome, each running episode's simulated time (as ``amco navigate``'s live line
+    shows it) and a line for each episode that raised. ``name``: a scenario as shown. ``report`` is run_eval's
+    ``progress`` callback, ``running`` its ``running`` one."""
 
-    def report(done: int, total: int, rec: dict | None) -> None:
-        if first[0]:  # episodes done before this run count as done, not as speed (the ETA)
-            first[0] = False
-            prog.reset(task, total=total, completed=done)
+    def __init__(self, prog: Progress, total: int | None = None, name=str) -> None:
+        self.prog, self.name = prog, name
+        self.task = prog.add_task("episodes", total=total, item="")
+        self.first = True
+        self.last = ""
+        self.now: dict[tuple, tuple[str, float]] = {}  # running episode → (its words, simulated seconds)
+        prog.speed_estimate_period = 24 * 3600.0  # episodes take minutes: average over the whole run
+
+    def _words(self, method: str, scenario: str, seed: int) -> str:
+        return f"{method} · {self.name(scenario)} · seed {seed}"
+
+    def item(self) -> str:
+        """The line's text: the episodes running now with their simulated time, then the last one done."""
+        run = ", ".join(f"{w} t {t:.0f} s" for w, t in self.now.values())
+        parts = [f"running: {run}" if run else "", f"last: {self.last}" if self.last else ""]
+        return "  ".join(p for p in parts if p)
+
+    def running(self, spec, t: float) -> None:
+        self.now[spec.key] = (self._words(spec.method, spec.scenario, spec.seed), t)
+        self.prog.update(self.task, item=self.item())
+
+    def report(self, done: int, total: int, rec: dict | None) -> None:
+        prog = self.prog
+        if self.first:  # episodes done before this run count as done, not as speed (the ETA)
+            self.first = False
+            prog.reset(self.task, total=total, completed=done)
             prog.start()
         if rec is None:
             return
         outcome = "goal" if rec.get("success") else (rec.get("failure") or "?")
-        scenario = name(rec["scenario"])
+        self.now.pop((rec["method"], rec["scenario"], rec["seed"]), None)
         if rec.get("error"):
-            prog.console.print(f"[red]{rec['method']} / {scenario} / seed {rec['seed']} raised:[/red] "
-                               f"{str(rec['error']).splitlines()[0]}", highlight=False)
-        prog.update(task, completed=done, total=total,
-                    item=f"{rec['method']} · {scenario} · seed {rec['seed']}: {outcome}")
-
-    prog.speed_estimate_period = 24 * 3600.0  # episodes take minutes: average over the whole run
-    return report
+            prog.console.print(f"[red]{rec['method']} / {self.name(rec['scenario'])} / seed {rec['seed']} raised:"
+                               f"[/red] {str(rec['error']).splitlines()[0]}", highlight=False)
+        self.last = f"{self._words(rec['method'], rec['scenario'], rec['seed'])}: {outcome}"
+        prog.update(self.task, completed=done, total=total, item=self.item())
 
 
 def _interrupted_eval(exc, command: str) -> typer.Exit:
@@ -586,10 +605,10 @@ def eval_scenarios_cmd(
                          config_files=[config] if config else [])
     check_plan(plan)
     prog = _progress()
-    report = _episode_progress(prog, len(plan.episodes()))
+    shown = EvalProgress(prog, len(plan.episodes()))
     try:
         run = run_eval(plan, out=out, resume=resume, executor=executor, workers=workers, address=address,
-                       progress=report)
+                       progress=shown.report, running=shown.running)
     except EvalInterrupted as exc:
         prog.stop()
         raise _interrupted_eval(exc, "scenarios") from None
@@ -653,11 +672,11 @@ def eval_sweep_cmd(
         raise UsageError("--resume: the configuration of a sweep is fixed when it starts (no --set or --config); "
                          "start a new sweep to change it")
     prog = _progress()
-    report = _episode_progress(prog, name=lambda s: Path(s).stem)
+    shown = EvalProgress(prog, name=lambda s: Path(s).stem)
     try:
         run = run_sweep(scenario, param, values, methods, trials, overrides=list(set_ or []),
                         config_files=[config] if config else [], out=out, resume=resume, executor=executor,
-                        workers=workers, address=address, progress=report)
+                        workers=workers, address=address, progress=shown.report, running=shown.running)
     except EvalInterrupted as exc:
         prog.stop()
         raise _interrupted_eval(exc, "sweep") from None

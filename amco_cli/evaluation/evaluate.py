@@ -29,7 +29,7 @@ from typing import Any
 from amco_cli.core.config import Config, load_config
 from amco_cli.core.errors import UsageError
 from amco_cli.core.files import lock_run_dir, make_run_dir, unlock_run_dir, write_text
-from amco_cli.evaluation.executors import _run_inline, _run_process, _run_ray, check_executor
+from amco_cli.evaluation.executors import Tick, _run_inline, _run_process, _run_ray, check_executor
 from amco_cli.evaluation.plan import (
     EVAL_BACKEND,
     PLAN,
@@ -164,13 +164,14 @@ def _run_info(executor: str, workers: int | None, address: str | None, to_run: i
 
 
 def _dispatch(plan: EvalPlan, todo: list[EpisodeSpec], sink: _Sink, executor: str, workers: int | None,
-              address: str | None, start_method: str) -> int:
-    """Run the episodes on the executor; returns how many workers it ran at once."""
+              address: str | None, start_method: str, running: Tick | None = None) -> int:
+    """Run the episodes on the executor; returns how many workers it ran at once. ``running`` hears each running
+    episode's simulated time (inline and process executors; Ray's actors report only their records)."""
     if executor == "inline":
-        return _run_inline(plan, todo, sink)
+        return _run_inline(plan, todo, sink, running)
     if executor == "process":
         n_workers = workers if workers is not None else (os.cpu_count() or 1)
-        return _run_process(plan, todo, n_workers, sink, start_method)
+        return _run_process(plan, todo, n_workers, sink, start_method, tick=running)
     return _run_ray(plan, todo, workers, sink, address)
 
 
@@ -187,10 +188,12 @@ def run_eval_in(
     figures: bool = True,
     start_method: str = "spawn",
     reports: Reports | None = None,
+    running: Tick | None = None,
 ) -> EvalRun:
     """Run the plan's episodes not yet recorded in ``out_dir`` (already made, or checked for a resume, and locked by
     the caller), then write the outputs from episodes.jsonl (``reports``, by default results.csv, report.md and
-    figures/). ``inputs``: what eval.yaml records for a resume to check; ``runs``: its earlier runs."""
+    figures/). ``inputs``: what eval.yaml records for a resume to check; ``runs``: its earlier runs; ``running``: told
+    each running episode's simulated seconds about once a second (a live line, as ``amco navigate`` shows)."""
     from amco_cli.evaluation import report
 
     check_executor(executor)
@@ -208,7 +211,7 @@ def run_eval_in(
     interrupted, cause = False, None
     try:
         if todo:
-            run_info["workers"] = _dispatch(plan, todo, sink, executor, workers, address, start_method)
+            run_info["workers"] = _dispatch(plan, todo, sink, executor, workers, address, start_method, running)
     except KeyboardInterrupt as exc:  # Ctrl-C, or SIGTERM/SIGHUP (core.errors.Terminated): workers are ended
         interrupted, cause = True, exc
     finally:
@@ -230,7 +233,8 @@ def run_eval(plan: EvalPlan, **options: Any) -> EvalRun:
     """Run the plan's episodes not yet recorded, then (re)write results.csv, report.md and figures/.
 
     Options: ``out`` or ``resume`` (the directory), ``executor`` (process | ray | inline), ``workers``,
-    ``address`` (Ray), ``progress`` (a callback), ``figures``, ``start_method``. The directory is locked
+    ``address`` (Ray), ``progress`` (a callback), ``running`` (told each running episode's simulated time),
+    ``figures``, ``start_method``. The directory is locked
     while the eval writes it, so two evals (or two resumes) never interleave.
     """
     held: list[Path] = []

@@ -33,6 +33,29 @@ THREAD_ENV = {k: v for k, v in WORKER_ENV.items() if k != "PYTHONHASHSEED"}
 
 EXECUTORS = ("process", "ray", "inline")
 
+#: What a running episode reports while it runs: its spec and the simulated seconds since its start.
+Tick = Callable[[EpisodeSpec, float], None]
+#: How often (wall seconds) a running episode reports its simulated time.
+TICK_S = 1.0
+
+
+def _ticker(spec: EpisodeSpec, tick: Tick | None) -> Callable[[Any, Any], None] | None:
+    """An episode's on_step that reports its simulated time to ``tick`` at most every TICK_S of wall time."""
+    if tick is None:
+        return None
+    t0: list[float] = []
+    last = [time.monotonic()]
+
+    def on_step(obs: Any, decision: Any) -> None:
+        if not t0:
+            t0.append(float(obs.t))
+        now = time.monotonic()
+        if now - last[0] >= TICK_S:
+            last[0] = now
+            tick(spec, float(obs.t) - t0[0])
+
+    return on_step
+
 
 def check_executor(executor: str) -> None:
     """UsageError before anything is created when an executor is unknown or its package is missing."""
@@ -73,8 +96,9 @@ class EpisodeRunner:
                 self.backend.close()
         self.backend = None
 
-    def run(self, spec: EpisodeSpec) -> dict[str, Any]:
-        """One episode → its record; an exception becomes an error record (KeyboardInterrupt propagates)."""
+    def run(self, spec: EpisodeSpec, tick: Tick | None = None) -> dict[str, Any]:
+        """One episode → its record; an exception becomes an error record (KeyboardInterrupt propagates).
+        ``tick``: told the episode's simulated time while it runs (about once a second)."""
         from amco_cli.planning.navigator import Navigator
         from amco_cli.runtime.episode import run_episode
 
@@ -85,7 +109,7 @@ class EpisodeRunner:
             sim = self._sim()
             nav = Navigator.from_config(cfg, float(sim.period_s), sim)
             result = run_episode(sim, nav, nav.model, cfg.episode, scenario=spec.scenario, seed=spec.seed,
-                                 time_limit_s=cfg.episode.time_limit_s)
+                                 time_limit_s=cfg.episode.time_limit_s, on_step=_ticker(spec, tick))
         except Exception as exc:
             self.drop_backend()
             tb = "".join(traceback.format_exception(exc))[-4000:]
@@ -103,29 +127,30 @@ class EpisodeRunner:
 Sink = Callable[[dict[str, Any]], None]
 
 
-def _guarded(runner: EpisodeRunner, spec: EpisodeSpec) -> dict[str, Any]:
+def _guarded(runner: EpisodeRunner, spec: EpisodeSpec, tick: Tick | None = None) -> dict[str, Any]:
     """runner.run, and whatever escapes it still becomes the episode's error record."""
     t0 = time.monotonic()
     try:
-        return runner.run(spec)
+        return runner.run(spec, tick) if tick is not None else runner.run(spec)
     except Exception as exc:
         runner.drop_backend()
         tb = "".join(traceback.format_exception(exc))[-4000:]
         return error_record(spec, f"{type(exc).__name__}: {exc}", time.monotonic() - t0, tb, _worker_name())
 
 
-def _run_inline(plan: EvalPlan, specs: list[EpisodeSpec], sink: Sink) -> int:
+def _run_inline(plan: EvalPlan, specs: list[EpisodeSpec], sink: Sink, tick: Tick | None = None) -> int:
     runner = EpisodeRunner(plan)
     try:
         for spec in specs:
-            sink(_guarded(runner, spec))
+            sink(_guarded(runner, spec, tick))
     finally:
         runner.close()
     return 1
 
 
-def _process_worker(conn: Any, plan_data: dict[str, Any]) -> None:
-    """A worker process: episodes in, records out, until told to stop (None) or the pipe closes."""
+def _process_worker(conn: Any, plan_data: dict[str, Any], ticks: bool = False) -> None:
+    """A worker process: episodes in, records out, until told to stop (None) or the pipe closes. With ``ticks``
+    it also sends ``("tick", simulated seconds)`` about once a second while an episode runs."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the parent's to handle; it ends the workers
     limit_threads()
     runner = EpisodeRunner(EvalPlan.from_dict(plan_data))
@@ -139,7 +164,7 @@ def _process_worker(conn: Any, plan_data: dict[str, Any]) -> None:
                 break
             spec = EpisodeSpec(*msg)
             try:
-                rec = _guarded(runner, spec)
+                rec = _guarded(runner, spec, (lambda _s, t: conn.send(("tick", t))) if ticks else None)
             except KeyboardInterrupt:
                 break
             conn.send(rec)
@@ -184,13 +209,14 @@ class _ProcessPool:
     costs its own episode (recorded with the error) and a fresh one takes its place, up to ``limit`` times."""
 
     def __init__(self, plan: EvalPlan, specs: list[EpisodeSpec], sink: Sink, start_method: str,
-                 max_respawns: int | None) -> None:
+                 max_respawns: int | None, tick: Tick | None = None) -> None:
         import multiprocessing as mp
 
         self.ctx = mp.get_context(start_method)
         self.queue = deque(specs)
         self.pool: list[_Worker] = []
         self.sink = sink
+        self.tick = tick
         self.respawns = 0
         self.limit = max_respawns if max_respawns is not None else max(10, 2 * len(specs))
         self.plan_data = plan.to_dict()
@@ -199,8 +225,8 @@ class _ProcessPool:
         """Start a worker, add it to the pool and give it the next episode."""
         parent, child = self.ctx.Pipe()
         with _environ(WORKER_ENV):
-            proc = self.ctx.Process(target=_process_worker, args=(child, self.plan_data), daemon=True,
-                                    name="amco-eval-worker")
+            proc = self.ctx.Process(target=_process_worker, args=(child, self.plan_data, self.tick is not None),
+                                    daemon=True, name="amco-eval-worker")
             proc.start()
         child.close()
         w = _Worker(proc, parent)
@@ -247,7 +273,10 @@ class _ProcessPool:
                     rec = w.conn.recv()
             except (EOFError, OSError):
                 rec = None
-            if rec is not None:
+            if isinstance(rec, tuple) and rec and rec[0] == "tick":  # the running episode's simulated time
+                if self.tick is not None and w.spec is not None:
+                    self.tick(w.spec, float(rec[1]))
+            elif rec is not None:
                 self.sink(rec)
                 self.feed(w)
             elif not w.proc.is_alive():
@@ -286,12 +315,13 @@ class _ProcessPool:
 
 
 def _run_process(plan: EvalPlan, specs: list[EpisodeSpec], workers: int, sink: Sink, start_method: str = "spawn",
-                 max_respawns: int | None = None) -> int:
-    """A pool of worker processes fed one episode at a time, so the parent always knows who runs what.
+                 max_respawns: int | None = None, tick: Tick | None = None) -> int:
+    """A pool of worker processes fed one episode at a time, so the parent always knows who runs what; ``tick``
+    hears each running episode's simulated time.
 
     Returns the number of workers it ran at once.
     """
-    return _ProcessPool(plan, specs, sink, start_method, max_respawns).run(workers)
+    return _ProcessPool(plan, specs, sink, start_method, max_respawns, tick).run(workers)
 
 
 class _RayEpisodeActor:

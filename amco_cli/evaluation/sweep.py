@@ -20,7 +20,7 @@ from amco_cli.core.config import load_config
 from amco_cli.core.errors import UsageError
 from amco_cli.core.files import lock_run_dir, make_run_dir, read_yaml, unlock_run_dir
 from amco_cli.evaluation.evaluate import EvalRun, Progress, run_eval_in, start_eval_dir
-from amco_cli.evaluation.executors import check_executor
+from amco_cli.evaluation.executors import Tick, check_executor
 from amco_cli.evaluation.plan import EvalPlan, _read_plan, _split, check_plan, check_resume, make_plan, resume_plan
 from amco_cli.evaluation.sweep_report import SweepRow, sweep_rows, write_sweep_outputs
 from amco_cli.evaluation.sweep_spec import (
@@ -144,6 +144,7 @@ def run_sweep(
     progress: Progress | None = None,
     figures: bool = True,
     start_method: str = "spawn",
+    running: Tick | None = None,
 ) -> SweepRun:
     """Sweep ``params`` (dotted paths into the scenario's YAML, each set to the same value) of ``scenario`` (a name
     of configs/scenarios/ or a YAML path) over ``values`` (``"a,b,c"`` or a list, YAML scalars) for every method ×
@@ -174,7 +175,8 @@ def run_sweep(
             return write_sweep_outputs(out, plan, runs, figures, sweep=sweep)
 
         run = run_eval_in(plan, out_dir, inputs, runs, executor=executor, workers=workers, address=address,
-                          progress=progress, figures=figures, start_method=start_method, reports=reports)
+                          progress=progress, figures=figures, start_method=start_method, reports=reports,
+                          running=running)
         return SweepRun(run, sweep, sweep_rows(run.rows, plan, sweep))
     finally:
         for d in held:
