@@ -59,3 +59,75 @@ def test_the_coupled_panel_is_drawn_on_its_own_scale():
     coupled = next(t for t in titles if t.startswith("C_c"))
     assert titles[coupled] == (0.0, 510.0) and "510" in coupled
     assert all(hi == 255.0 for t, (_, hi) in titles.items() if t != coupled)
+
+
+# ---- panels one can read (issue 43, item 6) -------------------------------------------------------------------
+
+
+def _result(gh: int = 6, gw: int = 8):
+    from amco_cli.core.datatypes import Gait
+    from amco_cli.mapping.costmaps import CostMapResult
+
+    ramp = np.tile(np.linspace(0.0, 255.0, gh)[:, None], (1, gw))
+    return CostMapResult(ramp, ramp - 128.0, ramp, 2 * ramp, 0.8, Gait.CRAWL, None, None, 0.5)  # type: ignore[arg-type]
+
+
+def test_costmap_panels_have_no_cell_numbers_a_near_far_axis_and_little_white(tmp_path):
+    from PIL import Image
+
+    panels = CostmapPanels()
+    rgb = np.full((240, 320, 3), 90, dtype=np.uint8)
+    try:
+        panels.render(rgb, rgb, _result(), tmp_path / "p.png", "frame")
+        for ax in panels.map_axes:
+            assert [t.get_text() for t in ax.get_yticklabels()] == ["far", "near"]
+            assert ax.images[0].get_array().shape[:2] == (6, 8)  # one pixel per cell: no number written in it
+            assert not ax.texts
+    finally:
+        panels.close()
+    a = np.asarray(Image.open(tmp_path / "p.png").convert("RGB"))
+    white_rows = (a == 255).all(-1).all(1).mean()
+    assert white_rows < 0.15, f"{white_rows:.0%} of the panel's rows are white"
+
+
+def test_ellipse_panels_have_their_own_scale_and_name_the_materials():
+    from amco_cli.core.datatypes import Gait
+    from amco_cli.core.resources import project_root
+    from amco_cli.core.terrain import Label, class_name
+    from amco_cli.evaluation.figures import ellipse_figure
+    from amco_cli.perception.proprio import Ellipse, EllipseModel
+
+    model = EllipseModel.load(project_root() / "models" / "ellipses" / "default.yaml")
+    big = Ellipse(np.array([40.0, 30.0]), np.diag([25.0, 16.0]), 10, 1.0)
+    model.ellipses[(Label.POOR_FOOTHOLD, Gait.AMBLE)] = big  # one terrain's ellipse far larger than the others'
+    fig = ellipse_figure(model)
+    try:
+        axes = dict(zip([Label.STABLE, Label.GRANULAR, Label.POOR_FOOTHOLD, Label.HIGH_RESISTANCE], fig.axes[:4],
+                        strict=True))
+        stable_span = np.diff(axes[Label.STABLE].get_xlim())[0]
+        poor_span = np.diff(axes[Label.POOR_FOOTHOLD].get_xlim())[0]
+        assert poor_span > 40 and stable_span < 15  # the stable panel is not drawn on the large one's scale
+        assert axes[Label.POOR_FOOTHOLD].get_title().startswith("poor foothold (rocks")
+        assert "granular (sand" in axes[Label.GRANULAR].get_title()
+    finally:
+        plt.close(fig)
+    assert class_name(Label.HIGH_RESISTANCE) == "high resistance (grass, bush, vegetation)"
+
+
+def test_a_pole_legend_marker_is_the_size_of_the_drawn_pole():
+    from amco_cli.evaluation.figures import marker_points
+
+    sc = _scenario()
+    sc.bounds = (-1.0, 30.0, -5.0, 5.0)
+    sc.obstacles = [SimpleNamespace(kind="pole", x=8.0, y=1.5, radius=0.08),
+                    SimpleNamespace(kind="tree", x=12.0, y=-2.0, radius=0.4)]
+    fig, ax = plt.subplots(figsize=(11, 4.8))
+    try:
+        handles = {h.get_label(): h for h in _draw_ground(ax, sc)}
+        ax.set_aspect("equal")
+        drawn = marker_points(ax, 2 * 0.08)  # the drawn circle's diameter in points
+        assert handles["pole"].get_markersize() < 3.5
+        assert abs(handles["pole"].get_markersize() - drawn) < 0.3 * drawn + 0.5
+        assert handles["tree"].get_markersize() > handles["pole"].get_markersize()
+    finally:
+        plt.close(fig)

@@ -51,6 +51,13 @@ MATERIALS: dict[str, Label] = {
 }
 
 
+def class_name(label: Label, materials: bool = True) -> str:
+    """A label in words with the materials behind it: ``poor foothold (rocks, rock, rock-bed)``."""
+    name = Label(label).name.lower().replace("_", " ")
+    behind = [m for m, lab in MATERIALS.items() if lab == label]
+    return f"{name} ({', '.join(behind)})" if materials and behind else name
+
+
 def parse_terrain(name: str) -> Label:
     """A terrain type from its AMCO name (``granular``) or a material name (``sand``)."""
     key = str(name).strip().lower().replace(" ", "_")

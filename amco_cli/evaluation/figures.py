@@ -35,12 +35,16 @@ def _save(fig: plt.Figure, path: str | Path, dpi: int) -> None:
     plt.close(fig)
 
 
-def plot_ellipses(model: EllipseModel, path: str | Path, points: dict | None = None) -> None:
-    """One panel per terrain, one ellipse per gait (line style per gait), optional window points."""
-    fig, axes = plt.subplots(1, len(TERRAIN_TYPES), figsize=(4.5 * len(TERRAIN_TYPES), 4.5), squeeze=False)
+def ellipse_figure(model: EllipseModel, points: dict | None = None) -> plt.Figure:
+    """One panel per terrain, one ellipse per gait (line style per gait), optional window points. Each panel has
+    its own axes, fitted to its own ellipses and the reference (the origin), so a terrain's small ellipses are not
+    drawn as dots beside another's large ones; its title names the materials behind the class."""
+    from amco_cli.core.terrain import class_name
+
+    fig, axes = plt.subplots(1, len(TERRAIN_TYPES), figsize=(4.5 * len(TERRAIN_TYPES), 4.8), squeeze=False)
     k = math.sqrt(model.k2)
-    lo, hi = np.zeros(2), np.zeros(2)  # the reference (origin) is always in view
     for ax, terrain in zip(axes[0], TERRAIN_TYPES, strict=True):
+        lo, hi = np.zeros(2), np.zeros(2)  # the reference (origin) is always in view
         for gait in GAITS:
             e = model.ellipses.get((terrain, gait))
             if e is None:
@@ -49,44 +53,41 @@ def plot_ellipses(model: EllipseModel, path: str | Path, points: dict | None = N
             vals = np.maximum(vals, 0.0)
             angle = math.degrees(math.atan2(vecs[1, 1], vecs[0, 1]))
             width, height = 2 * k * math.sqrt(vals[1]), 2 * k * math.sqrt(vals[0])
-            ax.add_patch(
-                EllipsePatch(
-                    tuple(e.mean),
-                    width,
-                    height,
-                    angle=angle,
-                    fill=False,
-                    linestyle=GAIT_STYLES[gait],
-                    color=GAIT_COLORS[gait],
-                    linewidth=2,
-                    label=f"{gait.value}: area {e.area(model.k2):.2f}",
-                )
-            )
+            ax.add_patch(EllipsePatch(tuple(e.mean), width, height, angle=angle, fill=False,
+                                      linestyle=GAIT_STYLES[gait], color=GAIT_COLORS[gait], linewidth=2,
+                                      label=f"{gait.value}: area {e.area(model.k2):.2f}"))
             if points and (terrain, gait) in points:
                 pts = points[(terrain, gait)]
                 ax.scatter(pts[:, 0], pts[:, 1], s=3, color=GAIT_COLORS[gait], alpha=0.25)
             half = k * np.sqrt(np.diag(e.cov))  # the ellipse's bounding box
             lo, hi = np.minimum(lo, e.mean - half), np.maximum(hi, e.mean + half)
-        ax.set_title(f"{terrain.name.lower().replace('_', ' ')} (best: {model.best_gait(terrain).value})")
+        pad = 0.08 * float((hi - lo).max()) + 1e-9
+        ax.set_xlim(lo[0] - pad, hi[0] + pad)
+        ax.set_ylim(lo[1] - pad, hi[1] + pad)
+        best = model.best_gait(terrain).value if any((terrain, g) in model.ellipses for g in GAITS) else "—"
+        ax.set_title(f"{class_name(terrain)}\n(best: {best})", fontsize=10)
         ax.set_xlabel("PC 1")
         ax.set_ylabel("PC 2")
         ax.legend(loc="upper right", fontsize=8)
         ax.grid(alpha=0.3)
-    pad = 0.08 * float((hi - lo).max()) + 1e-9
-    for ax in axes[0]:
-        ax.set_xlim(lo[0] - pad, hi[0] + pad)
-        ax.set_ylim(lo[1] - pad, hi[1] + pad)
-    fig.suptitle(f"Gait–terrain ellipses ({model.confidence:.0%} confidence)")
-    _save(fig, path, dpi=90)
+    fig.suptitle(f"Gait–terrain ellipses ({model.confidence:.0%} confidence; each panel on its own scale)", y=1.04)
+    return fig
+
+
+def plot_ellipses(model: EllipseModel, path: str | Path, points: dict | None = None) -> None:
+    """The ellipse figure (:func:`ellipse_figure`) as a PNG."""
+    _save(ellipse_figure(model, points), path, dpi=90)
 
 
 class CostmapPanels:
     """The cost-map panel of the paper's Fig. 4 (RGB, segmentation, C_g, C_h, C_p, C_c, ξ and g*), one per frame.
 
-    One figure is built once and reused: each frame only swaps the images, the cell values and the
-    title, which is several times faster than a new figure per frame (``amco costmaps`` on hundreds of
-    frames, ``amco navigate --frames``). Colour bars are fixed: C_g and C_p 0–255, C_h ±255, and C_c 0–510,
-    since eq. 6 (ξ·(C_g + C_h) + C_p, with C_g + C_h clipped to 0–255) is not clipped itself.
+    One figure is built once and reused: each frame only swaps the images and the title, which is several times
+    faster than a new figure per frame (``amco costmaps`` on hundreds of frames, ``amco navigate --frames``). Colour
+    bars are fixed: C_g and C_p 0–255, C_h ±255, and C_c 0–510, since eq. 6 (ξ·(C_g + C_h) + C_p, with C_g + C_h
+    clipped to 0–255) is not clipped itself. The maps are the image's cells (``perception.grid_n`` pixels each),
+    so they keep the image's shape: the top row is the farthest ground (or sky), the bottom row the nearest; the
+    colour bar carries the values (a number per cell cannot be read at the panel's size, issue 43).
     """
 
     #: (title, colour map, lowest, highest value of the colour bar) of each map.
@@ -94,7 +95,8 @@ class CostmapPanels:
             ("C_h history (±255)", "RdBu_r", -COST_MAX, COST_MAX),
             ("C_p proprioception (0–255)", "jet", 0.0, COST_MAX),
             ("C_c coupled (0–510, eq. 6 unclipped)", "jet", 0.0, 2 * COST_MAX))
-    CELL_PX = 24  # each map cell is drawn as a 24 × 24 px block with its value written in it (OpenCV)
+    #: figure size (in) and resolution: six image-shaped panels side by side, with room for titles and the legend
+    SIZE, DPI = (20.0, 2.8), 80
 
     def __init__(self) -> None:
         self.fig: plt.Figure | None = None
@@ -105,30 +107,35 @@ class CostmapPanels:
 
         if self.fig is not None:
             plt.close(self.fig)
-        fig, axes = plt.subplots(1, 6, figsize=(20, 3.6))
-        fig.subplots_adjust(left=0.01, right=0.99, bottom=0.2, top=0.8, wspace=0.25)
+        fig, axes = plt.subplots(1, 6, figsize=self.SIZE)
+        fig.subplots_adjust(left=0.02, right=0.975, bottom=0.11, top=0.86, wspace=0.3)
         blank = np.zeros(rgb_shape, dtype=np.uint8)
         self.rgb_im = axes[0].imshow(blank)
         self.seg_im = axes[1].imshow(blank)
         axes[1].set_title("segmentation", fontsize=9)
         legend = [Rectangle((0, 0), 1, 1, fc=LABEL_COLORS[int(lab)] / 255, label=lab.name.lower().replace("_", " "))
                   for lab in Label]
-        axes[1].legend(handles=legend, loc="upper center", bbox_to_anchor=(0.5, -0.02), ncol=4, fontsize=6,
-                       frameon=False)
+        axes[1].legend(handles=legend, loc="upper center", bbox_to_anchor=(0.5, -0.01), ncol=4, fontsize=6,
+                       frameon=False, handlelength=1.0, columnspacing=0.8, borderaxespad=0.0)
         self.map_ims, self.mappables = [], []
-        h, w = grid_shape[0] * self.CELL_PX, grid_shape[1] * self.CELL_PX
+        gh, gw = grid_shape[:2]
         for ax, (title, cmap, vmin, vmax) in zip(axes[2:], self.MAPS, strict=True):
             mappable = plt.cm.ScalarMappable(matplotlib.colors.Normalize(vmin, vmax), plt.get_cmap(cmap))
             bar = fig.colorbar(mappable, ax=ax, fraction=0.046, pad=0.02)
             bar.ax.tick_params(labelsize=6)
             ax.set_title(title, fontsize=9)
-            self.map_ims.append(ax.imshow(np.zeros((h, w, 3), dtype=np.uint8), interpolation="nearest"))
+            # one image pixel per cell, stretched to the image's shape (cells are square in the image)
+            self.map_ims.append(ax.imshow(np.zeros((gh, gw, 3), dtype=np.uint8), interpolation="nearest",
+                                          aspect=(rgb_shape[0] / gh) / (rgb_shape[1] / gw)))
             self.mappables.append(mappable)
         for ax in axes:
             ax.set_xticks([])
             ax.set_yticks([])
-        self.rgb_ax = axes[0]
-        self.title = fig.suptitle("", fontsize=11)
+        for ax in axes[2:]:
+            ax.set_yticks([0, gh - 1], ["far", "near"], fontsize=7, rotation=90, va="center")
+            ax.tick_params(axis="y", length=0, pad=2)
+        self.rgb_ax, self.map_axes = axes[0], list(axes[2:])
+        self.title = fig.suptitle("", fontsize=11, y=0.99)
         self.fig, self.shape = fig, (rgb_shape, grid_shape)
 
     def render(self, rgb: np.ndarray | None, seg_rgb: np.ndarray, result: CostMapResult, path: str | Path,
@@ -145,22 +152,12 @@ class CostmapPanels:
         ahead = result.terrain_ahead.name.lower() if result.terrain_ahead is not None else "none"
         self.title.set_text(f"{title}    ξ = {result.xi:.2f}    g* = {result.gait.value}    terrain ahead: {ahead}")
         with atomic_path(path) as tmp:
-            self.fig.savefig(tmp, dpi=80, format="png")
+            self.fig.savefig(tmp, dpi=self.DPI, format="png")
 
-    def _cells(self, data: np.ndarray, mappable: plt.cm.ScalarMappable) -> np.ndarray:
-        """The map as coloured blocks with each cell's value written in white (what 48 text artists drew)."""
-        import cv2
-
-        rgb = (mappable.to_rgba(np.nan_to_num(data), bytes=True)[..., :3]).astype(np.uint8)
-        big = np.ascontiguousarray(np.repeat(np.repeat(rgb, self.CELL_PX, 0), self.CELL_PX, 1))
-        if data.size <= 400:
-            for (i, j), v in np.ndenumerate(data):
-                text = f"{v:.0f}"
-                x = j * self.CELL_PX + self.CELL_PX // 2 - 4 * len(text)
-                at = (x, i * self.CELL_PX + self.CELL_PX // 2 + 4)
-                cv2.putText(big, text, at, cv2.FONT_HERSHEY_SIMPLEX, 0.32, (0, 0, 0), 2, cv2.LINE_AA)  # outline
-                cv2.putText(big, text, at, cv2.FONT_HERSHEY_SIMPLEX, 0.32, (255, 255, 255), 1, cv2.LINE_AA)
-        return big
+    @staticmethod
+    def _cells(data: np.ndarray, mappable: plt.cm.ScalarMappable) -> np.ndarray:
+        """The map in its colour map's colours, one pixel per cell."""
+        return np.ascontiguousarray(mappable.to_rgba(np.nan_to_num(data), bytes=True)[..., :3]).astype(np.uint8)
 
     def close(self) -> None:
         if self.fig is not None:
@@ -206,6 +203,16 @@ def _material_color(material: str, colors: dict[str, tuple[int, int, int]] | Non
     return tuple(float(c) / 255 for c in rgb)  # type: ignore[return-value]
 
 
+def marker_points(ax: plt.Axes, diameter_m: float, lo: float = 2.0, hi: float = 12.0) -> float:
+    """The size in points (a marker's ``ms``) of ``diameter_m`` metres drawn on ``ax`` at its present limits and
+    size (an equal-aspect axes: the tighter of its two scales), kept within [lo, hi] so a marker stays visible."""
+    bbox = ax.get_window_extent()
+    x0, x1 = ax.get_xlim()
+    y0, y1 = ax.get_ylim()
+    per_m = min(bbox.width / abs(x1 - x0), bbox.height / abs(y1 - y0)) * 72.0 / ax.figure.dpi
+    return float(min(hi, max(lo, diameter_m * per_m)))
+
+
 def _draw_ground(ax: plt.Axes, scenario: object, colors: dict | None = None, labels: bool = True) -> list:
     """Terrain patches coloured like their look, obstacles by kind, start and goal, top-down.
 
@@ -227,9 +234,11 @@ def _draw_ground(ax: plt.Axes, scenario: object, colors: dict | None = None, lab
             ax.text(px0 + 0.15, py1 - 0.15, p.name or p.material, ha="left", va="top", fontsize=7,
                     bbox={"boxstyle": "round,pad=0.15", "fc": "white", "ec": "none", "alpha": 0.7})
     kinds: dict[str, str] = {}
+    radii: dict[str, list[float]] = {}
     for o in scenario.obstacles:  # type: ignore[attr-defined]
         face, name = OBSTACLE_STYLE.get(o.kind, ("#303030", o.kind))
         kinds[o.kind] = face
+        radii.setdefault(o.kind, []).append(float(o.radius))
         ax.add_patch(Circle((o.x, o.y), o.radius, facecolor=face, edgecolor="black", lw=0.5, alpha=0.95))
     sx, sy, _ = scenario.start  # type: ignore[attr-defined]
     ax.plot([sx], [sy], "o", color="white", mec="black", ms=7, zorder=5)
@@ -244,7 +253,8 @@ def _draw_ground(ax: plt.Axes, scenario: object, colors: dict | None = None, lab
     for k, c in kinds.items():  # "bush" the obstacle beside "bush" the ground: one legend name each
         name = OBSTACLE_STYLE.get(k, ("", k))[1]
         name = f"{name} (obstacle)" if name in looks else name
-        handles.append(Line2D([], [], marker="o", ls="", mfc=c, mec="black", ms=8, label=name))
+        size = marker_points(ax, 2 * float(np.mean(radii[k])))  # the legend's marker as large as the drawn one
+        handles.append(Line2D([], [], marker="o", ls="", mfc=c, mec="black", ms=size, mew=0.5, label=name))
     handles.append(Line2D([], [], marker="o", ls="", mfc="white", mec="black", ms=7, label="start"))
     if goal is not None:
         handles.append(Line2D([], [], marker="*", ls="", mfc="gold", mec="black", ms=12, label="goal"))
