@@ -30,7 +30,7 @@ def logs(tmp_path_factory):
         for seed in (0, 1):
             for m in MATERIALS:
                 for g in (Gait.TROT, Gait.CRAWL, Gait.AMBLE):
-                    collect_proprio(sim, m, g, 6.0, root / f"seed{seed}", seed, columns=cfg.perception.features.signals)
+                    collect_proprio(sim, m, g, 8.0, root / f"seed{seed}", seed, columns=cfg.perception.features.signals)
     finally:
         sim.close()
     return root, cfg
@@ -39,7 +39,7 @@ def logs(tmp_path_factory):
 def test_logs_are_labelled_and_readable(logs):
     root, cfg = logs
     log = read_log(root / "seed0" / "sand_crawl_s0.csv", cfg.perception.features.signals, labelled=True)
-    assert 295 <= len(log.t) <= 305  # 6 s at 50 Hz
+    assert 395 <= len(log.t) <= 405  # 8 s at 50 Hz
     assert set(log.gait) == {"crawl"} and set(log.terrain) == {1}
 
 

@@ -203,7 +203,7 @@ def test_cost_scales_are_derived_reproducibly(cfg):
     m = EllipseModel.load(DEFAULT_ELLIPSES)
     s = CostScales.derive(m, cfg.perception)
     areas = np.array([m.min_area(t) for t in TERRAIN_TYPES])
-    typ = np.array([m.typical_s(t) for t in TERRAIN_TYPES])
+    typ = np.array([m.typical_feel(t) for t in TERRAIN_TYPES])  # issue 41 decision 3: weighted over gaits by 1/area
     assert s.gamma == pytest.approx(255.0 / areas.max())
     assert s.kappa == s.delta  # felt and typical cost in the cost units of eq. 5
     assert s.s_mod == pytest.approx((typ.min() + typ.max()) / 2)

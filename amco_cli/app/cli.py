@@ -21,7 +21,7 @@ from typer.core import TyperGroup
 from amco_cli.app.console import install_signal_handlers, names, progress_bar, shipped, tidy_help
 from amco_cli.core.config import Config, load_config
 from amco_cli.core.datatypes import GAIT_NAMES
-from amco_cli.core.errors import AmcoError, Terminated, UsageError, interrupt_exit_code
+from amco_cli.core.errors import AmcoError, DataError, Terminated, UsageError, interrupt_exit_code
 from amco_cli.core.plugins import plugin
 from amco_cli.core.resources import shipped_input
 
@@ -231,7 +231,14 @@ def collect_cmd(
     """Record labelled proprio logs (the format fit-ellipses reads) on single-terrain courses."""
     import dataclasses
 
-    from amco_cli.app.collect import check_seconds, check_speed, check_steer, collect_proprio, proprio_log_path
+    from amco_cli.app.collect import (
+        WalkEnded,
+        check_seconds,
+        check_speed,
+        check_steer,
+        collect_proprio,
+        proprio_log_path,
+    )
     from amco_cli.app.console import seed_list
     from amco_cli.core.datatypes import Gait
     from amco_cli.core.files import refuse_existing
@@ -254,6 +261,7 @@ def collect_cmd(
     if not force:  # every log is checked before the first walk, so nothing fails after an hour of walking
         refuse_existing([proprio_log_path(out, t, g, s) for t, g, s in jobs], "--force replaces it")
     sim = _backend(backend, cfg)
+    ended: list[str] = []
     try:
         with _progress() as prog:
             task = prog.add_task("collect", total=len(jobs) * seconds, item="")
@@ -267,11 +275,19 @@ def collect_cmd(
                 # nav: the planner's own speed cap of the gait, or --speed in its place
                 key = {Gait.CRAWL: "v_max_crawl", Gait.AMBLE: "v_max_amble"}.get(g, "v_max")
                 planner = DwaPlanner(dataclasses.replace(cfg.planner, **{key: v}))
-                path = collect_proprio(sim, t, g, seconds, out, s, v, report, cols, force=force, steer=steer,
-                                       planner=planner)
+                try:
+                    path = collect_proprio(sim, t, g, seconds, out, s, v, report, cols, force=force, steer=steer,
+                                           planner=planner)
+                except WalkEnded as exc:  # one walk's fall loses that log only; the others go on
+                    ended.append(str(exc))
+                    console.print(f"[yellow]no log:[/yellow] {exc}", markup=True)
+                    continue
                 console.print(f"wrote {path}")
     finally:
         sim.close()
+    if ended:
+        raise DataError(f"{len(ended)} of {len(jobs)} walks ended early and wrote no log: {'; '.join(ended[:3])}"
+                        + (" …" if len(ended) > 3 else ""))
 
 
 @app.command("collect-images")

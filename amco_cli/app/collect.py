@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 import csv
+import dataclasses
 import io
 import math
 from collections.abc import Callable
@@ -22,7 +23,7 @@ from amco_cli.planning.planner import DwaPlanner, obstacle_points
 #: configs/default.yaml ``planner``), the same on every terrain, so that what the logs learn is the
 #: terrain and the gait at the speed navigation walks it (s and the hip ranges shift with speed).
 #: ``amco collect`` passes the configured speeds; these are the defaults.
-COLLECT_SPEED = {Gait.TROT: 0.6, Gait.AMBLE: 0.55, Gait.CRAWL: 0.2}
+COLLECT_SPEED = {Gait.TROT: 0.6, Gait.AMBLE: 0.55, Gait.CRAWL: 0.09}
 WARMUP_S = 6.0  # s walked before logging: the gait walking, not starting (docs/method.md "The reference's recipe", 5)
 
 LOG_COLUMNS = (
@@ -92,6 +93,10 @@ class NavSteer:
         return self.command
 
 
+class WalkEnded(DataError):
+    """A collection walk that ended before its time (the robot fell or stuck): no log is written for it."""
+
+
 def check_steer(steer: str) -> None:
     """``--steer``: one of :data:`STEERS`."""
     if steer not in STEERS:
@@ -109,26 +114,31 @@ def collect_proprio(
     progress: Progress | None = None,
     columns: list[str] | None = None,
     force: bool = False,
-    steer: str = "weave",
+    steer: str = "nav",
     planner: DwaPlanner | None = None,
 ) -> Path:
     """Walk one terrain with one gait and write a labelled proprio log (CSV), never over an existing one.
 
     ``columns``: only these signals (e.g. the feature signals), for small logs; default every one.
-    ``steer``: ``nav`` (``planner`` drives toward a goal straight ahead, as navigation walks; ``amco collect``'s
-    default) or ``weave`` (the heading hold on a gentle weave at 80–100 % of ``speed``).
+    ``steer``: ``nav`` (``planner`` drives toward a goal straight ahead, as navigation walks; the default
+    planner is the default config's with this gait's speed cap set to ``speed``) or ``weave`` (the heading hold on a
+    gentle weave at 80–100 % of ``speed``, the recipe before issue 41).
     """
     check_seconds(seconds)
     check_speed(speed)
     check_steer(steer)
-    if steer == "nav" and planner is None:
-        raise UsageError("steer 'nav' needs the planner that drives the walk")
     if not isinstance(backend, GroundTruth):
         raise UsageError("data collection needs a simulator backend (one with truth())")
     path = proprio_log_path(out_dir, terrain, gait, seed)
     if not force:
         refuse_existing([path])
     v = COLLECT_SPEED[gait] if speed is None else speed
+    if steer == "nav" and planner is None:
+        from amco_cli.core.config import load_config  # the default config's planner, the gait capped at v
+
+        pc = load_config().planner
+        key = {Gait.CRAWL: "v_max_crawl", Gait.AMBLE: "v_max_amble"}.get(gait, "v_max")
+        planner = DwaPlanner(dataclasses.replace(pc, **{key: v}))
     obs = backend.reset(f"terrain:{terrain}", seed)  # type: ignore[attr-defined]
     t0 = obs.t
     buf = io.StringIO()
@@ -152,8 +162,9 @@ def collect_proprio(
         obs = backend.step(command)  # type: ignore[attr-defined]
         truth = backend.truth()  # type: ignore[attr-defined]
         if truth.failure:
-            raise DataError(
-                f"collection on {terrain} with {gait.value} ended: the robot {truth.failure} at t={obs.t:.1f} s"
+            raise WalkEnded(
+                f"collection on {terrain} with {gait.value} (seed {seed}) ended: the robot {truth.failure} at "
+                f"t={obs.t:.1f} s"
             )
         if obs.t - t0 >= WARMUP_S:
             w.writerow([*observation_row(obs, columns), terrain, gait.value])
