@@ -141,7 +141,7 @@ def test_a_declared_tie_is_reported_and_not_a_failure_but_a_third_gait_is():
     st = Stability(pool, folds, ties)
     assert st.passed and "tie on granular" in st.verdict()
     assert st.rows()[1][1] == "tie trot/amble" and st.rows()[1][2] == "amble 1, trot 1"
-    third = copy.deepcopy(folds) + [_reading("c", 10.0, 30.0, {Gait.TROT: 1.0, Gait.AMBLE: 1.1, Gait.CRAWL: 0.9})]
+    third = [*copy.deepcopy(folds), _reading("c", 10.0, 30.0, {Gait.TROT: 1.0, Gait.AMBLE: 1.1, Gait.CRAWL: 0.9})]
     st3 = Stability(pool, third, ties)
     assert not st3.passed and any("g* on granular" in f for f in st3.failures())
     # no tie at 20 % apart: the same swap is a failure

@@ -229,20 +229,19 @@ def collect_cmd(
     set_: SetOpt = None,
 ) -> None:
     """Record labelled proprio logs (the format fit-ellipses reads) on single-terrain courses."""
-    import dataclasses
-
     from amco_cli.app.collect import (
         WalkEnded,
         check_seconds,
         check_speed,
         check_steer,
         collect_proprio,
+        nav_planner,
         proprio_log_path,
     )
     from amco_cli.app.console import seed_list
     from amco_cli.core.datatypes import Gait
     from amco_cli.core.files import refuse_existing
-    from amco_cli.planning.planner import DwaPlanner, navigation_speed
+    from amco_cli.planning.planner import navigation_speed
 
     check_seconds(seconds)  # before any walk: NaN would log nothing and still exit 0
     check_steer(steer)
@@ -272,12 +271,9 @@ def collect_cmd(
 
                 cols = cfg.perception.features.signals if features_only else None
                 v = speed if speed is not None else navigation_speed(cfg.planner, g)
-                # nav: the planner's own speed cap of the gait, or --speed in its place
-                key = {Gait.CRAWL: "v_max_crawl", Gait.AMBLE: "v_max_amble"}.get(g, "v_max")
-                planner = DwaPlanner(dataclasses.replace(cfg.planner, **{key: v}))
                 try:
                     path = collect_proprio(sim, t, g, seconds, out, s, v, report, cols, force=force, steer=steer,
-                                           planner=planner)
+                                           planner=nav_planner(cfg.planner, g, v))
                 except WalkEnded as exc:  # one walk's fall loses that log only; the others go on
                     ended.append(str(exc))
                     console.print(f"[yellow]no log:[/yellow] {exc}", markup=True)
@@ -495,19 +491,8 @@ def navigate_cmd(
     with live:
         run = navigate(cfg, backend, scenario, out=out, frames=frames, record=record, on_step=status,
                        time_limit_s=time_limit)
-    r, m = run.result, run.result.metrics
-    from amco_cli.runtime.records import outcome_of
-
-    words, code = outcome_of(r.success, r.failure, r.stopped)
-    colour = "green" if r.success else "yellow" if code == 0 else "red"  # yellow: stopped as asked
-    console.print(
-        f"{cfg.method.name} on {scenario or backend}: [{colour}]{words}[/{colour}] in {m['duration_s']:.1f} s "
-        f"(path {m['path_length_m']:.2f} m, normalized {m['normalized_trajectory_length']:.2f}, "
-        f"{m['final_distance_m']:.2f} m from the goal; wall {r.wall_s:.1f} s)"
-    )
-    console.print(f"wrote {run.run_dir}")
-    if r.freeze is not None:
-        console.print(_freeze_line(r.freeze, run.run_dir), highlight=False)
+    r = run.result
+    code = _print_outcome(cfg.method.name, scenario or backend, run)
     if isinstance(r.exception, KeyboardInterrupt):  # typer would turn it into a bare "Aborted!"
         err_console.print("amco: interrupted: the robot was stopped and the outputs written")
         raise typer.Exit(interrupt_exit_code(r.exception))
@@ -515,6 +500,24 @@ def navigate_cmd(
         raise r.exception
     if code:
         raise typer.Exit(code)
+
+
+def _print_outcome(method: str, where: str, run) -> int:
+    """The episode's one-line outcome, where it was written, and a freeze's explanation file; its exit code."""
+    from amco_cli.runtime.records import outcome_of
+
+    r, m = run.result, run.result.metrics
+    words, code = outcome_of(r.success, r.failure, r.stopped)
+    colour = "green" if r.success else "yellow" if code == 0 else "red"  # yellow: stopped as asked
+    console.print(
+        f"{method} on {where}: [{colour}]{words}[/{colour}] in {m['duration_s']:.1f} s "
+        f"(path {m['path_length_m']:.2f} m, normalized {m['normalized_trajectory_length']:.2f}, "
+        f"{m['final_distance_m']:.2f} m from the goal; wall {r.wall_s:.1f} s)"
+    )
+    console.print(f"wrote {run.run_dir}")
+    if r.freeze is not None:
+        console.print(_freeze_line(r.freeze, run.run_dir), highlight=False)
+    return code
 
 
 def _freeze_line(view: dict, run_dir: Path) -> str:

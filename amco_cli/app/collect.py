@@ -13,6 +13,7 @@ from pathlib import Path
 import numpy as np
 
 from amco_cli.core.backend import GroundTruth
+from amco_cli.core.config_schema import PlannerConfig
 from amco_cli.core.datatypes import JOINT_NAMES, LEGS, Command, Gait, Observation
 from amco_cli.core.errors import DataError, UsageError
 from amco_cli.core.files import commit_stage, discard_stage, new_stage, refuse_existing, write_png, write_text
@@ -97,6 +98,13 @@ class WalkEnded(DataError):
     """A collection walk that ended before its time (the robot fell or stuck): no log is written for it."""
 
 
+def nav_planner(cfg: PlannerConfig, gait: Gait, speed: float) -> DwaPlanner:
+    """The DWA that drives a ``nav`` collection walk: ``cfg`` with ``gait``'s speed cap set to ``speed`` (its
+    navigation speed, or ``--speed`` in its place)."""
+    key = {Gait.CRAWL: "v_max_crawl", Gait.AMBLE: "v_max_amble"}.get(gait, "v_max")
+    return DwaPlanner(dataclasses.replace(cfg, **{key: speed}))
+
+
 def check_steer(steer: str) -> None:
     """``--steer``: one of :data:`STEERS`."""
     if steer not in STEERS:
@@ -136,9 +144,7 @@ def collect_proprio(
     if steer == "nav" and planner is None:
         from amco_cli.core.config import load_config  # the default config's planner, the gait capped at v
 
-        pc = load_config().planner
-        key = {Gait.CRAWL: "v_max_crawl", Gait.AMBLE: "v_max_amble"}.get(gait, "v_max")
-        planner = DwaPlanner(dataclasses.replace(pc, **{key: v}))
+        planner = nav_planner(load_config().planner, gait, v)
     obs = backend.reset(f"terrain:{terrain}", seed)  # type: ignore[attr-defined]
     t0 = obs.t
     buf = io.StringIO()
