@@ -64,7 +64,9 @@ def test_a_one_course_hunt_lists_what_did_not_reach_the_goal(tmp_path):
         ("random-0-000", "inbuilt", 0, "timeout")]
     md = (tmp_path / "h" / "hunt.md").read_text()
     assert md.startswith("# Freeze hunt: 1 episodes; 0 frozen, 0 stuck, 1 timeout")
-    assert (tmp_path / "h" / "courses" / "random-0-000.yaml").is_file()
+    course = tmp_path / "h" / "eval" / "scenarios" / "random-0-000.yaml"  # written by the eval (--random 1 --seed 0)
+    assert yaml.safe_load(course.read_text()) == random_course(0, 0)
     assert (tmp_path / "h" / "hunt.csv").read_text().splitlines()[0] == ",".join(tool.COLUMNS)
     again = tool.hunt(tmp_path / "h", 1, 0, ["inbuilt"], time_limit_s=2.0, executor="inline")  # resumed: nothing new
     assert again == rows
+    assert len((tmp_path / "h" / "eval" / "episodes.jsonl").read_text().splitlines()) == 1

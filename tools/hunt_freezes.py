@@ -4,10 +4,13 @@ froze, got stuck or ran out of time listed with its course, seed and the planner
     python tools/hunt_freezes.py --courses 100 --seed 0 [--methods amco,amco-no-history,ganav] [--trials 1]
                                  [--time-limit 60] [--executor process] [--workers N] [--out DIR]
 
-Course k of seed S is ``backends/amco_pybullet/random_courses.py``'s ``random_course(S, k)``, written to
-``OUT/courses/random-S-k.yaml`` (rerun one with ``amco navigate --scenario OUT/courses/random-S-k.yaml``). The
-episodes run as an eval in ``OUT/eval`` (episodes.jsonl, results.csv, report.md; ``freezes/`` holds each freeze's
-explanation), resumable: a second call with the same arguments runs only what is missing. ``OUT/hunt.md`` and
+The courses and the episodes are an eval of generated courses, as ``amco eval scenarios --random COURSES --seed
+SEED --set episode.time_limit_s=TIME_LIMIT`` runs it (evaluate.run_eval): course k of seed S is
+``backends/amco_pybullet/random_courses.py``'s ``random_course(S, k)``, written by the eval to
+``OUT/eval/scenarios/random-S-k.yaml`` (rerun one with ``amco navigate --scenario OUT/eval/scenarios/random-S-k.yaml``);
+the episodes run in ``OUT/eval`` (episodes.jsonl, results.csv, report.md; ``freezes/`` holds each freeze's
+explanation), resumable: a second call with the same arguments runs only what is missing and draws no course again
+(another --courses, --seed or --time-limit is refused; --methods and --trials may change). ``OUT/hunt.md`` and
 ``OUT/hunt.csv`` list every frozen, stuck and timed-out episode. The full hunt (≥ 100 courses × 3 methods) takes
 hours of CPU: run it on a machine of its own.
 """
@@ -20,10 +23,9 @@ import io
 from pathlib import Path
 from typing import Any
 
-from amco_pybullet.random_courses import write_courses
-
 from amco_cli.core.files import write_text
-from amco_cli.evaluation.evaluate import EPISODES, make_plan, read_episodes, run_eval
+from amco_cli.evaluation.evaluate import EPISODES, PLAN, check_plan, make_plan, read_episodes, run_eval
+from amco_cli.evaluation.plan import random_spec
 from amco_cli.evaluation.records import latest_records
 
 #: The methods the hunt drives by default (issue 42): AMCO, AMCO without history, GA-Nav.
@@ -60,13 +62,14 @@ def tables(rows: list[dict[str, Any]], episodes: int) -> tuple[str, str]:
 
 def hunt(out: str | Path, courses: int, seed: int, methods: list[str], trials: int = 1, time_limit_s: float = 60.0,
          executor: str = "process", workers: int | None = None, overrides: list[str] | None = None) -> list[dict]:
-    """Write the courses into ``out/courses``, run (or resume) the eval over them in ``out/eval``, write hunt.csv and
-    hunt.md into ``out``; the rows."""
+    """Run (or resume) the eval of ``courses`` generated courses of ``seed`` in ``out/eval`` (each episode limited
+    to ``time_limit_s`` simulated seconds), then write hunt.csv and hunt.md into ``out``; the rows."""
     out = Path(out)
-    paths = write_courses(out / "courses", courses, seed, time_limit_s=time_limit_s)  # the same bytes every call
-    plan = make_plan(methods, [str(p) for p in paths], trials, overrides=overrides)
     where = out / "eval"
-    resume = (where / EPISODES).is_file()
+    limit = [f"episode.time_limit_s={time_limit_s:g}", *(overrides or [])]
+    plan = make_plan(methods, None, trials, overrides=limit, random=random_spec(courses, seed))
+    check_plan(plan)
+    resume = (where / PLAN).is_file()  # the eval's own courses are read back, never drawn again
     run_eval(plan, **({"resume": where} if resume else {"out": where}), executor=executor, workers=workers,
              figures=False)
     records = read_episodes(where / EPISODES)

@@ -599,7 +599,8 @@ def _scenario_tables(rows) -> None:
     from amco_cli.evaluation.stats import failures_text, fmt_stat, fmt_success, label
 
     for sc in dict.fromkeys(r.scenario for r in rows):
-        table = Table(title=f"{sc} (success over all trials; costs over successful trials, mean ± 95 % CI)")
+        shown = Path(sc).stem if sc.endswith((".yaml", ".yml")) else sc
+        table = Table(title=f"{shown} (success over all trials; costs over successful trials, mean ± 95 % CI)")
         for col in ("method", "success", "norm. traj. length", "IMU energy density", "vibration cost", "failures"):
             table.add_column(col, justify="left" if col in ("method", "failures") else "right")
         for r in (r for r in rows if r.scenario == sc):
@@ -628,22 +629,32 @@ def eval_scenarios_cmd(
     ] = None,
     config: ConfigOpt = None,
     set_: SetOpt = None,
+    random_n: Annotated[
+        int | None, typer.Option("--random", help="Run on N generated courses (written to OUT/scenarios/); "
+                                 "not with --scenarios.")
+    ] = None,
+    seed: Annotated[int | None, typer.Option("--seed", help="Seed of the --random courses (default 0).")] = None,
 ) -> None:
     """Compare the methods over scenarios × trials in simulation (paper Table II, Fig. 6)."""
     from amco_cli.evaluation.evaluate import EvalInterrupted, check_plan, make_plan, resume_plan, run_eval
+    from amco_cli.evaluation.plan import random_spec
 
     _check_eval_options(resume, out, workers, address, executor)
+    if seed is not None and random_n is None:
+        raise UsageError(f"--seed {seed} is the seed of the generated courses: use it with --random N")
+    drawn = random_spec(random_n, seed or 0) if random_n is not None else None
     if resume is not None:
         if set_ or config is not None or quick:
             raise UsageError("--resume: the configuration of an eval is fixed when it starts "
                              "(no --set, --config or --quick); start a new eval to change it")
-        plan = resume_plan(resume, methods, scenarios, trials)
+        plan = resume_plan(resume, methods, scenarios, trials, random=drawn)
     else:
         plan = make_plan(methods, scenarios, trials, quick=quick, overrides=list(set_ or []),
-                         config_files=[config] if config else [])
+                         config_files=[config] if config else [], random=drawn)
     check_plan(plan)
     prog = _progress()
-    shown = EvalProgress(prog, len(plan.episodes()))
+    shown = EvalProgress(prog, len(plan.episodes()) or None,
+                         name=lambda s: Path(s).stem if s.endswith((".yaml", ".yml")) else s)
     try:
         run = run_eval(plan, out=out, resume=resume, executor=executor, workers=workers, address=address,
                        progress=shown.report, running=shown.running)
@@ -653,7 +664,7 @@ def eval_scenarios_cmd(
     finally:
         prog.stop()
     _scenario_tables(run.rows)
-    _eval_summary(run, "report.md, results.csv, episodes.jsonl, figures/")
+    _eval_summary(run, "report.md, results.csv, episodes.jsonl, figures/" + (", scenarios/" if run.plan.random else ""))
 
 
 def _sweep_table(run) -> None:

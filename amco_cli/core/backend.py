@@ -174,6 +174,9 @@ class BackendPlugin:
     ``load_backend``'s gate clips every command to (the one place the numbers are written).
     ``default_scenario`` is what ``amco navigate`` resets it to when neither ``--scenario`` nor
     ``scenario.name`` names one (None: the backend's own default, "whatever the robot is doing").
+    ``random_scenario(seed, index)`` draws course ``index`` of ``seed`` as a scenario mapping (what a scenario YAML
+    holds, with its ``name``), the same on every machine: ``amco eval scenarios --random N --seed S`` runs on
+    courses 0 … N−1 of S (None: the backend draws none).
     """
 
     name: str
@@ -188,6 +191,7 @@ class BackendPlugin:
     commands: Mapping[str, Callable[..., Any]] = field(default_factory=dict)
     limits: MotionLimits | None = None
     default_scenario: str | None = None
+    random_scenario: Callable[[int, int], dict[str, Any]] | None = None
 
 
 @runtime_checkable

@@ -14,6 +14,10 @@ Nothing finished is ever lost: every record is flushed and fsynced as it arrives
 the (method, scenario, seed) triples already recorded without an error (and refuses to go on when the
 configuration, a method's preset or a scenario resolves differently from when the eval started), and ``results.csv``,
 ``report.md`` and ``figures/`` are regenerated from ``episodes.jsonl`` at the end (amco_cli.evaluation.report).
+
+A plan of generated courses (``plan.random``, ``--random N --seed S``) has its courses drawn and checked before
+anything is created, then written into the new directory's ``scenarios/`` before ``eval.yaml``
+(amco_cli.evaluation.random_eval); a resume reads them back and draws nothing.
 """
 
 from __future__ import annotations
@@ -42,8 +46,10 @@ from amco_cli.evaluation.plan import (
     check_resume,
     make_plan,
     plan_inputs,
+    random_resumed,
     resume_plan,
 )
+from amco_cli.evaluation.random_eval import draw_courses, write_courses
 from amco_cli.evaluation.records import (
     EPISODES,
     EpisodeLog,
@@ -131,12 +137,20 @@ def _run_eval(
     check_executor(options.get("executor", "process"))  # before anything is created: a failed start leaves no dir
     if resume is not None:
         out_dir = Path(resume)
+        if plan.random is not None and not plan.scenarios:  # a plan of make_plan(random=...): the eval's own courses
+            plan.scenarios = random_resumed(out_dir, _read_plan(out_dir)[0], plan.random)
         inputs, runs = _open_resumed(plan, out_dir, held)
     else:
         base = load_config(plan.config_files, plan.overrides)
-        inputs = plan_inputs(plan, base)  # what a resume must find unchanged (before anything is created)
-        out_dir = make_run_dir(base.run.root, "eval", base.run.name or "scenarios", out)  # locked for this run
+        docs = draw_courses(plan.random) if plan.random is not None else None  # checked before anything is created
+        if docs is None:
+            inputs = plan_inputs(plan, base)  # what a resume must find unchanged (before anything is created)
+        name = base.run.name or (f"random-{plan.random['seed']}" if plan.random is not None else "scenarios")
+        out_dir = make_run_dir(base.run.root, "eval", name, out)  # locked for this run
         held.append(out_dir)
+        if plan.random is not None and docs is not None:  # written before eval.yaml: a resume finds them all
+            plan.scenarios = write_courses(out_dir, plan.random, docs)
+            inputs = plan_inputs(plan, base)
         write_text(out_dir / "config.yaml", base.to_yaml())
         runs = []
     return run_eval_in(plan, out_dir, inputs, runs, **options)
@@ -206,6 +220,8 @@ def run_eval_in(
     from amco_cli.evaluation import report
 
     check_executor(executor)
+    if plan.random is not None and not plan.scenarios:
+        raise UsageError(f"{out_dir}: an eval of generated courses whose courses are not written (run_eval does)")
     records = read_episodes(out_dir / EPISODES)
     done = done_keys(records)
     todo = [s for s in plan.episodes() if s.key not in done]

@@ -1,5 +1,9 @@
 """An eval's plan: methods × scenarios × seeds (trial i on seed i for every method), eval.yaml, resume.
 
+An eval of generated courses (``--random N --seed S``) records ``random: {n, seed}`` in its plan; its scenarios are
+the course files it wrote into its own ``scenarios/`` when it started (amco_cli.evaluation.random_eval), which a
+resume reads and never draws again (:func:`random_resumed`).
+
 An eval's inputs are fixed when it starts: config.yaml holds the configuration it resolved, and eval.yaml's
 ``inputs`` what each method's preset changes in it and a digest of each scenario. ``--resume`` refuses a
 plan whose configuration, method presets or scenarios resolve differently now (:func:`check_resume`), so
@@ -29,6 +33,12 @@ EVAL_BACKEND = "pybullet"
 
 
 PLAN = "eval.yaml"
+
+#: Where an eval of generated courses writes them (one YAML per course, named by its scenario name).
+COURSES = "scenarios"
+
+#: The most courses one ``--random`` eval draws.
+MAX_RANDOM = 10_000
 
 #: A sweep directory's own description (amco_cli.evaluation.sweep): base scenario, parameter paths and values.
 SWEEP = "sweep.yaml"
@@ -63,13 +73,18 @@ class EvalPlan:
     quick: bool = False
     track_every: int = 5
     confidence: float = 0.95
+    random: dict[str, int] | None = None  # --random N --seed S: {"n": N, "seed": S}; scenarios: the courses written
 
     def episodes(self) -> list[EpisodeSpec]:
         """Trial-major order: an eval stopped half-way has every method on the same seeds."""
         return [EpisodeSpec(m, s, seed) for seed in self.seeds for s in self.scenarios for m in self.methods]
 
     def to_dict(self) -> dict[str, Any]:
-        return asdict(self)
+        """The plan as eval.yaml holds it (``random`` only in an eval of generated courses)."""
+        data = asdict(self)
+        if self.random is None:
+            del data["random"]
+        return data
 
     @classmethod
     def from_dict(cls, data: dict[str, Any], where: str = "eval plan") -> EvalPlan:
@@ -94,7 +109,34 @@ class EvalPlan:
         if isinstance(conf, bool) or not isinstance(conf, int | float) or not 0 < conf < 1:
             raise DataError(f"{where}: plan.confidence: expected a number in (0, 1)")
         return cls(strings("methods"), strings("scenarios"), seeds, strings("overrides", False),
-                   strings("config_files", False), quick, every, float(conf))
+                   strings("config_files", False), quick, every, float(conf), _random_field(data, where))
+
+
+def _random_field(data: dict[str, Any], where: str) -> dict[str, int] | None:
+    """plan.random: absent (named scenarios) or ``{n: N >= 1, seed: S >= 0}``."""
+    value = data.get("random")
+    if value is None:
+        return None
+    if (not isinstance(value, dict) or set(value) != {"n", "seed"}
+            or not all(type(value[k]) is int for k in value) or value["n"] < 1 or value["seed"] < 0):
+        raise DataError(f"{where}: plan.random: expected a mapping of n (>= 1) and seed (>= 0)")
+    return {"n": value["n"], "seed": value["seed"]}
+
+
+def random_spec(n: int, seed: int = 0) -> dict[str, int]:
+    """``--random N --seed S`` as the plan records it, each checked (UsageError)."""
+    if n < 1:
+        raise UsageError(f"--random {n}: expected at least 1 course")
+    if n > MAX_RANDOM:
+        raise UsageError(f"--random {n}: at most {MAX_RANDOM} courses in one eval")
+    if seed < 0:
+        raise UsageError(f"--seed {seed}: expected an integer >= 0")
+    return {"n": int(n), "seed": int(seed)}
+
+
+def random_text(spec: dict[str, int]) -> str:
+    """``--random N --seed S``, as the command line gives it."""
+    return f"--random {spec['n']} --seed {spec['seed']}"
 
 
 def _split(values: str | list[str] | None) -> list[str] | None:
@@ -122,8 +164,14 @@ def make_plan(
     quick: bool = False,
     overrides: list[str] | None = None,
     config_files: list[str | Path] | None = None,
+    random: dict[str, int] | None = None,
 ) -> EvalPlan:
-    """The plan from the command line's choices and the ``eval`` section of the configuration."""
+    """The plan from the command line's choices and the ``eval`` section of the configuration. ``random``
+    (:func:`random_spec`): the scenarios are generated courses, drawn and written when the eval's directory is made
+    (evaluate.run_eval); the plan's scenarios stay empty until then, and ``scenarios`` may not be given."""
+    if random is not None and _split(scenarios):
+        raise UsageError(f"{random_text(random)} generates the eval's scenarios: give --scenarios or --random, "
+                         "not both")
     files = [str(Path(f).resolve()) for f in (config_files or [])]
     user = list(overrides or [])
     cfg = load_config(files, user)
@@ -146,7 +194,10 @@ def make_plan(
         quick=quick,
         track_every=ev.track_every,
         confidence=ev.confidence,
+        random=dict(random) if random is not None else None,
     )
+    if random is not None:
+        plan.scenarios = []
     for name, values in (("--methods", plan.methods), ("--scenarios", plan.scenarios)):
         if len(set(values)) != len(values):
             raise UsageError(f"{name}: a name is given twice ({', '.join(values)})")
@@ -187,9 +238,18 @@ def _write_plan(out: Path, plan: EvalPlan, runs: list[dict[str, Any]], inputs: d
 
 
 def resume_plan(out: str | Path, methods: str | list[str] | None = None, scenarios: str | list[str] | None = None,
-                trials: int | None = None) -> EvalPlan:
-    """The stored plan of an eval directory, with the methods, scenarios or trials given now replacing its own."""
+                trials: int | None = None, random: dict[str, int] | None = None) -> EvalPlan:
+    """The stored plan of an eval directory, with the methods, scenarios or trials given now replacing its own.
+    An eval of generated courses keeps its courses (``scenarios`` refused, ``random`` checked: :func:`random_resumed`);
+    ``random`` given to an eval of named scenarios is refused."""
     plan, _ = _read_plan(Path(out))
+    if plan.random is not None:
+        if _split(scenarios):
+            raise UsageError(f"--resume {out}: --scenarios: the eval runs the courses it generated "
+                             f"({random_text(plan.random)}); resume without --scenarios or start a new eval")
+        plan.scenarios = random_resumed(Path(out), plan, random)
+    elif random is not None:
+        random_resumed(Path(out), plan, random)  # refused: the eval runs named scenarios
     if _split(methods):
         plan.methods = _split(methods)  # type: ignore[assignment]
     if _split(scenarios):
@@ -200,6 +260,28 @@ def resume_plan(out: str | Path, methods: str | list[str] | None = None, scenari
         plan.seeds = list(range(trials))
     return plan
 
+
+
+def random_resumed(out: Path, stored: EvalPlan, random: dict[str, int] | None) -> list[str]:
+    """The course files of an eval of generated courses, to resume it: ``random`` (given now) must be the eval's
+    own, and its files must be where it wrote them (its records name them by absolute path). Nothing is drawn again:
+    a changed generator cannot change an eval that started (an edited file is refused by :func:`check_resume`)."""
+    fix = "start a new eval"
+    if stored.random is None:
+        given = random_text(random) if random is not None else "--random"
+        raise UsageError(f"--resume {out}: {given}: the eval runs named scenarios, not generated courses; "
+                         "resume without --random or start a new eval")
+    if random is not None and random != stored.random:
+        raise UsageError(f"--resume {out}: {random_text(random)} is not the eval's ({random_text(stored.random)}); "
+                         f"resume without it or {fix}")
+    here = [str((out / COURSES / Path(s).name).resolve()) for s in stored.scenarios]
+    if stored.scenarios != here:
+        raise UsageError(f"--resume {out}: the eval was started in {Path(stored.scenarios[0]).parent.parent} (its "
+                         f"records name its courses by path); resume it there or {fix}")
+    for s in here:
+        if not Path(s).is_file():
+            raise UsageError(f"--resume {out}: {COURSES}/{Path(s).name} is missing; restore it or {fix}")
+    return here
 
 
 # ---- what an eval started with, and what --resume refuses -----------------------------------------

@@ -156,6 +156,14 @@ def _cpu_line(rows: list[Row]) -> str | None:
             "an episode waited for a core, as on a shared or oversubscribed host)")
 
 
+def _courses_line(plan: EvalPlan) -> list[str]:
+    """report.md's line on an eval's generated courses (none for named scenarios)."""
+    if plan.random is None:
+        return []
+    return [f"- generated courses (`--random {plan.random['n']} --seed {plan.random['seed']}`): "
+            "`scenarios/<name>.yaml`, each rerunnable with `amco navigate --scenario scenarios/<name>.yaml`"]
+
+
 def render_report(rows: list[Row], plan: EvalPlan, runs: list[dict[str, Any]], figures: dict[str, str],
                   traits: dict[str, Traits], errors: list[dict[str, Any]], time_limit: str,
                   mechanisms: list[str] | None = None, coverage_line: str | None = None) -> str:
@@ -171,6 +179,7 @@ def render_report(rows: list[Row], plan: EvalPlan, runs: list[dict[str, Any]], f
     out += [
         f"- methods: {', '.join(plan.methods)}",
         f"- scenarios: {', '.join(Path(s).stem if s.endswith(('.yaml', '.yml')) else s for s in plan.scenarios)}",
+        *_courses_line(plan),
         f"- trials: {len(plan.seeds)} (trial i on seed i, the same seeds for every method: "
         f"{', '.join(map(str, plan.seeds[:12]))}{', …' if len(plan.seeds) > 12 else ''})",
         *([coverage_line] if coverage_line else []),

@@ -39,6 +39,13 @@ def describe_scenario(name: str) -> ScenarioInfo:
     return ScenarioInfo(sc.name, sc.goal, sc.time_limit_s, sc, look_colors(library), stuck_s=sc.stuck_s)
 
 
+def random_scenario(seed: int, index: int) -> dict:
+    """Course ``index`` of ``seed`` of the freeze hunt's generator (random_courses.py), as a scenario mapping."""
+    from .random_courses import random_course
+
+    return random_course(seed, index)
+
+
 PLUGIN = BackendPlugin(
     name="pybullet",
     create=create,  # type: ignore[arg-type]
@@ -49,4 +56,5 @@ PLUGIN = BackendPlugin(
     scenario=describe_scenario,
     limits=LIMITS,
     default_scenario="scenario1",  # the paper's scenario 1: what `amco navigate` runs without --scenario
+    random_scenario=random_scenario,  # amco eval scenarios --random N --seed S
 )
