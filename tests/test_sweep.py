@@ -240,3 +240,46 @@ def test_sweep_figure_is_on_a_log_axis_over_two_decades(monkeypatch, tmp_path, x
     line = figures.SweepLine("m", xs, [1.0] * len(xs), zeros, [500.0] * len(xs), zeros)
     figures.plot_sweep([line, line], tmp_path / "s.png", "p", "t")
     assert seen["scales"] == {scale}
+
+
+@pytest.mark.parametrize("at", ["scenario", "eval.yaml", "commit"])
+def test_a_sigterm_during_the_set_up_leaves_nothing_resume_cannot_read(tmp_path, tiny, episodes, monkeypatch, at):
+    """SIGTERM while a sweep's scenarios are written (issue 45: 565 scenario files, no sweep.yaml, and --resume
+    said "not a sweep directory"): the set-up is staged and committed as one, so nothing is left, not even a
+    hidden stage; the lock is released; a new sweep on the same --out then runs."""
+    from amco_cli.core.errors import Terminated
+    from amco_cli.evaluation import plan as plan_mod
+    from amco_cli.evaluation import sweep as sweep_mod
+    from amco_cli.evaluation import sweep_spec
+
+    real_write, real_plan, real_commit = sweep_spec.write_text, plan_mod._write_plan, sweep_mod.commit_stage
+    written: list[str] = []
+
+    def write_text(path, text):
+        written.append(Path(path).name)
+        if at == "scenario" and len(written) == 3:
+            raise Terminated(15)
+        real_write(path, text)
+
+    def write_plan(*args, **kwargs):
+        if at == "eval.yaml":
+            raise Terminated(15)
+        real_plan(*args, **kwargs)
+
+    def commit_stage(*args, **kwargs):
+        if at == "commit":
+            raise Terminated(15)
+        real_commit(*args, **kwargs)
+
+    monkeypatch.setattr(sweep_spec, "write_text", write_text)
+    monkeypatch.setattr(sweep_mod, "_write_plan", write_plan)
+    monkeypatch.setattr(sweep_mod, "commit_stage", commit_stage)
+    out = tmp_path / "runs" / "s"
+    with pytest.raises(Terminated):
+        _sweep(tiny, out, values=",".join(str(100 + 10 * k) for k in range(20)))
+    assert episodes == [] and list((tmp_path / "runs").iterdir()) == [] and out.resolve() not in files._LOCKS
+    monkeypatch.undo()
+    run = _sweep(tiny, out)  # the --out is free again
+    assert run.eval.ran == 8 and (out / "sweep.yaml").is_file() and not list(out.parent.glob(".*partial"))
+    episodes.clear()
+    assert run_sweep(resume=out, executor="inline", figures=False).eval.ran == 0 and episodes == []

@@ -362,14 +362,28 @@ def discard_stage(stage: Path, target: str | Path) -> None:
             target.rmdir()
 
 
-def commit_stage(stage: Path, target: str | Path) -> None:
-    """A run succeeded: its stage becomes ``target`` (which must be absent or the empty folder reserved)."""
+def commit_stage(stage: Path, target: str | Path, *, keep_lock: bool = False) -> None:
+    """A run succeeded: its stage becomes ``target`` (which must be absent or the empty folder reserved).
+
+    ``keep_lock``: the run goes on writing in ``target`` (an eval's set-up, committed before its episodes): the
+    stage's lock moves with it and is held, never released between the two."""
     target = Path(target)
     unlock_run_dir(target)
     if target.is_dir():
         target.rmdir()  # the empty run directory make_run_dir reserved; a non-empty one raises
-    unlock_run_dir(stage)  # its lock file goes; the finished run holds none
-    os.replace(stage, target)
+    if not keep_lock:
+        unlock_run_dir(stage)  # its lock file goes; the finished run holds none
+        os.replace(stage, target)
+        return
+    fd = _LOCKS.pop(stage.resolve(), None)
+    try:
+        os.replace(stage, target)
+    except BaseException:
+        if fd is not None:
+            _LOCKS[stage.resolve()] = fd
+        raise
+    if fd is not None:
+        _LOCKS[target.resolve()] = fd  # the same flocked file, now target's .amco.lock
 
 
 def list_images(folder: str | Path) -> list[Path]:

@@ -18,10 +18,27 @@ from typing import Any
 
 from amco_cli.core.config import load_config
 from amco_cli.core.errors import UsageError
-from amco_cli.core.files import lock_run_dir, make_run_dir, read_yaml, unlock_run_dir
+from amco_cli.core.files import (
+    commit_stage,
+    discard_stage,
+    lock_run_dir,
+    make_run_dir,
+    new_stage,
+    read_yaml,
+    unlock_run_dir,
+)
 from amco_cli.evaluation.evaluate import EvalRun, Progress, run_eval_in, start_eval_dir
 from amco_cli.evaluation.executors import check_executor
-from amco_cli.evaluation.plan import EvalPlan, _read_plan, _split, check_plan, check_resume, make_plan, resume_plan
+from amco_cli.evaluation.plan import (
+    EvalPlan,
+    _read_plan,
+    _split,
+    _write_plan,
+    check_plan,
+    check_resume,
+    make_plan,
+    resume_plan,
+)
 from amco_cli.evaluation.sweep_report import SweepRow, sweep_rows, write_sweep_outputs
 from amco_cli.evaluation.sweep_spec import (
     Sweep,
@@ -109,8 +126,22 @@ def _start(scenario: str, params: list[str], values: str | list[str], methods: s
     base = load_config(plan.config_files, plan.overrides)
     out_dir = make_run_dir(base.run.root, "eval", base.run.name or f"sweep-{sweep.stem}", out)  # locked
     held.append(out_dir)
-    plan.scenarios = write_scenarios(out_dir, sweep, docs)
-    return plan, out_dir, start_eval_dir(plan, out_dir, base), sweep
+    # The set-up (a thousand scenario files, sweep.yaml, config.yaml, eval.yaml) is staged beside the directory and
+    # committed as one: a SIGTERM part-way leaves no directory that --resume cannot read (issue 45: 565 scenario
+    # files and no sweep.yaml), and the lock is held from the reservation to the end.
+    stage = new_stage(out_dir)
+    try:
+        plan.scenarios = write_scenarios(stage, sweep, docs)  # digested where they are written …
+        inputs = start_eval_dir(plan, stage, base)
+        final = [str((out_dir / p.file).resolve()) for p in sweep.points]  # … recorded where they will be
+        inputs["scenarios"] = dict(zip(final, inputs["scenarios"].values(), strict=True))
+        plan.scenarios = final
+        _write_plan(stage, plan, [], inputs)
+        commit_stage(stage, out_dir, keep_lock=True)
+    except BaseException:
+        discard_stage(stage, out_dir)
+        raise
+    return plan, out_dir, inputs, sweep
 
 
 def _resume(out_dir: Path, scenario: str | None, params: list[str] | None, values: str | list[str] | None,
