@@ -297,6 +297,9 @@ def _check(cfg: Config) -> None:
     need(len(p.reliability.lambdas) == 4, "perception.reliability.lambdas", "4 weights λ1..λ4")
     need(len(p.features.signals) >= 2, "perception.features.signals", "at least 2 signals")
     need(len(p.features.stats) >= 1, "perception.features.stats", "at least 1 statistic")
+    for key, names in (("signals", p.features.signals), ("stats", p.features.stats)):  # a name twice is fitted twice
+        twice = next((n for i, n in enumerate(names) if n in names[:i]), None)
+        need(twice is None, f"perception.features.{key}", f"each name at most once ({_short(twice)} is given twice)")
     pl = cfg.planner
     need(0 < pl.v_max_crawl <= pl.v_max, "planner.v_max_crawl", "0 < v_max_crawl <= v_max")
     need(0 < pl.v_max_amble <= pl.v_max, "planner.v_max_amble", "0 < v_max_amble <= v_max")

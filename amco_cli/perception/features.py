@@ -160,6 +160,10 @@ def feature_names(signals: list[str], stats: list[str]) -> list[str]:
     return [f"{s}:{st}" for st in stats for s in signals]
 
 
+#: the statistics a window's feature vector may take of each signal
+STATS = ("mean", "std", "min", "max", "ptp")
+
+
 def window_stats(windows: np.ndarray, stats: list[str]) -> np.ndarray:
     """(..., C, L) windows → (..., len(stats)·C) features."""
     funcs = {
@@ -169,7 +173,8 @@ def window_stats(windows: np.ndarray, stats: list[str]) -> np.ndarray:
         "max": lambda w: w.max(axis=-1),
         "ptp": lambda w: np.ptp(w, axis=-1),
     }
-    return np.concatenate([funcs[s](windows) for s in stats], axis=-1)
+    with np.errstate(over="ignore", invalid="ignore"):  # a statistic past float64 is inf: its callers say so
+        return np.concatenate([funcs[s](windows) for s in stats], axis=-1)
 
 
 @dataclass

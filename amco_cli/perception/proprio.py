@@ -15,11 +15,11 @@ import numpy as np
 import yaml
 from sklearn.decomposition import PCA
 
-from amco_cli.core.datatypes import GAITS, Gait
-from amco_cli.core.errors import DataError
+from amco_cli.core.datatypes import GAITS, Gait, parse_signal
+from amco_cli.core.errors import DataError, short_repr
 from amco_cli.core.files import read_yaml, write_text
 from amco_cli.core.terrain import TERRAIN_TYPES, Label, parse_terrain
-from amco_cli.perception.features import Windows, cut_windows, feature_names, read_log
+from amco_cli.perception.features import STATS, Windows, cut_windows, feature_names, read_log
 
 FORMAT_VERSION = 2  # 2: per-gait references (s_mean against the gait's own stable mean)
 
@@ -90,12 +90,9 @@ class EllipseModel:
                 f"need at least 3 windows of the reference ({reference[0].name.lower()}, "
                 f"{reference[1].value}) to standardize against, found {int(ref_mask.sum())}"
             )
+        names = feature_names(signals, stats)
+        scale = _pooled_scale(x, names)
         ref_mean = x[ref_mask].mean(axis=0)
-        # Scale: each feature's spread over all windows (pooled), not over the reference alone. A
-        # feature that barely varies while trotting straight on concrete (a hip's mean angle) would
-        # otherwise turn any turn or speed change into hundreds of standard deviations.
-        scale = x.std(axis=0)
-        scale = np.where(scale > 0, scale, 1.0)
         z = (x - ref_mean) / scale
         pca = PCA(n_components=2, random_state=seed).fit(z)
         model = cls(
@@ -118,12 +115,24 @@ class EllipseModel:
                 if mask.sum() >= 3:
                     masks[(terrain, gait)] = mask
                     pts = p[mask]
+                    cov = np.cov(pts, rowvar=False)
+                    if not _positive_definite(cov):  # the loader would refuse it: say which features are why
+                        flat = [n for n, sd in zip(names, x[mask].std(axis=0), strict=True) if not sd > 0]
+                        why = f"; constant there: {_some(flat)}" if flat else ""
+                        raise DataError(
+                            f"the fitted data: the {int(mask.sum())} windows of ({terrain.name.lower()}, "
+                            f"{gait.value}) do not spread over the 2-D PCA plane, so their ellipse is degenerate"
+                            f"{why} (log more varied walking there, or drop those features)")
                     model.ellipses[(terrain, gait)] = Ellipse(
-                        mean=pts.mean(axis=0), cov=np.cov(pts, rowvar=False), n=int(mask.sum()), s_mean=math.nan
+                        mean=pts.mean(axis=0), cov=cov, n=int(mask.sum()), s_mean=math.nan
                     )
         for (terrain, gait), mask in masks.items():  # s of every pair from its gait's stable reference
             model.ellipses[(terrain, gait)].s_mean = float(model.s(x[mask], gait).mean())
         model.check_complete("the fitted data")
+        try:  # what is written must be what the loader reads: its own checks, on the very numbers saved
+            cls.from_dict(yaml.safe_load(yaml.safe_dump(model.to_dict(), sort_keys=False)))
+        except (KeyError, TypeError, ValueError, OverflowError) as exc:
+            raise DataError(f"the fitted data: the model would not load ({exc}); nothing written") from None
         return model
 
     def check_complete(self, where: str) -> None:
@@ -261,49 +270,121 @@ class EllipseModel:
                 "references); refit it with amco fit-ellipses"
             )
         try:
-            nf = len(data["signals"]) * len(data["stats"])
-            model = cls(
-                signals=[str(s) for s in data["signals"]],
-                stats=[str(s) for s in data["stats"]],
-                window_s=float(data["window_s"]),
-                hop_s=float(data["hop_s"]),
-                reference=(parse_terrain(data["reference"]["terrain"]), Gait.parse(data["reference"]["gait"])),
-                ref_mean=_vector(data["ref_mean"], nf, "ref_mean"),
-                scale=_vector(data["scale"], nf, "scale"),
-                components=np.array(data["components"], dtype=float).reshape(2, nf),
-                explained_variance_ratio=_vector(data["explained_variance_ratio"], 2, "explained_variance_ratio"),
-                confidence=float(data["confidence"]),
-                source=str(data.get("source", "")),
-                hip_reference=_hip_reference(data.get("hip_reference")),
-            )
-            if np.any(model.scale <= 0):
-                raise ValueError("scale must be positive")
-            if not 0.0 < model.confidence < 1.0:
-                raise ValueError("confidence must be in (0, 1)")
-            for name, v in (("window_s", model.window_s), ("hop_s", model.hop_s)):
-                if not (math.isfinite(v) and v > 0):  # 0, −3 or NaN would drop proprioception from every frame
-                    raise ValueError(f"{name} must be a positive number of seconds, got {v}")
-            if not np.all(np.isfinite(model.components)):
-                raise ValueError("components must be finite")
-            for i, e in enumerate(data["ellipses"]):
-                key = (parse_terrain(e["terrain"]), Gait.parse(e["gait"]))
-                cov = np.array(e["cov"], dtype=float).reshape(2, 2)
-                if not (np.all(np.isfinite(cov)) and np.allclose(cov, cov.T) and np.all(np.linalg.eigvalsh(cov) > 0)):
-                    raise ValueError(f"ellipses[{i}].cov must be a finite, symmetric, positive-definite 2×2 matrix")
-                if not math.isfinite(float(e["s_mean"])):
-                    raise ValueError(f"ellipses[{i}].s_mean must be finite")
-                model.ellipses[key] = Ellipse(
-                    mean=_vector(e["mean"], 2, f"ellipses[{i}].mean"),
-                    cov=cov,
-                    n=int(e["n"]),
-                    s_mean=float(e["s_mean"]),
-                )
+            model = cls.from_dict(data)
         except KeyError as exc:
-            raise DataError(f"{path}: missing field {exc.args[0]!r}") from None
-        except (TypeError, ValueError) as exc:
+            raise DataError(f"{path}: missing field {short_repr(exc.args[0], 40)}") from None
+        except (TypeError, ValueError, OverflowError) as exc:
             raise DataError(f"{path}: malformed ellipse model ({exc})") from None
         model.check_complete(str(path))
         return model
+
+    @classmethod
+    def from_dict(cls, data: dict) -> EllipseModel:
+        """The model of ``to_dict``'s numbers, every field checked: KeyError naming a missing one, ValueError or
+        TypeError one that is malformed (what ``load`` reports, and ``fit`` checks before anything is written)."""
+        if not isinstance(data, dict):
+            raise TypeError("expected a mapping")
+        for key in ("signals", "stats"):
+            names = data[key]
+            if not isinstance(names, list) or not names or not all(isinstance(n, str) for n in names):
+                raise ValueError(f"{key} must be a non-empty list of names")
+            twice = next((n for i, n in enumerate(names) if n in names[:i]), None)
+            if twice is not None:
+                raise ValueError(f"{key}: {short_repr(twice, 40)} is given twice")
+        for st in data["stats"]:
+            if st not in STATS:
+                raise ValueError(f"stats: unknown statistic {short_repr(st, 40)} (expected one of {', '.join(STATS)})")
+        for sig in data["signals"]:
+            parse_signal(sig)  # ValueError naming it
+        nf = len(data["signals"]) * len(data["stats"])
+        model = cls(
+            signals=[str(s) for s in data["signals"]],
+            stats=[str(s) for s in data["stats"]],
+            window_s=float(data["window_s"]),
+            hop_s=float(data["hop_s"]),
+            reference=(parse_terrain(data["reference"]["terrain"]), Gait.parse(data["reference"]["gait"])),
+            ref_mean=_vector(data["ref_mean"], nf, "ref_mean"),
+            scale=_vector(data["scale"], nf, "scale"),
+            components=np.array(data["components"], dtype=float).reshape(2, nf),
+            explained_variance_ratio=_vector(data["explained_variance_ratio"], 2, "explained_variance_ratio"),
+            confidence=float(data["confidence"]),
+            source=str(data.get("source", "")),
+            hip_reference=_hip_reference(data.get("hip_reference")),
+        )
+        if np.any(model.scale <= 0):
+            raise ValueError("scale must be positive")
+        if not 0.0 < model.confidence < 1.0:
+            raise ValueError("confidence must be in (0, 1)")
+        for name, v in (("window_s", model.window_s), ("hop_s", model.hop_s)):
+            if not (math.isfinite(v) and v > 0):  # 0, −3 or NaN would drop proprioception from every frame
+                raise ValueError(f"{name} must be a positive number of seconds, got {v}")
+        if not np.all(np.isfinite(model.components)):
+            raise ValueError("components must be finite")
+        if not isinstance(data["ellipses"], list):
+            raise ValueError("ellipses must be a list")
+        for i, e in enumerate(data["ellipses"]):
+            if not isinstance(e, dict):
+                raise ValueError(f"ellipses[{i}] must be a mapping")
+            missing = next((k for k in ("terrain", "gait", "mean", "cov", "n", "s_mean") if k not in e), None)
+            if missing is not None:
+                raise KeyError(f"ellipses[{i}].{missing}")
+            key = (parse_terrain(e["terrain"]), Gait.parse(e["gait"]))
+            if key in model.ellipses:
+                raise ValueError(f"ellipses[{i}]: a second entry for ({key[0].name.lower()}, {key[1].value})")
+            cov = np.array(e["cov"], dtype=float).reshape(2, 2)
+            if not _positive_definite(cov):
+                raise ValueError(f"ellipses[{i}].cov must be a finite, symmetric, positive-definite 2×2 matrix")
+            if not math.isfinite(float(e["s_mean"])):
+                raise ValueError(f"ellipses[{i}].s_mean must be finite")
+            model.ellipses[key] = Ellipse(
+                mean=_vector(e["mean"], 2, f"ellipses[{i}].mean"),
+                cov=cov,
+                n=int(e["n"]),
+                s_mean=float(e["s_mean"]),
+            )
+        return model
+
+
+#: |x| of a feature past which its squares overflow (its spread cannot be computed): 1e150² is near float64's end
+FEATURE_MAX = 1e150
+
+
+def _some(names: list[str], k: int = 3) -> str:
+    """The first ``k`` names, and how many more."""
+    return ", ".join(names[:k]) + (f" and {len(names) - k} more" if len(names) > k else "")
+
+
+def _pooled_scale(x: np.ndarray, names: list[str]) -> np.ndarray:
+    """Each feature's spread over all windows (pooled), not over the reference alone: a feature that barely varies
+    while trotting straight on concrete (a hip's mean angle) would otherwise turn any turn or speed change into
+    hundreds of standard deviations. A constant feature (no spread float64 resolves: none, or under 1e-12 of its
+    size) gets scale 1 and adds nothing; values too large to square, or fewer than 2 features that vary (the
+    ellipses are 2-D), are a DataError naming the features: the loader would refuse what the fit wrote."""
+    with np.errstate(all="ignore"):
+        if not np.all(np.isfinite(x)):
+            bad = [n for n, ok in zip(names, np.isfinite(x).all(axis=0), strict=True) if not ok]
+            raise DataError(f"the fitted data: feature {_some(bad)} is not finite in some window (the log's values are "
+                            f"too large to take its statistic; at most {FEATURE_MAX:g})")
+        size = np.abs(x).max(axis=0)
+        big = [n for n, v in zip(names, size, strict=True) if v > FEATURE_MAX]
+        if big:
+            raise DataError(f"the fitted data: feature {_some(big)} reaches {size.max():.3g}, too large to "
+                            f"standardize (at most {FEATURE_MAX:g}); check the log's units")
+        scale = x.std(axis=0)
+    varies = (scale > 0) & (scale > 1e-12 * size)
+    if varies.sum() < 2:
+        flat = [n for n, v in zip(names, varies, strict=True) if not v]
+        what = "no feature varies" if not varies.any() else \
+            f"only {names[int(np.flatnonzero(varies)[0])]} varies"
+        raise DataError(f"the fitted data: {what} over the windows (constant, or differences below float64's "
+                        f"resolution: {_some(flat)}); at least 2 must vary for the 2-D ellipses")
+    return np.where(varies, scale, 1.0)
+
+
+def _positive_definite(cov: np.ndarray) -> bool:
+    """Finite, symmetric and positive-definite: an ellipse the loader reads."""
+    with np.errstate(all="ignore"):
+        return bool(np.all(np.isfinite(cov)) and np.allclose(cov, cov.T) and np.all(np.linalg.eigvalsh(cov) > 0))
 
 
 def _hip_reference(data: object) -> dict | None:

@@ -1,0 +1,91 @@
+"""Hostile input, third sweep (issue 45): what a fit writes its own loader reads, one line for every hostile value
+(never a traceback), and nothing silently accepted. Each case failed on the code before it was fixed."""
+
+from __future__ import annotations
+
+import csv
+from pathlib import Path
+
+import pytest
+import yaml
+
+from amco_cli.core.config import load_config
+from amco_cli.core.errors import DataError, UsageError
+
+from .conftest import DEFAULT_ELLIPSES, SAMPLE_PROPRIO
+from .test_hostile_readers import cli_error, one_line
+
+SIGNALS = load_config().perception.features.signals
+
+
+def _logs(tmp_path: Path, how: str) -> Path:
+    """The sample proprio logs with every feature signal rewritten by ``how``."""
+    out = tmp_path / how
+    out.mkdir()
+    for f in sorted(SAMPLE_PROPRIO.glob("*.csv")):
+        rows = list(csv.reader(f.open()))
+        idx = [rows[0].index(s) for s in SIGNALS]
+        for r in rows[1:]:
+            for i in idx:
+                v = float(r[i])
+                r[i] = {"constant": "1.5", "tiny": repr(v * 1e-300), "denormal": repr(v * 1e-320),
+                        "huge": repr(v * 1e300),
+                        "group": "1.5" if f.name.startswith("sand_trot") else r[i]}[how]
+        with (out / f.name).open("w", newline="") as fh:
+            csv.writer(fh).writerows(rows)
+    return out
+
+
+# ---- fit-ellipses writes only what its loader reads ------------------------------------------------------------
+@pytest.mark.parametrize(("how", "needle"), [
+    ("constant", "no feature varies over the windows"),
+    ("tiny", "no feature varies over the windows (constant, or differences below float64's resolution"),
+    ("denormal", "no feature varies over the windows"),
+    ("group", "windows of (granular, trot) do not spread over the 2-D PCA plane"),
+    ("huge", "feature joint_position.fl.hx:std"),
+])
+def test_fit_ellipses_refuses_a_model_its_loader_would_refuse(tmp_path, how, needle):
+    """Issue 45: constant features (all, or within one pair), 1e-300 or denormal differences wrote model.yaml that
+    `costmaps --ellipses` then refused; 1e300 values were a scikit-learn traceback. Now one line naming the feature,
+    and nothing written."""
+    out = tmp_path / "m.yaml"
+    msg = cli_error("fit-ellipses", "--data", str(_logs(tmp_path, how)), "--out", str(out))
+    assert needle in msg and "joint_position.fl.hx:" in msg, msg
+    assert not out.exists() and not out.with_suffix(".png").exists() and not list(tmp_path.glob(".*partial"))
+
+
+@pytest.mark.parametrize("override", ["perception.features.signals=[battery_current,battery_current]",
+                                      "perception.features.stats=[mean,mean]"])
+def test_a_feature_named_twice_is_refused(override):
+    """Issue 45: fitted twice, silently."""
+    with pytest.raises(UsageError) as e:
+        load_config(None, [override])
+    key = override.split("=")[0]
+    one_line(e, f"config key '{key}'", "is given twice")
+
+
+# ---- the ellipse model's loader names the key ------------------------------------------------------------------
+def _model(tmp_path: Path, change) -> Path:
+    data = yaml.safe_load(DEFAULT_ELLIPSES.read_text())
+    change(data)
+    path = tmp_path / "m.yaml"
+    path.write_text(yaml.safe_dump(data, sort_keys=False))
+    return path
+
+
+@pytest.mark.parametrize(("change", "needle"), [
+    (lambda d: d["stats"].__setitem__(0, "median"), "stats: unknown statistic 'median'"),
+    (lambda d: d["signals"].__setitem__(0, "no_such.signal"), "no_such"),
+    (lambda d: d["stats"].append(d["stats"][0]), "stats: 'mean' is given twice"),
+    (lambda d: d["ellipses"][0].pop("s_mean"), "missing field 'ellipses[0].s_mean'"),
+    (lambda d: d["ellipses"][0].__setitem__("n", float("inf")), "malformed ellipse model"),
+    (lambda d: d["ellipses"].append(dict(d["ellipses"][0])), "a second entry for"),
+])
+def test_a_malformed_ellipse_model_names_the_key(tmp_path, change, needle):
+    """Issue 45: a model with an unknown statistic was `KeyError: 'median'` in costmaps; a duplicate entry for one
+    pair was kept silently (the later one); an infinite count was an OverflowError."""
+    from amco_cli.perception.proprio import EllipseModel
+
+    with pytest.raises(DataError) as e:
+        EllipseModel.load(_model(tmp_path, change))
+    one_line(e, "m.yaml: ", needle)
