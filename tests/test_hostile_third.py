@@ -89,3 +89,32 @@ def test_a_malformed_ellipse_model_names_the_key(tmp_path, change, needle):
     with pytest.raises(DataError) as e:
         EllipseModel.load(_model(tmp_path, change))
     one_line(e, "m.yaml: ", needle)
+
+
+# ---- YAML: nesting depth and integer literals are bounded where YAML is read -----------------------------------
+DEEP = "[" * 5000 + "]" * 5000
+HUGE_INT = "9" * 5000
+
+
+@pytest.mark.parametrize(("value", "needle"), [(DEEP, "nested deeper than 64 levels"),
+                                               ("{a: " * 3000 + "1" + "}" * 3000, "nested deeper than 64 levels"),
+                                               (HUGE_INT, "an integer of 5,000 characters (at most 100)")],
+                         ids=["deep-list", "deep-mapping", "huge-int"])
+def test_deep_yaml_and_huge_integers_are_one_line_in_a_config_a_scenario_and_a_set_value(tmp_path, value, needle):
+    """Issue 45: a RecursionError traceback, and "Exceeds the limit (4300 digits)"."""
+    from amco_pybullet.scenario import load_scenario
+
+    cfg = tmp_path / "c.yaml"
+    cfg.write_text(f"run:\n  seed: {value}\n")
+    with pytest.raises(UsageError) as e:
+        load_config(cfg)
+    one_line(e, "c.yaml: line 2: ", needle)
+    scen = tmp_path / "s.yaml"
+    scen.write_text(f"name: s\ngoal: {value}\n")
+    with pytest.raises(DataError) as e:
+        load_scenario(str(scen))
+    one_line(e, "s.yaml: line 2: ", needle)
+    with pytest.raises(UsageError) as e:
+        load_config(None, [f"run.seed={value}"])
+    one_line(e, "--set run.seed: line 1: ", needle)
+    assert needle in cli_error("navigate", "--set", f"run.seed={value}", kind=UsageError)

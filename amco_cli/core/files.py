@@ -26,6 +26,11 @@ from amco_cli.core.errors import DataError, UsageError, short_repr
 YAML_MAX_BYTES = 4 * 1024 * 1024
 YAML_MAX_ALIASES = 1000
 YAML_MAX_NODES = 1_000_000
+#: nesting (the shipped files nest 6 levels; the composer recurses per level, so 10,000 ``[`` were a RecursionError)
+YAML_MAX_DEPTH = 64
+#: the characters of an integer literal (a 5,000-digit one passed Python's int-conversion limit: a ValueError; any
+#: value AMCO reads — a seed, a count — has at most 20 digits)
+YAML_MAX_INT_CHARS = 100
 
 
 class YamlTooLarge(DataError):
@@ -44,7 +49,22 @@ class _BoundedLoader(yaml.SafeLoader):
             self._aliases = getattr(self, "_aliases", 0) + 1
             if self._aliases > YAML_MAX_ALIASES:
                 raise _YamlBound(f"more than {YAML_MAX_ALIASES} aliases (an alias bomb expands without bound)")
-        return super().compose_node(parent, index)  # type: ignore[arg-type]
+        depth = getattr(self, "_depth", 0) + 1
+        if depth > YAML_MAX_DEPTH:
+            mark = self.peek_event().start_mark
+            raise _YamlBound(f"line {mark.line + 1}: nested deeper than {YAML_MAX_DEPTH} levels")
+        self._depth = depth
+        try:
+            return super().compose_node(parent, index)  # type: ignore[arg-type]
+        finally:
+            self._depth = depth - 1
+
+    def construct_yaml_int(self, node: yaml.ScalarNode) -> int:
+        text = str(node.value)
+        if len(text) > YAML_MAX_INT_CHARS:
+            raise _YamlBound(f"line {node.start_mark.line + 1}: an integer of {len(text):,} characters "
+                             f"(at most {YAML_MAX_INT_CHARS})")
+        return super().construct_yaml_int(node)
 
     def compose_document(self) -> object:  # type: ignore[override]
         node = super().compose_document()
@@ -71,6 +91,9 @@ class _BoundedLoader(yaml.SafeLoader):
                         None, None, f"key {short_repr(key, 40)} given twice in one mapping", key_node.start_mark)
                 seen.add(key)
         return super().construct_mapping(node, deep=deep)
+
+
+_BoundedLoader.add_constructor("tag:yaml.org,2002:int", _BoundedLoader.construct_yaml_int)
 
 
 def expanded_nodes(root: yaml.Node, cap: int) -> int:
@@ -108,6 +131,8 @@ def load_yaml_text(text: str, where: str) -> Any:
         return yaml.load(text, Loader=_BoundedLoader)
     except _YamlBound as exc:
         raise YamlTooLarge(f"{where}: {exc}") from None
+    except RecursionError:  # a bound above should come first; never a traceback
+        raise YamlTooLarge(f"{where}: nested too deeply") from None
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         line = f" line {mark.line + 1}:" if mark is not None else ""
