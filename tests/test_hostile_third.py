@@ -118,3 +118,27 @@ def test_deep_yaml_and_huge_integers_are_one_line_in_a_config_a_scenario_and_a_s
         load_config(None, [f"run.seed={value}"])
     one_line(e, "--set run.seed: line 1: ", needle)
     assert needle in cli_error("navigate", "--set", f"run.seed={value}", kind=UsageError)
+
+
+# ---- --seed: one check everywhere -----------------------------------------------------------------------------
+@pytest.mark.parametrize("args", [
+    ["collect", "--terrain", "concrete", "--gait", "trot"],
+    ["collect-images", "--scenario", "flat"],
+    ["train-blur", "--images", "x", "--out", "o"],
+    ["train-seg", "--data", "x", "--out", "o"],
+    ["spot-emulator", "--username", "u"],
+], ids=lambda a: a[0])
+@pytest.mark.parametrize("seed", ["-1", str(2**32)])
+def test_a_seed_out_of_range_is_navigates_one_line(tmp_path, monkeypatch, args, seed):
+    """Issue 45: `ValueError: expected non-negative integer` from numpy, after the run directory was made."""
+    monkeypatch.chdir(tmp_path)
+    msg = cli_error(*args, "--seed", seed, kind=UsageError)
+    assert msg == f"--seed: expected a value in [0, 4294967295] (the range of run.seed), got {seed}"
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_collect_images_refuses_a_last_seed_past_the_range(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    msg = cli_error("collect-images", "--scenario", "flat,stairs", "--seed", str(2**32 - 1), kind=UsageError)
+    assert msg.startswith("--seed + 1 (the last scenario's seed): expected a value in [0, 4294967295]")
+    assert list(tmp_path.iterdir()) == []

@@ -19,7 +19,7 @@ from rich.table import Table
 from typer.core import TyperGroup
 
 from amco_cli.app.console import install_signal_handlers, names, progress_bar, shipped, tidy_help
-from amco_cli.core.config import Config, load_config
+from amco_cli.core.config import Config, check_seed, load_config
 from amco_cli.core.datatypes import GAIT_NAMES
 from amco_cli.core.errors import AmcoError, Terminated, UsageError, interrupt_exit_code
 from amco_cli.core.plugins import plugin
@@ -217,6 +217,8 @@ def collect_cmd(
     from amco_cli.planning.planner import navigation_speed
 
     check_seconds(seconds)  # before any walk: NaN would log nothing and still exit 0
+    for one in seed or []:
+        check_seed(one)
     cfg = _config(config, set_)
     check_speed(speed, cfg.planner.v_max)
     terrain = names(terrain)
@@ -277,6 +279,8 @@ def collect_images_cmd(
     if twice:  # each walk writes its own folder: a name given twice would collide after walking
         raise UsageError(f"--scenario {', '.join(twice)}: given more than once")
     s = cfg.run.seed if seed is None else seed
+    check_seed(seed)
+    check_seed(s + len(scenario) - 1, f"--seed + {len(scenario) - 1} (the last scenario's seed)")
     run_dir = make_run_dir(cfg.run.root, "collect-images", cfg.run.name, out)
     sim = _backend(backend, cfg)
     try:
@@ -314,6 +318,7 @@ def train_seg_cmd(
     """Train the terrain segmenter (compact encoder–decoder CNN) on labelled image folders."""
     from amco_cli.perception.segnet import train_segmenter
 
+    check_seed(seed)
     cfg = _config(config, set_)
     with _progress() as prog:
         task = prog.add_task("train-seg", total=None, item="")
@@ -352,6 +357,7 @@ def train_blur_cmd(
     """Train the motion-blur regressor: images corrupted by random linear motion blur, labelled in %."""
     from amco_cli.perception.blurnet import EpochStats, train_blur
 
+    check_seed(seed)
     cfg = _config(config, set_)
     with _progress() as prog:
         task = prog.add_task("train-blur", total=epochs, item="")

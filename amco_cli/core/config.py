@@ -239,6 +239,16 @@ def _check_range(value: Any, rng: Range, key: str) -> None:
             raise UsageError(f"config key '{where}': expected a value in {rng.text()}, got {_short(v)}")
 
 
+def check_seed(seed: int | None, option: str = "--seed") -> None:
+    """A seed given on the command line: the declared range of run.seed, checked as navigate checks its ``--seed``
+    (one line naming the option, before anything is made), not numpy's "expected non-negative integer"."""
+    if seed is None:
+        return
+    rng = next(f.metadata["range"] for f in fields(RunConfig) if f.name == "seed")
+    if not rng.holds(seed):
+        raise UsageError(f"{option}: expected a value in {rng.text()} (the range of run.seed), got {_short(seed)}")
+
+
 def declared_ranges(cls: type | None = None, prefix: str = "") -> list[tuple[str, Any, Range]]:
     """(key, type, range) of every key with a declared range: the core sections and the installed backends'."""
     if cls is None:

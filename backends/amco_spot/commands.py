@@ -9,7 +9,7 @@ from typing import Annotated
 
 import typer
 
-from amco_cli.core.config import load_config
+from amco_cli.core.config import check_seed, load_config
 from amco_cli.core.errors import UsageError
 
 
@@ -32,6 +32,7 @@ def spot_emulator_cmd(
     """
     from .emulator import serve
 
+    check_seed(seed)
     cfg = load_config(config, set_ or [])
     password = os.environ.get("BOSDYN_CLIENT_PASSWORD")
     if not password and username and sys.stdin.isatty():
