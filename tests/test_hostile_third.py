@@ -142,3 +142,77 @@ def test_collect_images_refuses_a_last_seed_past_the_range(tmp_path, monkeypatch
     msg = cli_error("collect-images", "--scenario", "flat,stairs", "--seed", str(2**32 - 1), kind=UsageError)
     assert msg.startswith("--seed + 1 (the last scenario's seed): expected a value in [0, 4294967295]")
     assert list(tmp_path.iterdir()) == []
+
+
+# ---- images: names, sizes, pixel types ------------------------------------------------------------------------
+def test_costmaps_on_a_file_name_that_is_not_utf8(tmp_path):
+    """Issue 45: a UnicodeEncodeError (surrogates) writing summary.csv once every frame was mapped."""
+    import os
+    import shutil
+
+    from .conftest import SAMPLE_SCENES
+
+    rgb, labels = tmp_path / "rgb", tmp_path / "labels"
+    rgb.mkdir()
+    labels.mkdir()
+    name = os.fsdecode(b"caf\xe9.png")
+    frame = sorted((SAMPLE_SCENES / "rgb").glob("*.png"))[0]
+    shutil.copy(frame, rgb / name)
+    shutil.copy(SAMPLE_SCENES / "labels" / frame.name, labels / name)
+    from typer.testing import CliRunner
+
+    from amco_cli.app.cli import app
+
+    out = tmp_path / "run"
+    r = CliRunner().invoke(app, ["costmaps", "--images", str(rgb), "--labels", str(labels), "--out", str(out),
+                                 "--no-panels"])
+    assert r.exit_code == 0, (r.output, repr(r.exception))
+    rows = list(csv.DictReader((out / "summary.csv").open(encoding="utf-8")))
+    assert [(row["image"], row["status"]) for row in rows] == [("caf\\udce9.png", "ok")]
+
+
+def test_a_sparse_image_file_is_refused_from_its_header_unread(tmp_path):
+    """Issue 45: a sparse file behind a header claiming huge dimensions was read whole (4 GiB) before its header
+    was checked; now the header is read from the file, and a file past 513 MiB is refused unread."""
+    import tracemalloc
+
+    from amco_cli.core.files import read_raw, read_rgb
+
+    from .test_hostile_input import _png_header
+
+    huge = tmp_path / "huge.png"
+    huge.write_bytes(_png_header(100_000, 100_000))
+    with huge.open("r+b") as fh:
+        fh.truncate(256 * 1024 * 1024)  # sparse: no disk used
+    small = tmp_path / "small.png"
+    small.write_bytes(_png_header(10, 10))
+    with small.open("r+b") as fh:
+        fh.truncate(600 * 1024 * 1024)
+    for read in (read_rgb, read_raw):
+        tracemalloc.start()
+        try:
+            with pytest.raises(DataError) as e:
+                read(huge)
+            one_line(e, "huge.png: image of 10000000000 pixels is larger than AMCO decodes")
+            with pytest.raises(DataError) as e:
+                read(small)
+            one_line(e, "small.png: larger than 513 MiB: not an image AMCO reads")
+            assert tracemalloc.get_traced_memory()[1] < 16 * 1024 * 1024
+        finally:
+            tracemalloc.stop()
+
+
+@pytest.mark.parametrize("dtype", ["uint16", "float32"])
+def test_a_label_tiff_of_16_bit_or_float_pixels_is_refused(tmp_path, dtype):
+    """Issue 45: read as labels (a float 2.7 became label 2)."""
+    import cv2
+    import numpy as np
+
+    from amco_cli.perception.label_files import read_labels
+
+    f = tmp_path / "l.tif"
+    assert cv2.imwrite(str(f), np.full((8, 8), 2.7 if dtype == "float32" else 2, dtype=dtype))
+    for fmt in ("auto", "amco", "rugd-index"):
+        with pytest.raises(DataError) as e:
+            read_labels(f, fmt)
+        one_line(e, f"l.tif: label image of {dtype} pixels, expected 8-bit label ids")

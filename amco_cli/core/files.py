@@ -198,9 +198,11 @@ def atomic_path(path: str | Path) -> Iterator[Path]:
 
 
 def write_text(path: str | Path, text: str) -> None:
-    """Write a text file atomically."""
+    """Write a text file atomically, as UTF-8. A file name that is not UTF-8 (Python holds its bytes as lone
+    surrogates) is written escaped, ``caf\\udce9.png``, rather than failing the whole run (issue 45: costmaps on such
+    a folder ended in a UnicodeEncodeError once every frame was mapped)."""
     with atomic_path(path) as tmp:
-        tmp.write_text(text, encoding="utf-8")
+        tmp.write_bytes(text.encode("utf-8", errors="backslashreplace"))
 
 
 def write_npy(path: str | Path, array: np.ndarray) -> None:
@@ -427,14 +429,20 @@ def list_images(folder: str | Path) -> list[Path]:
 MAX_IMAGE_PIXELS = 8192 * 8192
 
 
-def image_size(data: bytes | np.ndarray) -> tuple[int, int] | None:
-    """(width, height) from an encoded image's header without decoding it (None: a format PIL cannot read)."""
+#: The largest image file AMCO reads: an uncompressed 16-bit RGBA frame of MAX_IMAGE_PIXELS, with room for its
+#: header. A larger file (a sparse one of 4 GiB behind a small header) is refused before a byte is read.
+MAX_IMAGE_BYTES = MAX_IMAGE_PIXELS * 8 + 1024 * 1024
+
+
+def image_size(data: bytes | np.ndarray | Path) -> tuple[int, int] | None:
+    """(width, height) from an encoded image's header (its bytes, or a file's path: then only the header is read)
+    without decoding it (None: a format PIL cannot read)."""
     import io
 
     from PIL import Image, UnidentifiedImageError
 
     try:
-        with Image.open(io.BytesIO(bytes(data))) as im:  # lazy: reads the header only
+        with Image.open(data if isinstance(data, Path) else io.BytesIO(bytes(data))) as im:  # lazy: the header
             return im.size
     except Image.DecompressionBombError as exc:  # PIL's own bound (~179 MP) is past ours too
         dims = re.search(r"\((\d+) pixels\)", str(exc))
@@ -443,7 +451,7 @@ def image_size(data: bytes | np.ndarray) -> tuple[int, int] | None:
         return None
 
 
-def check_image_size(data: bytes | np.ndarray, where: str) -> None:
+def check_image_size(data: bytes | np.ndarray | Path, where: str) -> None:
     """DataError naming ``where`` when an encoded image claims more than MAX_IMAGE_PIXELS."""
     size = image_size(data)
     if size is not None and size[0] * size[1] > MAX_IMAGE_PIXELS:
@@ -462,13 +470,24 @@ def _decode(data: np.ndarray) -> np.ndarray | None:
         return None
 
 
+def _image_bytes(path: Path) -> np.ndarray:
+    """An image file's bytes, once its header's size is checked (from the file: a header that claims 100000² is
+    refused before the rest is read) and the file is a regular one of at most MAX_IMAGE_BYTES."""
+    if not path.is_file():
+        raise DataError(f"{path}: image not found")
+    check_image_size(path, str(path))
+    with contextlib.suppress(OSError):  # a regular file's size is known: a 4 GiB one is refused unread
+        if path.stat().st_size > MAX_IMAGE_BYTES:
+            raise DataError(f"{path}: larger than {_size_text(MAX_IMAGE_BYTES)}: not an image AMCO reads")
+    data = np.frombuffer(read_bounded(path, MAX_IMAGE_BYTES, "an image"), dtype=np.uint8)
+    check_image_size(data, str(path))  # the bytes read are those whose header was checked
+    return data
+
+
 def read_rgb(path: str | Path) -> np.ndarray:
     """An image as H×W×3 uint8 RGB; a corrupt or truncated file is a DataError naming it."""
     path = Path(path)
-    data = np.fromfile(path, dtype=np.uint8) if path.is_file() else None
-    if data is None:
-        raise DataError(f"{path}: image not found")
-    check_image_size(data, str(path))
+    data = _image_bytes(path)
     img = _decode(data)
     if img is None:
         raise DataError(f"{path}: cannot decode image (corrupt, truncated or not an image)")
@@ -487,10 +506,7 @@ def read_rgb(path: str | Path) -> np.ndarray:
 def read_raw(path: str | Path) -> np.ndarray:
     """An image exactly as stored (index labels stay indices); DataError if unreadable."""
     path = Path(path)
-    if not path.is_file():
-        raise DataError(f"{path}: image not found")
-    data = np.fromfile(path, dtype=np.uint8)
-    check_image_size(data, str(path))
+    data = _image_bytes(path)
     img = _decode(data)
     if img is None:
         raise DataError(f"{path}: cannot decode image (corrupt, truncated or not an image)")

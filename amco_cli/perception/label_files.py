@@ -29,6 +29,8 @@ def read_labels(path: str | Path, fmt: str = "auto") -> np.ndarray:
     if fmt not in LABEL_FORMATS:
         raise UsageError(f"--label-format {fmt!r}: expected one of {', '.join(LABEL_FORMATS)}")
     raw = read_raw(path)
+    if raw.dtype != np.uint8:  # a 16-bit or float TIFF's values are not label ids (issue 45: read as if they were)
+        raise DataError(f"{path}: label image of {raw.dtype} pixels, expected 8-bit label ids or RUGD colours")
     if fmt == "auto":
         fmt = "amco" if raw.ndim == 2 else "rugd-color"
     if fmt in ("amco", "rugd-index"):
