@@ -216,3 +216,70 @@ def test_a_label_tiff_of_16_bit_or_float_pixels_is_refused(tmp_path, dtype):
         with pytest.raises(DataError) as e:
             read_labels(f, fmt)
         one_line(e, f"l.tif: label image of {dtype} pixels, expected 8-bit label ids")
+
+
+# ---- reads refuse a file that is not a regular one, before opening it ------------------------------------------
+def _in_time(call, unblock, seconds: float = 20.0):
+    """``call()`` in a thread; if it still runs after ``seconds`` (blocked on a FIFO), ``unblock()`` and fail."""
+    import threading
+
+    box: dict = {}
+
+    def run() -> None:
+        try:
+            box["value"] = call()
+        except BaseException as exc:  # handed to the test
+            box["exc"] = exc
+
+    t = threading.Thread(target=run, daemon=True)
+    t.start()
+    t.join(seconds)
+    if t.is_alive():
+        unblock()
+        t.join(10)
+        pytest.fail(f"still running after {seconds} s (blocked)")
+    return box
+
+
+@pytest.mark.parametrize("kind", ["fifo", "dev-zero"])
+def test_eval_resume_on_an_episodes_file_that_is_not_regular(tmp_path, monkeypatch, kind):
+    """Issue 45: a FIFO hung the resume; /dev/zero said only "Invalid argument" and lost the episode's record."""
+    import os
+
+    from amco_cli.evaluation import executors
+    from amco_cli.evaluation.evaluate import EvalPlan, run_eval
+
+    from .test_eval import fake_run
+
+    monkeypatch.setattr(executors.EpisodeRunner, "run", fake_run())
+    plan = EvalPlan(["amco"], ["flat"], [0])
+    out = tmp_path / "e"
+    run_eval(plan, out=out, executor="inline", figures=False)
+    episodes = out / "episodes.jsonl"
+    episodes.unlink()
+    if kind == "fifo":
+        os.mkfifo(episodes)
+    else:
+        episodes.symlink_to("/dev/zero")
+
+    def unblock() -> None:
+        fd = os.open(episodes, os.O_RDONLY | os.O_NONBLOCK)
+        os.close(fd)
+
+    box = _in_time(lambda: run_eval(EvalPlan(["amco"], ["flat"], [0, 1]), resume=out, executor="inline",
+                                    figures=False), unblock)
+    assert isinstance(box.get("exc"), DataError), box
+    one_line(box["exc"], "episodes.jsonl: not a regular file, expected the eval's episode records")
+
+
+def test_replay_on_a_bag_path_that_is_a_fifo(tmp_path):
+    """Issue 45: `navigate --backend replay` with backend.replay.path a FIFO hung."""
+    import os
+
+    from amco_replay.bag import BagLog
+
+    fifo = tmp_path / "x.mcap"
+    os.mkfifo(fifo)
+    box = _in_time(lambda: BagLog(fifo, {}, ()).open(), lambda: os.close(os.open(fifo, os.O_WRONLY | os.O_NONBLOCK)))
+    assert isinstance(box.get("exc"), DataError), box
+    one_line(box["exc"], "x.mcap: not a regular file (expected a ROS bag)")

@@ -31,11 +31,19 @@ def record_key(record: dict[str, Any]) -> tuple[str, str, int]:
 
 
 
+def check_regular(path: Path) -> None:
+    """An episodes.jsonl that is there must be a regular file: a FIFO blocks the eval for good when it is opened
+    and /dev/zero takes each record and keeps none (issue 45); refused, naming it, before anything is opened."""
+    if (path.exists() or path.is_symlink()) and not path.is_file():
+        raise DataError(f"{path}: not a regular file, expected the eval's episode records (JSON lines)")
+
+
 class EpisodeLog:
     """Append-only episodes.jsonl: one JSON object a line, flushed and fsynced as each arrives."""
 
     def __init__(self, path: str | Path) -> None:
         self.path = Path(path)
+        check_regular(self.path)
         self._repair()
         self.fh = self.path.open("a", encoding="utf-8")
 
@@ -85,9 +93,13 @@ def check_record(rec: dict[str, Any], where: str) -> None:
 def read_episodes(path: str | Path) -> list[dict[str, Any]]:
     """Every complete record of an episodes.jsonl (a torn last line is skipped; a bad line elsewhere is an error)."""
     path = Path(path)
+    check_regular(path)
     if not path.is_file():
         return []
-    lines = path.read_text(encoding="utf-8", errors="replace").split("\n")
+    try:
+        lines = path.read_text(encoding="utf-8", errors="replace").split("\n")
+    except OSError as exc:
+        raise DataError(f"{path}: cannot read ({exc.strerror or exc})") from None
     out = []
     for i, line in enumerate(lines, 1):
         if not line.strip():

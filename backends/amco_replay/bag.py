@@ -89,9 +89,13 @@ class BagLog:
                 return p
             files = [f for f in sorted(p.iterdir()) if f.suffix in STORAGE_SUFFIXES]
             if len(files) == 1:
+                if not files[0].is_file():
+                    raise DataError(f"backend.replay.path: {files[0]}: not a regular file (expected a ROS bag)")
                 return files[0]
             raise DataError(f"{p}: not a ROS 2 bag (no metadata.yaml and {len(files)} .mcap/.db3 files)")
         if p.suffix in (".bag", *STORAGE_SUFFIXES):
+            if not p.is_file():  # a FIFO or a device: opening it blocks or reads without end (issue 45: a hang)
+                raise DataError(f"backend.replay.path: {p}: not a regular file (expected a ROS bag)")
             return p
         raise DataError(f"{p}: not a ROS bag (expected a ROS 1 .bag, a ROS 2 .mcap or .db3, or a bag directory)")
 
