@@ -283,3 +283,52 @@ def test_replay_on_a_bag_path_that_is_a_fifo(tmp_path):
     box = _in_time(lambda: BagLog(fifo, {}, ()).open(), lambda: os.close(os.open(fifo, os.O_WRONLY | os.O_NONBLOCK)))
     assert isinstance(box.get("exc"), DataError), box
     one_line(box["exc"], "x.mcap: not a regular file (expected a ROS bag)")
+
+
+# ---- replay: a message's numbers must be finite ---------------------------------------------------------------
+@pytest.mark.parametrize(("bad", "needle"), [
+    ("odometry-x-nan", "/odometry"),
+    ("odometry-x-inf", "/odometry"),
+    ("quaternion-nan", "/odometry"),
+    ("battery-inf", "/status/battery_states"),
+    ("effort-nan", "/joint_states"),
+], ids=lambda v: v if isinstance(v, str) and not v.startswith("/") else "")
+def test_replay_refuses_a_message_that_is_not_finite_naming_the_field(tmp_path, bad, needle):
+    """Issue 45: NaN or inf odometry was `ValueError: cannot convert float NaN to integer` / OverflowError; a NaN
+    yaw made the planner command v = ω = 0 for the whole log (exit 0); NaN efforts and inf battery were recorded
+    as if valid."""
+    import math
+
+    from amco_replay.spot import SPOT_JOINT_NAMES
+    from rosbags.rosbag2 import StoragePlugin
+    from rosbags.rosbag2 import Writer as Writer2
+
+    from .test_replay import BASE_NS, Msgs, pattern, replay
+
+    m = Msgs(False)
+    path = tmp_path / "bag"
+    odo = m.odometry(BASE_NS, 0, 0, 0, 0, 0)
+    js = m.joint_states(BASE_NS, 0.0, list(SPOT_JOINT_NAMES))
+    battery = m.battery(BASE_NS, 1.0, 2.0)
+    if bad.startswith("odometry-x"):
+        odo.pose.pose.position.x = math.nan if bad.endswith("nan") else math.inf
+    elif bad == "quaternion-nan":
+        odo.pose.pose.orientation.z = math.nan
+    elif bad == "battery-inf":
+        battery.battery_states[0].current = math.inf
+    else:
+        js.effort[3] = math.nan
+    with Writer2(path, version=9, storage_plugin=StoragePlugin.MCAP) as w:
+        for topic, msgtype, msg in (("/joint_states", "sensor_msgs/msg/JointState", js),
+                                    ("/status/battery_states", "spot_msgs/msg/BatteryStateArray", battery),
+                                    ("/odometry", "nav_msgs/msg/Odometry", odo),
+                                    ("/camera/frontleft/image", "sensor_msgs/msg/Image",
+                                     m.image(BASE_NS, pattern(0), "rgb8")[1])):
+            conn = w.add_connection(topic, msgtype, typestore=m.store)
+            w.write(conn, BASE_NS, m.serialize(msg, msgtype))
+    with pytest.raises(DataError) as e:
+        replay(path).reset(None, 0)
+    field = {"odometry-x-nan": "odometry position is nan", "odometry-x-inf": "odometry position is inf",
+             "quaternion-nan": "orientation (quaternion) is nan", "battery-inf": "battery current is inf",
+             "effort-nan": "effort of joint"}[bad]
+    one_line(e, str(path), needle, field, "(expected a finite number)")

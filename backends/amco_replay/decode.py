@@ -11,6 +11,7 @@ import math
 import cv2
 import numpy as np
 
+from amco_cli.core.errors import short_repr
 from amco_cli.core.files import MAX_IMAGE_PIXELS, image_size
 
 from .spot import CONTACT_MADE, joint_index
@@ -73,6 +74,14 @@ def decode_image(msg: object, msgtype: str) -> np.ndarray:
     return cv2.cvtColor(np.ascontiguousarray(pixels), conversion)
 
 
+def finite(field: str, *values: float) -> None:
+    """ValueError naming ``field`` when one of ``values`` is NaN or infinite: a replayed NaN yaw made the planner
+    command v = ω = 0 for a whole log, and a NaN or inf pose a conversion traceback (issue 45)."""
+    for v in values:
+        if not math.isfinite(v):
+            raise ValueError(f"{field} is {v} (expected a finite number)")
+
+
 def joint_values(msg: object) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """(indices in JOINT_NAMES, positions, velocities, efforts) of the leg joints of a JointState.
 
@@ -97,6 +106,10 @@ def joint_values(msg: object) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.nd
         if i is not None:
             idx.append(i)
             rows.append(k)
+    for what, arr in (("position", pos), ("velocity", vel), ("effort", eff)):
+        bad = next((k for k in rows if not math.isfinite(arr[k])), None)
+        if bad is not None:
+            finite(f"{what} of joint {short_repr(str(names[bad]), 40, quote=False)}", float(arr[bad]))
     return np.asarray(idx, dtype=int), pos[rows], vel[rows], eff[rows]
 
 
@@ -106,13 +119,18 @@ def battery_values(msg: object, msgtype: str) -> tuple[float, float] | None:
         packs = list(msg.battery_states)  # type: ignore[attr-defined]
         if not packs:
             return None
-        return float(sum(p.current for p in packs)), float(np.mean([p.voltage for p in packs]))
-    return float(msg.current), float(msg.voltage)  # type: ignore[attr-defined]
+        current, voltage = float(sum(p.current for p in packs)), float(np.mean([p.voltage for p in packs]))
+    else:
+        current, voltage = float(msg.current), float(msg.voltage)  # type: ignore[attr-defined]
+    finite("battery current", current)
+    finite("battery voltage", voltage)
+    return current, voltage
 
 
 def yaw_of(q: object) -> float:
     """Heading of a geometry_msgs/Quaternion."""
     x, y, z, w = float(q.x), float(q.y), float(q.z), float(q.w)  # type: ignore[attr-defined]
+    finite("orientation (quaternion)", x, y, z, w)
     return math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
 
 
@@ -120,21 +138,28 @@ def odometry_values(msg: object) -> tuple[tuple[float, float, float], float, flo
     """((x, y, yaw), v, ω) of a nav_msgs/Odometry: its pose, and its twist (body frame)."""
     pose = msg.pose.pose  # type: ignore[attr-defined]
     twist = msg.twist.twist  # type: ignore[attr-defined]
-    return (float(pose.position.x), float(pose.position.y), yaw_of(pose.orientation)), float(twist.linear.x), float(
-        twist.angular.z
-    )
+    x, y = float(pose.position.x), float(pose.position.y)
+    finite("odometry position", x, y)
+    v, w = float(twist.linear.x), float(twist.angular.z)
+    finite("odometry twist", v, w)
+    return (x, y, yaw_of(pose.orientation)), v, w
 
 
 def twist_values(msg: object, msgtype: str) -> tuple[float, float]:
     """(v, ω) of a geometry_msgs/Twist or TwistStamped."""
     tw = msg.twist if msgtype.endswith("TwistStamped") else msg  # type: ignore[attr-defined]
-    return float(tw.linear.x), float(tw.angular.z)
+    v, w = float(tw.linear.x), float(tw.angular.z)
+    finite("twist", v, w)
+    return v, w
 
 
 def imu_values(msg: object) -> tuple[np.ndarray, np.ndarray]:
     """(linear acceleration, angular velocity) of a sensor_msgs/Imu."""
     a, g = msg.linear_acceleration, msg.angular_velocity  # type: ignore[attr-defined]
-    return np.array([a.x, a.y, a.z], dtype=float), np.array([g.x, g.y, g.z], dtype=float)
+    acc, gyro = np.array([a.x, a.y, a.z], dtype=float), np.array([g.x, g.y, g.z], dtype=float)
+    finite("imu linear_acceleration", *acc)
+    finite("imu angular_velocity", *gyro)
+    return acc, gyro
 
 
 def feet_values(msg: object) -> np.ndarray | None:
