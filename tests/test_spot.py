@@ -180,6 +180,15 @@ def test_wrong_password(emulator, make_backend, monkeypatch):
     assert "\n" not in msg and emulator.status()["lease_owner"] is None
 
 
+def test_a_huge_user_name_is_not_echoed(emulator, make_backend, monkeypatch):
+    """Issue 45: "authentication failed for user '…'" echoed a 10 kB user name; now the bounded repr."""
+    monkeypatch.setenv("BOSDYN_CLIENT_USERNAME", "u" * 10_000)
+    with pytest.raises(RobotError) as err:
+        make_backend(emulator).reset()
+    msg = str(err.value)
+    assert "authentication failed for user" in msg and len(msg) < 200 and "\n" not in msg, msg
+
+
 def test_missing_credentials_are_a_usage_error(emulator, make_backend, monkeypatch):
     monkeypatch.delenv("BOSDYN_CLIENT_PASSWORD")
     with pytest.raises(UsageError, match="BOSDYN_CLIENT_PASSWORD"):

@@ -29,7 +29,7 @@ import numpy as np
 from amco_cli.core.backend import BackendBase
 from amco_cli.core.config import Config
 from amco_cli.core.datatypes import JOINT_NAMES, LEGS, Command, Gait, Observation
-from amco_cli.core.errors import RobotError, UsageError
+from amco_cli.core.errors import RobotError, UsageError, short_repr
 
 from .limits import LIMITS
 
@@ -209,10 +209,11 @@ class SpotBackend(BackendBase):
         if isinstance(exc, b["auth"].TemporarilyLockedOutError):
             return RobotError(
                 f"Spot at {where} locked logins out after too many wrong passwords; wait, then check "
-                f"{PASSWORD_ENV} for user {os.environ.get(USERNAME_ENV, '')!r}"
+                f"{PASSWORD_ENV} for user {short_repr(os.environ.get(USERNAME_ENV, ''))}"
             )
         if isinstance(exc, b["auth"].InvalidLoginError):
-            return RobotError(f"authentication failed for user {os.environ.get(USERNAME_ENV, '')!r} on Spot at {where}")
+            user = short_repr(os.environ.get(USERNAME_ENV, ""))  # bounded: a 10 kB name is not echoed (issue 45)
+            return RobotError(f"authentication failed for user {user} on Spot at {where}")
         if isinstance(exc, bx.LeaseUseError):
             r = exc.lease_use_result
             owner = r.owner.client_name or "another client"
