@@ -332,3 +332,62 @@ def test_replay_refuses_a_message_that_is_not_finite_naming_the_field(tmp_path, 
              "quaternion-nan": "orientation (quaternion) is nan", "battery-inf": "battery current is inf",
              "effort-nan": "effort of joint"}[bad]
     one_line(e, str(path), needle, field, "(expected a finite number)")
+
+
+# ---- options that lie ------------------------------------------------------------------------------------------
+def _two_images(tmp_path: Path) -> list[Path]:
+    import cv2
+    import numpy as np
+
+    from amco_cli.core.files import write_png
+
+    paths = []
+    for k in range(2):
+        rng = np.random.default_rng(k)
+        write_png(tmp_path / "src" / f"img{k}.png",
+                  cv2.GaussianBlur((rng.random((60, 72, 3)) * 255).astype(np.uint8), (0, 0), 0.8))
+        paths.append(tmp_path / "src" / f"img{k}.png")
+    return paths
+
+
+def test_train_blur_passes_samples_per_epoch_on(tmp_path):
+    """Issue 45: --samples-per-epoch 4 was ignored (the checkpoint recorded 2048)."""
+    import torch
+    from typer.testing import CliRunner
+
+    from amco_cli.app.cli import app
+
+    _two_images(tmp_path)
+    torch.set_num_threads(1)
+    out = tmp_path / "run"
+    r = CliRunner().invoke(app, ["train-blur", "--images", str(tmp_path / "src"), "--out", str(out), "--arch",
+                                 "resnet18", "--width", "0.25", "--input-size", "32", "--epochs", "1",
+                                 "--samples-per-epoch", "4"])
+    assert r.exit_code == 0, (r.output, repr(r.exception))
+    assert torch.load(out / "last.pt", weights_only=True)["meta"]["samples_per_epoch"] == 4
+
+
+@pytest.mark.parametrize(("change", "kind", "needle"), [
+    (lambda meta: meta.__setitem__("epoch", 10**12), UsageError, "has already trained 1000000000000 epochs of "
+                                                                 "--epochs 2"),
+    (lambda meta: meta.pop("epoch"), DataError, "cannot resume: no 'epoch' in its meta"),
+    (lambda meta: meta.__setitem__("epoch", -3), DataError, "are not epoch counts"),
+], ids=["epoch-1e12", "no-epoch", "negative"])
+def test_train_blur_resume_from_a_checkpoint_that_lies_about_its_epoch(tmp_path, change, kind, needle):
+    """Issue 45: a checkpoint claiming epoch 10¹² trained nothing and printed "wrote … best.pt" (none existed);
+    one without `epoch` was a KeyError."""
+    import torch
+
+    from amco_cli.perception.blurnet import train_blur
+
+    tiny = {"input_size": 32, "batch_size": 8, "samples_per_epoch": 8, "val_per_image": 4, "l_max": 9.0}
+    images = _two_images(tmp_path)
+    torch.set_num_threads(1)
+    out = tmp_path / "run"
+    train_blur(images, out, epochs=1, seed=1, **tiny)
+    ckpt = torch.load(out / "last.pt", weights_only=True)
+    change(ckpt["meta"])
+    torch.save(ckpt, out / "last.pt")
+    with pytest.raises(kind) as e:
+        train_blur(images, out, epochs=2, resume=True, seed=1, **tiny)
+    one_line(e, "last.pt: cannot resume", needle)

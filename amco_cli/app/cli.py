@@ -375,6 +375,7 @@ def train_blur_cmd(
             input_size,
             width,
             progress=report,
+            samples_per_epoch=samples,
             force=force,
         )
     console.print(

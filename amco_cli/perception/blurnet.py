@@ -579,9 +579,29 @@ def _blur_model(
         opt.load_state_dict(ckpt["optimizer"])
     except (ValueError, KeyError, TypeError) as exc:
         raise DataError(f"{last_path}: optimizer state does not match the network ({exc})") from None
-    state = _BlurState(int(old["epoch"]), list(old.get("history", [])), float(old["best_val_mae"]),
-                       float(old["best_val_spearman"]), int(old["best_epoch"]))
-    return net, opt, state
+    return net, opt, _resume_state(old, last_path, int(meta["epochs"]))
+
+
+def _resume_state(old: dict[str, Any], last_path: Path, epochs: int) -> _BlurState:
+    """Where the checkpoint's run stands, each field checked (issue 45: a missing ``epoch`` was a KeyError, and one
+    claiming epoch 10¹² trained nothing and reported a best.pt that was never written)."""
+    for key in ("epoch", "best_val_mae", "best_val_spearman", "best_epoch"):
+        if key not in old:
+            raise DataError(f"{last_path}: cannot resume: no '{key}' in its meta (not a checkpoint train-blur wrote)")
+    done, best = old["epoch"], old["best_epoch"]
+    if not all(isinstance(v, int) and not isinstance(v, bool) for v in (done, best)) or not 0 <= best <= done:
+        raise DataError(f"{last_path}: cannot resume: epoch {short_repr(done)} and best_epoch {short_repr(best)} "
+                        "are not epoch counts (0 ≤ best_epoch ≤ epoch)")
+    if done >= epochs:
+        raise UsageError(f"{last_path}: cannot resume: its run has already trained {short_repr(done)} epochs of "
+                         f"--epochs {epochs} (give more --epochs to train on)")
+    history = old.get("history", [])
+    if not isinstance(history, list):
+        raise DataError(f"{last_path}: cannot resume: its history is not a list")
+    try:
+        return _BlurState(done, list(history), float(old["best_val_mae"]), float(old["best_val_spearman"]), best)
+    except (TypeError, ValueError):
+        raise DataError(f"{last_path}: cannot resume: best_val_mae and best_val_spearman must be numbers") from None
 
 
 def _blur_epoch(
