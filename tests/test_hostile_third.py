@@ -391,3 +391,47 @@ def test_train_blur_resume_from_a_checkpoint_that_lies_about_its_epoch(tmp_path,
     with pytest.raises(kind) as e:
         train_blur(images, out, epochs=2, resume=True, seed=1, **tiny)
     one_line(e, "last.pt: cannot resume", needle)
+
+
+# ---- silent accepts --------------------------------------------------------------------------------------------
+@pytest.mark.parametrize("args", [
+    ["eval", "scenarios", "--methods", "", "--quick"],
+    ["eval", "scenarios", "--methods", ",", "--quick"],
+    ["eval", "scenarios", "--scenarios", " , ", "--quick"],
+    ["eval", "sweep", "--scenario", "flat", "--param", "time_limit_s", "--values", "5", "--methods", ""],
+    ["collect", "--terrain", "", "--gait", "trot"],
+    ["collect", "--terrain", "concrete", "--gait", ","],
+], ids=["methods-empty", "methods-comma", "scenarios-blank", "sweep-methods-empty", "terrain-empty", "gait-comma"])
+def test_an_option_given_with_no_name_is_refused(tmp_path, monkeypatch, args):
+    """Issue 45: `eval --methods ''` or `','` ran the default set; `collect --terrain ''` collected nothing, exit 0."""
+    monkeypatch.chdir(tmp_path)
+    msg = cli_error(*args, kind=UsageError)
+    assert "expected at least one name" in msg
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_train_seg_refuses_one_folder_given_twice(tmp_path, monkeypatch):
+    """Issue 45: `train-seg --data X --data X` trained on X's images twice, silently."""
+    from .conftest import SAMPLE_SCENES
+
+    monkeypatch.chdir(tmp_path)
+    msg = cli_error("train-seg", "--data", str(SAMPLE_SCENES), "--data", str(SAMPLE_SCENES) + "/", "--out", "o",
+                    kind=UsageError)
+    assert msg.startswith(f"--data {SAMPLE_SCENES}: given twice") and list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize(("doc", "needle"), [
+    ({"name": ["a", "b"]}, "hostile.yaml: name: expected a non-empty string, got ['a', 'b']"),
+    ({"name": ""}, "hostile.yaml: name: expected a non-empty string"),
+    ({"description": {"a": 1}}, "hostile.yaml: description: expected a string"),
+    ({"patches": [{"material": "mud", "rect": [1, 3, -2, 2], "name": [1]}]}, "patches[0]: name: expected a non-empty"),
+], ids=["name-list", "name-empty", "description-mapping", "patch-name-list"])
+def test_a_scenario_name_that_is_not_a_string(doc, needle):
+    """Issue 45: a scenario whose name is a list was accepted, named by the list's repr."""
+    from amco_pybullet.scenario import load_library, parse_scenario
+
+    data = {"name": "hostile", "bounds": [-3, 20, -5, 5], "base": "concrete", "start": [0, 0, 0], "goal": [16, 0]}
+    data.update(doc)
+    with pytest.raises(DataError) as e:
+        parse_scenario(data, "hostile.yaml", load_library())
+    one_line(e, needle)

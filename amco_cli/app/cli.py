@@ -222,6 +222,9 @@ def collect_cmd(
     cfg = _config(config, set_)
     check_speed(speed, cfg.planner.v_max)
     terrain = names(terrain)
+    for option, given in (("--terrain", terrain), ("--gait", names(gait))):
+        if not given:  # `--terrain ''` collected nothing and exited 0 (issue 45)
+            raise UsageError(f"{option}: expected at least one name")
     try:
         gaits = [Gait.parse(g) for g in names(gait)]
     except ValueError as exc:
@@ -319,6 +322,12 @@ def train_seg_cmd(
     from amco_cli.perception.segnet import train_segmenter
 
     check_seed(seed)
+    seen: dict[Path, Path] = {}
+    for d in data:  # one folder given twice trained on its images twice, and split them across train and val
+        key = Path(d).resolve()
+        if key in seen:
+            raise UsageError(f"--data {d}: given twice" + (f" (as {seen[key]})" if str(seen[key]) != str(d) else ""))
+        seen[key] = Path(d)
     cfg = _config(config, set_)
     with _progress() as prog:
         task = prog.add_task("train-seg", total=None, item="")

@@ -20,7 +20,7 @@ from typing import Any
 import yaml
 
 from amco_cli.core.config import Config, load_config, method_config_path
-from amco_cli.core.errors import AmcoError, DataError, UsageError
+from amco_cli.core.errors import AmcoError, DataError, UsageError, short_repr
 from amco_cli.core.files import read_yaml, write_text
 from amco_cli.core.plugins import check_requirements, plugin
 
@@ -106,6 +106,13 @@ def _split(values: str | list[str] | None) -> list[str] | None:
     return out or None
 
 
+def _given(values: str | list[str] | None, option: str) -> None:
+    """An option given with no name in it (``--methods ''`` or ``','``) is refused: it ran the default set."""
+    if values is not None and _split(values) is None:
+        raise UsageError(f"{option} {short_repr(values if isinstance(values, str) else ','.join(values))}: "
+                         "expected at least one name")
+
+
 def _abs_scenario(name: str) -> str:
     """A scenario YAML given by path travels to the workers as an absolute path; names stay names."""
     p = Path(name)
@@ -124,6 +131,8 @@ def make_plan(
     config_files: list[str | Path] | None = None,
 ) -> EvalPlan:
     """The plan from the command line's choices and the ``eval`` section of the configuration."""
+    _given(methods, "--methods")
+    _given(scenarios, "--scenarios")
     files = [str(Path(f).resolve()) for f in (config_files or [])]
     user = list(overrides or [])
     cfg = load_config(files, user)
@@ -189,6 +198,8 @@ def _write_plan(out: Path, plan: EvalPlan, runs: list[dict[str, Any]], inputs: d
 def resume_plan(out: str | Path, methods: str | list[str] | None = None, scenarios: str | list[str] | None = None,
                 trials: int | None = None) -> EvalPlan:
     """The stored plan of an eval directory, with the methods, scenarios or trials given now replacing its own."""
+    _given(methods, "--methods")
+    _given(scenarios, "--scenarios")
     plan, _ = _read_plan(Path(out))
     if _split(methods):
         plan.methods = _split(methods)  # type: ignore[assignment]

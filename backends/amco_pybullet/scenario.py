@@ -97,6 +97,13 @@ def _need(d: Any, key: str, where: str) -> Any:
     return d[key]
 
 
+def _text(v: Any, key: str, where: str, *, empty: bool = False) -> str:
+    """A name or description: a string (a list or a mapping named a scenario by its repr: issue 45)."""
+    if not isinstance(v, str) or not (empty or v.strip()):
+        raise DataError(f"{where}: {key}: expected {'a' if empty else 'a non-empty'} string, got {_short(v)}")
+    return v
+
+
 def _finite(v: Any) -> float | None:
     """v as a float if it is a finite number (YAML int or float; no bool, string, NaN or infinity), else None."""
     if isinstance(v, bool) or not isinstance(v, int | float):
@@ -484,7 +491,7 @@ def parse_scenario(data: dict, where: str, library: dict[str, Material]) -> Scen
         look = material(p["look"], f"patches[{i}].look") if p.get("look") is not None else None
         overrides = p.get("physics") or {}
         _physics(overrides, f"{w}.physics", library[mat].physics)  # validates keys, types and ranges
-        patches.append(Patch(mat, rect, look, dict(overrides), str(p.get("name", f"{mat}{i}"))))  # type: ignore[arg-type]
+        patches.append(Patch(mat, rect, look, dict(overrides), _text(p.get("name", f"{mat}{i}"), "name", w)))  # type: ignore[arg-type]
 
     # an obstacle is at most as wide as the world
     radius_range = Range(0.0, max(x1 - x0, y1 - y0) / 2, lo_open=True, unit="m (half the bounds' longer side)")
@@ -506,8 +513,8 @@ def parse_scenario(data: dict, where: str, library: dict[str, Material]) -> Scen
         height = height_range.check(o.get("height", default_h), f"{w}.height")
         obstacles.append(Obstacle(kind, at[0], at[1], radius, height))  # type: ignore[arg-type]
     return Scenario(
-        name=str(_need(data, "name", where)),
-        description=str(data.get("description", "")),
+        name=_text(_need(data, "name", where), "name", where),
+        description=_text(data.get("description", ""), "description", where, empty=True),
         bounds=bounds,
         base=material(_need(data, "base", where), "base"),
         start=start,  # type: ignore[arg-type]
