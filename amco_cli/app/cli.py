@@ -19,7 +19,7 @@ from rich.table import Table
 from typer.core import TyperGroup
 
 from amco_cli.app.console import install_signal_handlers, names, progress_bar, shipped, tidy_help
-from amco_cli.core.config import Config, load_config
+from amco_cli.core.config import Config, check_seed, load_config
 from amco_cli.core.datatypes import GAIT_NAMES
 from amco_cli.core.errors import AmcoError, DataError, Terminated, UsageError, interrupt_exit_code
 from amco_cli.core.plugins import plugin
@@ -245,9 +245,14 @@ def collect_cmd(
 
     check_seconds(seconds)  # before any walk: NaN would log nothing and still exit 0
     check_steer(steer)
+    for one in seed or []:
+        check_seed(one)
     cfg = _config(config, set_)
     check_speed(speed, cfg.planner.v_max)
     terrain = names(terrain)
+    for option, given in (("--terrain", terrain), ("--gait", names(gait))):
+        if not given:  # `--terrain ''` collected nothing and exited 0 (issue 45)
+            raise UsageError(f"{option}: expected at least one name")
     try:
         gaits = [Gait.parse(g) for g in names(gait)]
     except ValueError as exc:
@@ -316,6 +321,8 @@ def collect_images_cmd(
     if twice:  # each walk writes its own folder: a name given twice would collide after walking
         raise UsageError(f"--scenario {', '.join(twice)}: given more than once")
     s = cfg.run.seed if seed is None else seed
+    check_seed(seed)
+    check_seed(s + len(scenario) - 1, f"--seed + {len(scenario) - 1} (the last scenario's seed)")
     run_dir = make_run_dir(cfg.run.root, "collect-images", cfg.run.name, out)
     sim = _backend(backend, cfg)
     try:
@@ -353,6 +360,13 @@ def train_seg_cmd(
     """Train the terrain segmenter (compact encoder–decoder CNN) on labelled image folders."""
     from amco_cli.perception.segnet import train_segmenter
 
+    check_seed(seed)
+    seen: dict[Path, Path] = {}
+    for d in data:  # one folder given twice trained on its images twice, and split them across train and val
+        key = Path(d).resolve()
+        if key in seen:
+            raise UsageError(f"--data {d}: given twice" + (f" (as {seen[key]})" if str(seen[key]) != str(d) else ""))
+        seen[key] = Path(d)
     cfg = _config(config, set_)
     with _progress() as prog:
         task = prog.add_task("train-seg", total=None, item="")
@@ -391,6 +405,7 @@ def train_blur_cmd(
     """Train the motion-blur regressor: images corrupted by random linear motion blur, labelled in %."""
     from amco_cli.perception.blurnet import EpochStats, train_blur
 
+    check_seed(seed)
     cfg = _config(config, set_)
     with _progress() as prog:
         task = prog.add_task("train-blur", total=epochs, item="")
@@ -408,6 +423,7 @@ def train_blur_cmd(
             input_size,
             width,
             progress=report,
+            samples_per_epoch=samples,
             force=force,
         )
     console.print(

@@ -239,6 +239,16 @@ def _check_range(value: Any, rng: Range, key: str) -> None:
             raise UsageError(f"config key '{where}': expected a value in {rng.text()}, got {_short(v)}")
 
 
+def check_seed(seed: int | None, option: str = "--seed") -> None:
+    """A seed given on the command line: the declared range of run.seed, checked as navigate checks its ``--seed``
+    (one line naming the option, before anything is made), not numpy's "expected non-negative integer"."""
+    if seed is None:
+        return
+    rng = next(f.metadata["range"] for f in fields(RunConfig) if f.name == "seed")
+    if not rng.holds(seed):
+        raise UsageError(f"{option}: expected a value in {rng.text()} (the range of run.seed), got {_short(seed)}")
+
+
 def declared_ranges(cls: type | None = None, prefix: str = "") -> list[tuple[str, Any, Range]]:
     """(key, type, range) of every key with a declared range: the core sections and the installed backends'."""
     if cls is None:
@@ -297,6 +307,9 @@ def _check(cfg: Config) -> None:
     need(len(p.reliability.lambdas) == 4, "perception.reliability.lambdas", "4 weights λ1..λ4")
     need(len(p.features.signals) >= 2, "perception.features.signals", "at least 2 signals")
     need(len(p.features.stats) >= 1, "perception.features.stats", "at least 1 statistic")
+    for key, names in (("signals", p.features.signals), ("stats", p.features.stats)):  # a name twice is fitted twice
+        twice = next((n for i, n in enumerate(names) if n in names[:i]), None)
+        need(twice is None, f"perception.features.{key}", f"each name at most once ({_short(twice)} is given twice)")
     pl = cfg.planner
     need(0 < pl.v_max_crawl <= pl.v_max, "planner.v_max_crawl", "0 < v_max_crawl <= v_max")
     need(0 < pl.v_max_amble <= pl.v_max, "planner.v_max_amble", "0 < v_max_amble <= v_max")

@@ -26,6 +26,11 @@ from amco_cli.core.errors import DataError, UsageError, short_repr
 YAML_MAX_BYTES = 4 * 1024 * 1024
 YAML_MAX_ALIASES = 1000
 YAML_MAX_NODES = 1_000_000
+#: nesting (the shipped files nest 6 levels; the composer recurses per level, so 10,000 ``[`` were a RecursionError)
+YAML_MAX_DEPTH = 64
+#: the characters of an integer literal (a 5,000-digit one passed Python's int-conversion limit: a ValueError; any
+#: value AMCO reads — a seed, a count — has at most 20 digits)
+YAML_MAX_INT_CHARS = 100
 
 
 class YamlTooLarge(DataError):
@@ -44,7 +49,22 @@ class _BoundedLoader(yaml.SafeLoader):
             self._aliases = getattr(self, "_aliases", 0) + 1
             if self._aliases > YAML_MAX_ALIASES:
                 raise _YamlBound(f"more than {YAML_MAX_ALIASES} aliases (an alias bomb expands without bound)")
-        return super().compose_node(parent, index)  # type: ignore[arg-type]
+        depth = getattr(self, "_depth", 0) + 1
+        if depth > YAML_MAX_DEPTH:
+            mark = self.peek_event().start_mark
+            raise _YamlBound(f"line {mark.line + 1}: nested deeper than {YAML_MAX_DEPTH} levels")
+        self._depth = depth
+        try:
+            return super().compose_node(parent, index)  # type: ignore[arg-type]
+        finally:
+            self._depth = depth - 1
+
+    def construct_yaml_int(self, node: yaml.ScalarNode) -> int:
+        text = str(node.value)
+        if len(text) > YAML_MAX_INT_CHARS:
+            raise _YamlBound(f"line {node.start_mark.line + 1}: an integer of {len(text):,} characters "
+                             f"(at most {YAML_MAX_INT_CHARS})")
+        return super().construct_yaml_int(node)
 
     def compose_document(self) -> object:  # type: ignore[override]
         node = super().compose_document()
@@ -71,6 +91,9 @@ class _BoundedLoader(yaml.SafeLoader):
                         None, None, f"key {short_repr(key, 40)} given twice in one mapping", key_node.start_mark)
                 seen.add(key)
         return super().construct_mapping(node, deep=deep)
+
+
+_BoundedLoader.add_constructor("tag:yaml.org,2002:int", _BoundedLoader.construct_yaml_int)
 
 
 def expanded_nodes(root: yaml.Node, cap: int) -> int:
@@ -108,6 +131,8 @@ def load_yaml_text(text: str, where: str) -> Any:
         return yaml.load(text, Loader=_BoundedLoader)
     except _YamlBound as exc:
         raise YamlTooLarge(f"{where}: {exc}") from None
+    except RecursionError:  # a bound above should come first; never a traceback
+        raise YamlTooLarge(f"{where}: nested too deeply") from None
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         line = f" line {mark.line + 1}:" if mark is not None else ""
@@ -173,9 +198,11 @@ def atomic_path(path: str | Path) -> Iterator[Path]:
 
 
 def write_text(path: str | Path, text: str) -> None:
-    """Write a text file atomically."""
+    """Write a text file atomically, as UTF-8. A file name that is not UTF-8 (Python holds its bytes as lone
+    surrogates) is written escaped, ``caf\\udce9.png``, rather than failing the whole run (issue 45: costmaps on such
+    a folder ended in a UnicodeEncodeError once every frame was mapped)."""
     with atomic_path(path) as tmp:
-        tmp.write_text(text, encoding="utf-8")
+        tmp.write_bytes(text.encode("utf-8", errors="backslashreplace"))
 
 
 def write_npy(path: str | Path, array: np.ndarray) -> None:
@@ -362,14 +389,28 @@ def discard_stage(stage: Path, target: str | Path) -> None:
             target.rmdir()
 
 
-def commit_stage(stage: Path, target: str | Path) -> None:
-    """A run succeeded: its stage becomes ``target`` (which must be absent or the empty folder reserved)."""
+def commit_stage(stage: Path, target: str | Path, *, keep_lock: bool = False) -> None:
+    """A run succeeded: its stage becomes ``target`` (which must be absent or the empty folder reserved).
+
+    ``keep_lock``: the run goes on writing in ``target`` (an eval's set-up, committed before its episodes): the
+    stage's lock moves with it and is held, never released between the two."""
     target = Path(target)
     unlock_run_dir(target)
     if target.is_dir():
         target.rmdir()  # the empty run directory make_run_dir reserved; a non-empty one raises
-    unlock_run_dir(stage)  # its lock file goes; the finished run holds none
-    os.replace(stage, target)
+    if not keep_lock:
+        unlock_run_dir(stage)  # its lock file goes; the finished run holds none
+        os.replace(stage, target)
+        return
+    fd = _LOCKS.pop(stage.resolve(), None)
+    try:
+        os.replace(stage, target)
+    except BaseException:
+        if fd is not None:
+            _LOCKS[stage.resolve()] = fd
+        raise
+    if fd is not None:
+        _LOCKS[target.resolve()] = fd  # the same flocked file, now target's .amco.lock
 
 
 def list_images(folder: str | Path) -> list[Path]:
@@ -388,14 +429,20 @@ def list_images(folder: str | Path) -> list[Path]:
 MAX_IMAGE_PIXELS = 8192 * 8192
 
 
-def image_size(data: bytes | np.ndarray) -> tuple[int, int] | None:
-    """(width, height) from an encoded image's header without decoding it (None: a format PIL cannot read)."""
+#: The largest image file AMCO reads: an uncompressed 16-bit RGBA frame of MAX_IMAGE_PIXELS, with room for its
+#: header. A larger file (a sparse one of 4 GiB behind a small header) is refused before a byte is read.
+MAX_IMAGE_BYTES = MAX_IMAGE_PIXELS * 8 + 1024 * 1024
+
+
+def image_size(data: bytes | np.ndarray | Path) -> tuple[int, int] | None:
+    """(width, height) from an encoded image's header (its bytes, or a file's path: then only the header is read)
+    without decoding it (None: a format PIL cannot read)."""
     import io
 
     from PIL import Image, UnidentifiedImageError
 
     try:
-        with Image.open(io.BytesIO(bytes(data))) as im:  # lazy: reads the header only
+        with Image.open(data if isinstance(data, Path) else io.BytesIO(bytes(data))) as im:  # lazy: the header
             return im.size
     except Image.DecompressionBombError as exc:  # PIL's own bound (~179 MP) is past ours too
         dims = re.search(r"\((\d+) pixels\)", str(exc))
@@ -404,7 +451,7 @@ def image_size(data: bytes | np.ndarray) -> tuple[int, int] | None:
         return None
 
 
-def check_image_size(data: bytes | np.ndarray, where: str) -> None:
+def check_image_size(data: bytes | np.ndarray | Path, where: str) -> None:
     """DataError naming ``where`` when an encoded image claims more than MAX_IMAGE_PIXELS."""
     size = image_size(data)
     if size is not None and size[0] * size[1] > MAX_IMAGE_PIXELS:
@@ -423,13 +470,24 @@ def _decode(data: np.ndarray) -> np.ndarray | None:
         return None
 
 
+def _image_bytes(path: Path) -> np.ndarray:
+    """An image file's bytes, once its header's size is checked (from the file: a header that claims 100000² is
+    refused before the rest is read) and the file is a regular one of at most MAX_IMAGE_BYTES."""
+    if not path.is_file():
+        raise DataError(f"{path}: image not found")
+    check_image_size(path, str(path))
+    with contextlib.suppress(OSError):  # a regular file's size is known: a 4 GiB one is refused unread
+        if path.stat().st_size > MAX_IMAGE_BYTES:
+            raise DataError(f"{path}: larger than {_size_text(MAX_IMAGE_BYTES)}: not an image AMCO reads")
+    data = np.frombuffer(read_bounded(path, MAX_IMAGE_BYTES, "an image"), dtype=np.uint8)
+    check_image_size(data, str(path))  # the bytes read are those whose header was checked
+    return data
+
+
 def read_rgb(path: str | Path) -> np.ndarray:
     """An image as H×W×3 uint8 RGB; a corrupt or truncated file is a DataError naming it."""
     path = Path(path)
-    data = np.fromfile(path, dtype=np.uint8) if path.is_file() else None
-    if data is None:
-        raise DataError(f"{path}: image not found")
-    check_image_size(data, str(path))
+    data = _image_bytes(path)
     img = _decode(data)
     if img is None:
         raise DataError(f"{path}: cannot decode image (corrupt, truncated or not an image)")
@@ -448,10 +506,7 @@ def read_rgb(path: str | Path) -> np.ndarray:
 def read_raw(path: str | Path) -> np.ndarray:
     """An image exactly as stored (index labels stay indices); DataError if unreadable."""
     path = Path(path)
-    if not path.is_file():
-        raise DataError(f"{path}: image not found")
-    data = np.fromfile(path, dtype=np.uint8)
-    check_image_size(data, str(path))
+    data = _image_bytes(path)
     img = _decode(data)
     if img is None:
         raise DataError(f"{path}: cannot decode image (corrupt, truncated or not an image)")

@@ -24,7 +24,7 @@ from typing import Any
 import yaml
 
 from amco_cli.core.config import Config, load_config, method_config_path
-from amco_cli.core.errors import AmcoError, DataError, UsageError
+from amco_cli.core.errors import AmcoError, DataError, UsageError, short_repr
 from amco_cli.core.files import read_yaml, write_text
 from amco_cli.core.plugins import check_requirements, plugin
 
@@ -148,6 +148,13 @@ def _split(values: str | list[str] | None) -> list[str] | None:
     return out or None
 
 
+def _given(values: str | list[str] | None, option: str) -> None:
+    """An option given with no name in it (``--methods ''`` or ``','``) is refused: it ran the default set."""
+    if values is not None and _split(values) is None:
+        raise UsageError(f"{option} {short_repr(values if isinstance(values, str) else ','.join(values))}: "
+                         "expected at least one name")
+
+
 def _abs_scenario(name: str) -> str:
     """A scenario YAML given by path travels to the workers as an absolute path; names stay names."""
     p = Path(name)
@@ -169,6 +176,8 @@ def make_plan(
     """The plan from the command line's choices and the ``eval`` section of the configuration. ``random``
     (:func:`random_spec`): the scenarios are generated courses, drawn and written when the eval's directory is made
     (evaluate.run_eval); the plan's scenarios stay empty until then, and ``scenarios`` may not be given."""
+    _given(methods, "--methods")
+    _given(scenarios, "--scenarios")
     if random is not None and _split(scenarios):
         raise UsageError(f"{random_text(random)} generates the eval's scenarios: give --scenarios or --random, "
                          "not both")
@@ -242,6 +251,8 @@ def resume_plan(out: str | Path, methods: str | list[str] | None = None, scenari
     """The stored plan of an eval directory, with the methods, scenarios or trials given now replacing its own.
     An eval of generated courses keeps its courses (``scenarios`` refused, ``random`` checked: :func:`random_resumed`);
     ``random`` given to an eval of named scenarios is refused."""
+    _given(methods, "--methods")
+    _given(scenarios, "--scenarios")
     plan, _ = _read_plan(Path(out))
     if plan.random is not None:
         if _split(scenarios):

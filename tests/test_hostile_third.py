@@ -1,0 +1,437 @@
+"""Hostile input, third sweep (issue 45): what a fit writes its own loader reads, one line for every hostile value
+(never a traceback), and nothing silently accepted. Each case failed on the code before it was fixed."""
+
+from __future__ import annotations
+
+import csv
+from pathlib import Path
+
+import pytest
+import yaml
+
+from amco_cli.core.config import load_config
+from amco_cli.core.errors import DataError, UsageError
+
+from .conftest import DEFAULT_ELLIPSES, SAMPLE_PROPRIO
+from .test_hostile_readers import cli_error, one_line
+
+SIGNALS = load_config().perception.features.signals
+
+
+def _logs(tmp_path: Path, how: str) -> Path:
+    """The sample proprio logs with every feature signal rewritten by ``how``."""
+    out = tmp_path / how
+    out.mkdir()
+    for f in sorted(SAMPLE_PROPRIO.glob("*.csv")):
+        rows = list(csv.reader(f.open()))
+        idx = [rows[0].index(s) for s in SIGNALS]
+        for r in rows[1:]:
+            for i in idx:
+                v = float(r[i])
+                r[i] = {"constant": "1.5", "tiny": repr(v * 1e-300), "denormal": repr(v * 1e-320),
+                        "huge": repr(v * 1e300),
+                        "group": "1.5" if f.name.startswith("sand_trot") else r[i]}[how]
+        with (out / f.name).open("w", newline="") as fh:
+            csv.writer(fh).writerows(rows)
+    return out
+
+
+# ---- fit-ellipses writes only what its loader reads ------------------------------------------------------------
+@pytest.mark.parametrize(("how", "needle"), [
+    ("constant", "no feature varies over the windows"),
+    ("tiny", "no feature varies over the windows (constant, or differences below float64's resolution"),
+    ("denormal", "no feature varies over the windows"),
+    ("group", "windows of (granular, trot) do not spread over the 2-D PCA plane"),
+    ("huge", "feature joint_position.fl.hx:std"),
+])
+def test_fit_ellipses_refuses_a_model_its_loader_would_refuse(tmp_path, how, needle):
+    """Issue 45: constant features (all, or within one pair), 1e-300 or denormal differences wrote model.yaml that
+    `costmaps --ellipses` then refused; 1e300 values were a scikit-learn traceback. Now one line naming the feature,
+    and nothing written."""
+    out = tmp_path / "m.yaml"
+    msg = cli_error("fit-ellipses", "--data", str(_logs(tmp_path, how)), "--out", str(out))
+    assert needle in msg and "joint_position.fl.hx:" in msg, msg
+    assert not out.exists() and not out.with_suffix(".png").exists() and not list(tmp_path.glob(".*partial"))
+
+
+@pytest.mark.parametrize("override", ["perception.features.signals=[battery_current,battery_current]",
+                                      "perception.features.stats=[mean,mean]"])
+def test_a_feature_named_twice_is_refused(override):
+    """Issue 45: fitted twice, silently."""
+    with pytest.raises(UsageError) as e:
+        load_config(None, [override])
+    key = override.split("=")[0]
+    one_line(e, f"config key '{key}'", "is given twice")
+
+
+# ---- the ellipse model's loader names the key ------------------------------------------------------------------
+def _model(tmp_path: Path, change) -> Path:
+    data = yaml.safe_load(DEFAULT_ELLIPSES.read_text())
+    change(data)
+    path = tmp_path / "m.yaml"
+    path.write_text(yaml.safe_dump(data, sort_keys=False))
+    return path
+
+
+@pytest.mark.parametrize(("change", "needle"), [
+    (lambda d: d["stats"].__setitem__(0, "median"), "stats: unknown statistic 'median'"),
+    (lambda d: d["signals"].__setitem__(0, "no_such.signal"), "no_such"),
+    (lambda d: d["stats"].append(d["stats"][0]), "stats: 'mean' is given twice"),
+    (lambda d: d["ellipses"][0].pop("s_mean"), "missing field 'ellipses[0].s_mean'"),
+    (lambda d: d["ellipses"][0].__setitem__("n", float("inf")), "malformed ellipse model"),
+    (lambda d: d["ellipses"].append(dict(d["ellipses"][0])), "a second entry for"),
+])
+def test_a_malformed_ellipse_model_names_the_key(tmp_path, change, needle):
+    """Issue 45: a model with an unknown statistic was `KeyError: 'median'` in costmaps; a duplicate entry for one
+    pair was kept silently (the later one); an infinite count was an OverflowError."""
+    from amco_cli.perception.proprio import EllipseModel
+
+    with pytest.raises(DataError) as e:
+        EllipseModel.load(_model(tmp_path, change))
+    one_line(e, "m.yaml: ", needle)
+
+
+# ---- YAML: nesting depth and integer literals are bounded where YAML is read -----------------------------------
+DEEP = "[" * 5000 + "]" * 5000
+HUGE_INT = "9" * 5000
+
+
+@pytest.mark.parametrize(("value", "needle"), [(DEEP, "nested deeper than 64 levels"),
+                                               ("{a: " * 3000 + "1" + "}" * 3000, "nested deeper than 64 levels"),
+                                               (HUGE_INT, "an integer of 5,000 characters (at most 100)")],
+                         ids=["deep-list", "deep-mapping", "huge-int"])
+def test_deep_yaml_and_huge_integers_are_one_line_in_a_config_a_scenario_and_a_set_value(tmp_path, value, needle):
+    """Issue 45: a RecursionError traceback, and "Exceeds the limit (4300 digits)"."""
+    from amco_pybullet.scenario import load_scenario
+
+    cfg = tmp_path / "c.yaml"
+    cfg.write_text(f"run:\n  seed: {value}\n")
+    with pytest.raises(UsageError) as e:
+        load_config(cfg)
+    one_line(e, "c.yaml: line 2: ", needle)
+    scen = tmp_path / "s.yaml"
+    scen.write_text(f"name: s\ngoal: {value}\n")
+    with pytest.raises(DataError) as e:
+        load_scenario(str(scen))
+    one_line(e, "s.yaml: line 2: ", needle)
+    with pytest.raises(UsageError) as e:
+        load_config(None, [f"run.seed={value}"])
+    one_line(e, "--set run.seed: line 1: ", needle)
+    assert needle in cli_error("navigate", "--set", f"run.seed={value}", kind=UsageError)
+
+
+# ---- --seed: one check everywhere -----------------------------------------------------------------------------
+@pytest.mark.parametrize("args", [
+    ["collect", "--terrain", "concrete", "--gait", "trot"],
+    ["collect-images", "--scenario", "flat"],
+    ["train-blur", "--images", "x", "--out", "o"],
+    ["train-seg", "--data", "x", "--out", "o"],
+    ["spot-emulator", "--username", "u"],
+], ids=lambda a: a[0])
+@pytest.mark.parametrize("seed", ["-1", str(2**32)])
+def test_a_seed_out_of_range_is_navigates_one_line(tmp_path, monkeypatch, args, seed):
+    """Issue 45: `ValueError: expected non-negative integer` from numpy, after the run directory was made."""
+    monkeypatch.chdir(tmp_path)
+    msg = cli_error(*args, "--seed", seed, kind=UsageError)
+    assert msg == f"--seed: expected a value in [0, 4294967295] (the range of run.seed), got {seed}"
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_collect_images_refuses_a_last_seed_past_the_range(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    msg = cli_error("collect-images", "--scenario", "flat,stairs", "--seed", str(2**32 - 1), kind=UsageError)
+    assert msg.startswith("--seed + 1 (the last scenario's seed): expected a value in [0, 4294967295]")
+    assert list(tmp_path.iterdir()) == []
+
+
+# ---- images: names, sizes, pixel types ------------------------------------------------------------------------
+def test_costmaps_on_a_file_name_that_is_not_utf8(tmp_path):
+    """Issue 45: a UnicodeEncodeError (surrogates) writing summary.csv once every frame was mapped."""
+    import os
+    import shutil
+
+    from .conftest import SAMPLE_SCENES
+
+    rgb, labels = tmp_path / "rgb", tmp_path / "labels"
+    rgb.mkdir()
+    labels.mkdir()
+    name = os.fsdecode(b"caf\xe9.png")
+    frame = sorted((SAMPLE_SCENES / "rgb").glob("*.png"))[0]
+    shutil.copy(frame, rgb / name)
+    shutil.copy(SAMPLE_SCENES / "labels" / frame.name, labels / name)
+    from typer.testing import CliRunner
+
+    from amco_cli.app.cli import app
+
+    out = tmp_path / "run"
+    r = CliRunner().invoke(app, ["costmaps", "--images", str(rgb), "--labels", str(labels), "--out", str(out),
+                                 "--no-panels"])
+    assert r.exit_code == 0, (r.output, repr(r.exception))
+    rows = list(csv.DictReader((out / "summary.csv").open(encoding="utf-8")))
+    assert [(row["image"], row["status"]) for row in rows] == [("caf\\udce9.png", "ok")]
+
+
+def test_a_sparse_image_file_is_refused_from_its_header_unread(tmp_path):
+    """Issue 45: a sparse file behind a header claiming huge dimensions was read whole (4 GiB) before its header
+    was checked; now the header is read from the file, and a file past 513 MiB is refused unread."""
+    import tracemalloc
+
+    from amco_cli.core.files import read_raw, read_rgb
+
+    from .test_hostile_input import _png_header
+
+    huge = tmp_path / "huge.png"
+    huge.write_bytes(_png_header(100_000, 100_000))
+    with huge.open("r+b") as fh:
+        fh.truncate(256 * 1024 * 1024)  # sparse: no disk used
+    small = tmp_path / "small.png"
+    small.write_bytes(_png_header(10, 10))
+    with small.open("r+b") as fh:
+        fh.truncate(600 * 1024 * 1024)
+    for read in (read_rgb, read_raw):
+        tracemalloc.start()
+        try:
+            with pytest.raises(DataError) as e:
+                read(huge)
+            one_line(e, "huge.png: image of 10000000000 pixels is larger than AMCO decodes")
+            with pytest.raises(DataError) as e:
+                read(small)
+            one_line(e, "small.png: larger than 513 MiB: not an image AMCO reads")
+            assert tracemalloc.get_traced_memory()[1] < 16 * 1024 * 1024
+        finally:
+            tracemalloc.stop()
+
+
+@pytest.mark.parametrize("dtype", ["uint16", "float32"])
+def test_a_label_tiff_of_16_bit_or_float_pixels_is_refused(tmp_path, dtype):
+    """Issue 45: read as labels (a float 2.7 became label 2)."""
+    import cv2
+    import numpy as np
+
+    from amco_cli.perception.label_files import read_labels
+
+    f = tmp_path / "l.tif"
+    assert cv2.imwrite(str(f), np.full((8, 8), 2.7 if dtype == "float32" else 2, dtype=dtype))
+    for fmt in ("auto", "amco", "rugd-index"):
+        with pytest.raises(DataError) as e:
+            read_labels(f, fmt)
+        one_line(e, f"l.tif: label image of {dtype} pixels, expected 8-bit label ids")
+
+
+# ---- reads refuse a file that is not a regular one, before opening it ------------------------------------------
+def _in_time(call, unblock, seconds: float = 20.0):
+    """``call()`` in a thread; if it still runs after ``seconds`` (blocked on a FIFO), ``unblock()`` and fail."""
+    import threading
+
+    box: dict = {}
+
+    def run() -> None:
+        try:
+            box["value"] = call()
+        except BaseException as exc:  # handed to the test
+            box["exc"] = exc
+
+    t = threading.Thread(target=run, daemon=True)
+    t.start()
+    t.join(seconds)
+    if t.is_alive():
+        unblock()
+        t.join(10)
+        pytest.fail(f"still running after {seconds} s (blocked)")
+    return box
+
+
+@pytest.mark.parametrize("kind", ["fifo", "dev-zero"])
+def test_eval_resume_on_an_episodes_file_that_is_not_regular(tmp_path, monkeypatch, kind):
+    """Issue 45: a FIFO hung the resume; /dev/zero said only "Invalid argument" and lost the episode's record."""
+    import os
+
+    from amco_cli.evaluation import executors
+    from amco_cli.evaluation.evaluate import EvalPlan, run_eval
+
+    from .test_eval import fake_run
+
+    monkeypatch.setattr(executors.EpisodeRunner, "run", fake_run())
+    plan = EvalPlan(["amco"], ["flat"], [0])
+    out = tmp_path / "e"
+    run_eval(plan, out=out, executor="inline", figures=False)
+    episodes = out / "episodes.jsonl"
+    episodes.unlink()
+    if kind == "fifo":
+        os.mkfifo(episodes)
+    else:
+        episodes.symlink_to("/dev/zero")
+
+    def unblock() -> None:
+        fd = os.open(episodes, os.O_RDONLY | os.O_NONBLOCK)
+        os.close(fd)
+
+    box = _in_time(lambda: run_eval(EvalPlan(["amco"], ["flat"], [0, 1]), resume=out, executor="inline",
+                                    figures=False), unblock)
+    assert isinstance(box.get("exc"), DataError), box
+    one_line(box["exc"], "episodes.jsonl: not a regular file, expected the eval's episode records")
+
+
+def test_replay_on_a_bag_path_that_is_a_fifo(tmp_path):
+    """Issue 45: `navigate --backend replay` with backend.replay.path a FIFO hung."""
+    import os
+
+    from amco_replay.bag import BagLog
+
+    fifo = tmp_path / "x.mcap"
+    os.mkfifo(fifo)
+    box = _in_time(lambda: BagLog(fifo, {}, ()).open(), lambda: os.close(os.open(fifo, os.O_WRONLY | os.O_NONBLOCK)))
+    assert isinstance(box.get("exc"), DataError), box
+    one_line(box["exc"], "x.mcap: not a regular file (expected a ROS bag)")
+
+
+# ---- replay: a message's numbers must be finite ---------------------------------------------------------------
+@pytest.mark.parametrize(("bad", "needle"), [
+    ("odometry-x-nan", "/odometry"),
+    ("odometry-x-inf", "/odometry"),
+    ("quaternion-nan", "/odometry"),
+    ("battery-inf", "/status/battery_states"),
+    ("effort-nan", "/joint_states"),
+], ids=lambda v: v if isinstance(v, str) and not v.startswith("/") else "")
+def test_replay_refuses_a_message_that_is_not_finite_naming_the_field(tmp_path, bad, needle):
+    """Issue 45: NaN or inf odometry was `ValueError: cannot convert float NaN to integer` / OverflowError; a NaN
+    yaw made the planner command v = ω = 0 for the whole log (exit 0); NaN efforts and inf battery were recorded
+    as if valid."""
+    import math
+
+    from amco_replay.spot import SPOT_JOINT_NAMES
+    from rosbags.rosbag2 import StoragePlugin
+    from rosbags.rosbag2 import Writer as Writer2
+
+    from .test_replay import BASE_NS, Msgs, pattern, replay
+
+    m = Msgs(False)
+    path = tmp_path / "bag"
+    odo = m.odometry(BASE_NS, 0, 0, 0, 0, 0)
+    js = m.joint_states(BASE_NS, 0.0, list(SPOT_JOINT_NAMES))
+    battery = m.battery(BASE_NS, 1.0, 2.0)
+    if bad.startswith("odometry-x"):
+        odo.pose.pose.position.x = math.nan if bad.endswith("nan") else math.inf
+    elif bad == "quaternion-nan":
+        odo.pose.pose.orientation.z = math.nan
+    elif bad == "battery-inf":
+        battery.battery_states[0].current = math.inf
+    else:
+        js.effort[3] = math.nan
+    with Writer2(path, version=9, storage_plugin=StoragePlugin.MCAP) as w:
+        for topic, msgtype, msg in (("/joint_states", "sensor_msgs/msg/JointState", js),
+                                    ("/status/battery_states", "spot_msgs/msg/BatteryStateArray", battery),
+                                    ("/odometry", "nav_msgs/msg/Odometry", odo),
+                                    ("/camera/frontleft/image", "sensor_msgs/msg/Image",
+                                     m.image(BASE_NS, pattern(0), "rgb8")[1])):
+            conn = w.add_connection(topic, msgtype, typestore=m.store)
+            w.write(conn, BASE_NS, m.serialize(msg, msgtype))
+    with pytest.raises(DataError) as e:
+        replay(path).reset(None, 0)
+    field = {"odometry-x-nan": "odometry position is nan", "odometry-x-inf": "odometry position is inf",
+             "quaternion-nan": "orientation (quaternion) is nan", "battery-inf": "battery current is inf",
+             "effort-nan": "effort of joint"}[bad]
+    one_line(e, str(path), needle, field, "(expected a finite number)")
+
+
+# ---- options that lie ------------------------------------------------------------------------------------------
+def _two_images(tmp_path: Path) -> list[Path]:
+    import cv2
+    import numpy as np
+
+    from amco_cli.core.files import write_png
+
+    paths = []
+    for k in range(2):
+        rng = np.random.default_rng(k)
+        write_png(tmp_path / "src" / f"img{k}.png",
+                  cv2.GaussianBlur((rng.random((60, 72, 3)) * 255).astype(np.uint8), (0, 0), 0.8))
+        paths.append(tmp_path / "src" / f"img{k}.png")
+    return paths
+
+
+def test_train_blur_passes_samples_per_epoch_on(tmp_path):
+    """Issue 45: --samples-per-epoch 4 was ignored (the checkpoint recorded 2048)."""
+    import torch
+    from typer.testing import CliRunner
+
+    from amco_cli.app.cli import app
+
+    _two_images(tmp_path)
+    torch.set_num_threads(1)
+    out = tmp_path / "run"
+    r = CliRunner().invoke(app, ["train-blur", "--images", str(tmp_path / "src"), "--out", str(out), "--arch",
+                                 "resnet18", "--width", "0.25", "--input-size", "32", "--epochs", "1",
+                                 "--samples-per-epoch", "4"])
+    assert r.exit_code == 0, (r.output, repr(r.exception))
+    assert torch.load(out / "last.pt", weights_only=True)["meta"]["samples_per_epoch"] == 4
+
+
+@pytest.mark.parametrize(("change", "kind", "needle"), [
+    (lambda meta: meta.__setitem__("epoch", 10**12), UsageError, "has already trained 1000000000000 epochs of "
+                                                                 "--epochs 2"),
+    (lambda meta: meta.pop("epoch"), DataError, "cannot resume: no 'epoch' in its meta"),
+    (lambda meta: meta.__setitem__("epoch", -3), DataError, "are not epoch counts"),
+], ids=["epoch-1e12", "no-epoch", "negative"])
+def test_train_blur_resume_from_a_checkpoint_that_lies_about_its_epoch(tmp_path, change, kind, needle):
+    """Issue 45: a checkpoint claiming epoch 10¹² trained nothing and printed "wrote … best.pt" (none existed);
+    one without `epoch` was a KeyError."""
+    import torch
+
+    from amco_cli.perception.blurnet import train_blur
+
+    tiny = {"input_size": 32, "batch_size": 8, "samples_per_epoch": 8, "val_per_image": 4, "l_max": 9.0}
+    images = _two_images(tmp_path)
+    torch.set_num_threads(1)
+    out = tmp_path / "run"
+    train_blur(images, out, epochs=1, seed=1, **tiny)
+    ckpt = torch.load(out / "last.pt", weights_only=True)
+    change(ckpt["meta"])
+    torch.save(ckpt, out / "last.pt")
+    with pytest.raises(kind) as e:
+        train_blur(images, out, epochs=2, resume=True, seed=1, **tiny)
+    one_line(e, "last.pt: cannot resume", needle)
+
+
+# ---- silent accepts --------------------------------------------------------------------------------------------
+@pytest.mark.parametrize("args", [
+    ["eval", "scenarios", "--methods", "", "--quick"],
+    ["eval", "scenarios", "--methods", ",", "--quick"],
+    ["eval", "scenarios", "--scenarios", " , ", "--quick"],
+    ["eval", "sweep", "--scenario", "flat", "--param", "time_limit_s", "--values", "5", "--methods", ""],
+    ["collect", "--terrain", "", "--gait", "trot"],
+    ["collect", "--terrain", "concrete", "--gait", ","],
+], ids=["methods-empty", "methods-comma", "scenarios-blank", "sweep-methods-empty", "terrain-empty", "gait-comma"])
+def test_an_option_given_with_no_name_is_refused(tmp_path, monkeypatch, args):
+    """Issue 45: `eval --methods ''` or `','` ran the default set; `collect --terrain ''` collected nothing, exit 0."""
+    monkeypatch.chdir(tmp_path)
+    msg = cli_error(*args, kind=UsageError)
+    assert "expected at least one name" in msg
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_train_seg_refuses_one_folder_given_twice(tmp_path, monkeypatch):
+    """Issue 45: `train-seg --data X --data X` trained on X's images twice, silently."""
+    from .conftest import SAMPLE_SCENES
+
+    monkeypatch.chdir(tmp_path)
+    msg = cli_error("train-seg", "--data", str(SAMPLE_SCENES), "--data", str(SAMPLE_SCENES) + "/", "--out", "o",
+                    kind=UsageError)
+    assert msg.startswith(f"--data {SAMPLE_SCENES}: given twice") and list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize(("doc", "needle"), [
+    ({"name": ["a", "b"]}, "hostile.yaml: name: expected a non-empty string, got ['a', 'b']"),
+    ({"name": ""}, "hostile.yaml: name: expected a non-empty string"),
+    ({"description": {"a": 1}}, "hostile.yaml: description: expected a string"),
+    ({"patches": [{"material": "mud", "rect": [1, 3, -2, 2], "name": [1]}]}, "patches[0]: name: expected a non-empty"),
+], ids=["name-list", "name-empty", "description-mapping", "patch-name-list"])
+def test_a_scenario_name_that_is_not_a_string(doc, needle):
+    """Issue 45: a scenario whose name is a list was accepted, named by the list's repr."""
+    from amco_pybullet.scenario import load_library, parse_scenario
+
+    data = {"name": "hostile", "bounds": [-3, 20, -5, 5], "base": "concrete", "start": [0, 0, 0], "goal": [16, 0]}
+    data.update(doc)
+    with pytest.raises(DataError) as e:
+        parse_scenario(data, "hostile.yaml", load_library())
+    one_line(e, needle)
