@@ -83,7 +83,7 @@ def _windows(seeds: int, jitter: float, rng: np.random.Generator) -> Windows:
 
 def _refit(w: Windows):
     cfg = load_config()
-    m = EllipseModel.fit(w, ["a", "b"], ["mean", "std"], 4.0, 0.5)
+    m = EllipseModel.fit(w, ["battery_current", "battery_voltage"], ["mean", "std"], 4.0, 0.5)
     sc = CostScales.derive(m, cfg.perception)
     return m, sc.gamma, sc.delta
 
