@@ -8,7 +8,15 @@ from amco_cli.core.config import load_config
 from amco_cli.core.datatypes import Gait
 from amco_cli.core.terrain import TERRAIN_TYPES, Label
 from amco_cli.perception.proprio import EllipseModel, collect_windows, log_files
-from amco_cli.planning.gaits import FixedGait, ForestGait, GaitInput, MapGait, PcaGait, make_gait_policy
+from amco_cli.planning.gaits import (
+    FixedGait,
+    ForestGait,
+    GaitChooser,
+    GaitInput,
+    MapGait,
+    PcaGait,
+    make_gait_policy,
+)
 
 from .conftest import DEFAULT_ELLIPSES, ROOT, SAMPLE_PROPRIO
 
@@ -62,3 +70,30 @@ def test_map_policy_is_eq_2_and_every_method_names_its_policy():
         cfg = load_config([ROOT / "configs" / "methods" / f"{method}.yaml"])
         kinds[method] = type(make_gait_policy(cfg.method, model)).__name__
     assert kinds == {"amco": "MapGait", "ganav": "FixedGait", "pronav": "PcaGait", "inbuilt": "FixedGait"}
+
+
+class _Flip:
+    """A proprioceptive policy that always answers the other of trot and crawl."""
+
+    from_proprio = True
+
+    def __call__(self, inp: GaitInput) -> Gait:
+        return Gait.CRAWL if inp.walking == Gait.TROT else Gait.TROT
+
+
+def test_the_gait_changes_in_one_place_the_chooser():
+    """Map policies change the gait at a frame and never at a step; proprioceptive ones at a step, after a full
+    window, then once per hop and a window after a switch; a frame never changes their gait."""
+    model = EllipseModel.load(DEFAULT_ELLIPSES)
+    terrain = next(t for t in TERRAIN_TYPES if model.best_gait(t) != Gait.AMBLE)
+    seen = GaitChooser(MapGait(model), Gait.AMBLE, 2.0, 0.5)
+    assert seen.at_step(10.0, np.zeros(3)) == Gait.AMBLE  # a map policy does not decide from a window
+    assert seen.at_frame(None) == Gait.AMBLE  # nothing in view: keep
+    assert seen.at_frame(terrain) == model.best_gait(terrain) == seen.gait
+    felt = GaitChooser(_Flip(), Gait.TROT, 2.0, 0.5)
+    assert felt.at_frame(terrain) == Gait.TROT
+    assert felt.at_step(1.0, np.zeros(3)) == Gait.TROT  # before a full window
+    assert felt.at_step(2.0, None) == Gait.TROT  # no window yet
+    assert felt.at_step(2.0, np.zeros(3)) == Gait.CRAWL  # switched: the next decision a window later
+    assert felt.at_step(3.9, np.zeros(3)) == Gait.CRAWL
+    assert felt.at_step(4.0, np.zeros(3)) == Gait.TROT

@@ -38,7 +38,7 @@ from amco_cli.perception.label_files import find_label_file, read_labels
 from amco_cli.perception.proprio import EllipseModel, collect_windows, log_files
 from amco_cli.perception.reliability import estimator_from_config
 from amco_cli.perception.segmentation import make_segmenter
-from amco_cli.planning.gaits import MapGait
+from amco_cli.planning.gaits import GaitChooser, MapGait
 from amco_cli.planning.pipeline import FramePipeline
 
 #: a user's value for an error line, cut to 40 characters
@@ -441,7 +441,7 @@ def build_costmaps(
     rel = estimator_from_config(cfg.perception.reliability)
     # the navigator's own per-frame pipeline; the gait column is eq. 2's g* whatever the method walks
     pipe = FramePipeline(cfg.perception, model, None, rel, maps=m.maps, use_reliability=m.use_reliability,
-                         policy=MapGait(model))
+                         gaits=GaitChooser(MapGait(model)))
     src = _FrameSource(labels, label_format, seg, log, gaits, model, pipe)
 
     run_dir = make_run_dir(cfg.run.root, "costmaps", cfg.run.name, out)
@@ -487,7 +487,7 @@ def _one_frame(
     if labels.shape[0] < n or labels.shape[1] < n:
         raise DataError(f"{image}: {rgb.shape[1]}×{rgb.shape[0]} is smaller than one {n}×{n} cell")
     s = None
-    walking = pipe.last_gait  # the gait walked: the log's gait column, else the gait the map chose
+    walking = pipe.gaits.gait  # the gait walked: the log's gait column, else the gait the map chose
     if log is not None:
         if gaits is not None:
             k = int(np.searchsorted(log.t, t, side="right")) - 1  # type: ignore[attr-defined]
@@ -497,7 +497,7 @@ def _one_frame(
     underfoot = pipe.feel(t, s, walking, None, labels)  # no odometry: the nearest ground in view
     try:
         result: CostMapResult
-        result, _ = pipe.frame(rgb, t, s, pipe.last_gait, labels=labels)
+        result, _ = pipe.frame(rgb, t, s, labels=labels)
     except ValueError as exc:
         raise DataError(f"{image}: {exc}") from None
     write_npy(stage / "maps" / f"{image.stem}.npy", np.stack([result.c_g, result.c_h, result.c_p, result.c_c]))

@@ -10,6 +10,11 @@
 ``make_gait_policy`` builds the one a method's config names (``method.gait``; the names are
 ``config.METHOD_GAITS``). Every policy keeps the gait being walked when it has nothing to decide
 from (no terrain in view, no full window yet).
+
+``GaitChooser`` is where a policy is asked, and the only place the walked gait changes: at each new camera
+frame for the policies that decide from what the robot sees (the gait recorded with that frame's maps), once
+per hop of proprioception for those that decide from what it feels. The navigator and ``amco costmaps`` both
+walk through it (the frame pipeline holds it).
 """
 
 from __future__ import annotations
@@ -136,6 +141,34 @@ class ForestGait:
         if inp.features is None:
             return inp.walking
         return self.model.best_gait(self.terrain(inp.features, inp.walking))
+
+
+class GaitChooser:
+    """The gait being walked and the one rule that changes it. A policy that decides from the map (or a fixed
+    gait) is asked at every new frame (:meth:`at_frame`, eq. 2: the terrain ahead in that frame); one that
+    decides from proprioception is asked at a step (:meth:`at_step`) once a full window has been felt, then once
+    per hop, and after a switch only when a window holds the new gait alone (``window_s`` later)."""
+
+    def __init__(self, policy: GaitPolicy, first: Gait = Gait.TROT, window_s: float = 0.0, hop_s: float = 0.0) -> None:
+        self.policy = policy
+        self.gait = first  # the gait being walked (and recorded with the latest frame's maps)
+        self.window_s, self.hop_s = window_s, hop_s
+        self._next_t = window_s  # the first proprioceptive decision waits for a full window
+
+    def at_frame(self, terrain_ahead: Label | None) -> Gait:
+        """The gait to record with a new frame's maps and walk from now on (unchanged for a proprioceptive policy)."""
+        if not self.policy.from_proprio:
+            self.gait = self.policy(GaitInput(self.gait, None, terrain_ahead))
+        return self.gait
+
+    def at_step(self, t: float, features: np.ndarray | None) -> Gait:
+        """The gait to walk at time ``t`` given the present window's features (None: no full window yet)."""
+        if not self.policy.from_proprio or features is None or t < self._next_t:
+            return self.gait
+        gait = self.policy(GaitInput(self.gait, features))
+        self._next_t = t + (self.window_s if gait != self.gait else self.hop_s)
+        self.gait = gait
+        return gait
 
 
 def make_gait_policy(method: MethodConfig, model: EllipseModel, seed: int = 0) -> GaitPolicy:

@@ -24,7 +24,7 @@ from amco_cli.perception.proprio import EllipseModel
 from amco_cli.perception.reliability import ReliabilityEstimator, estimator_from_config
 from amco_cli.perception.segmentation import Segmenter, make_segmenter
 from amco_cli.perception.terrain_memory import TerrainMemory
-from amco_cli.planning.gaits import GaitInput, GaitPolicy, first_gait, make_gait_policy
+from amco_cli.planning.gaits import GaitChooser, GaitPolicy, first_gait, make_gait_policy
 from amco_cli.planning.pipeline import FramePipeline
 from amco_cli.planning.planner import ROBOT_RADIUS, DwaPlanner, GroundView, obstacle_points
 from amco_cli.planning.route import Route, RoutePlanner
@@ -81,9 +81,11 @@ class Navigator:
             raise ValueError(f"method {m.name} looks at images and needs a segmenter")
         self.segmenter = segmenter
         self.policy: GaitPolicy = make_gait_policy(m, model, cfg.run.seed)
+        #: the one place the gait is chosen: at each new frame (map and fixed policies) or per hop (proprioceptive)
+        self.gaits = GaitChooser(self.policy, first_gait(m), model.window_s, model.hop_s)
         self.pipeline = FramePipeline(
             cfg.perception, model, segmenter, reliability, maps=m.maps, use_reliability=m.use_reliability,
-            policy=self.policy,
+            gaits=self.gaits,
         )
         self.camera = PinholeCamera.from_config(cfg.perception.camera)
         self.planner = DwaPlanner(cfg.planner)
@@ -103,10 +105,13 @@ class Navigator:
         self.maps: CostMapResult | None = None
         self.last_frame_t: float | None = None
         self.command = Command.stop()
-        self.gait = first_gait(m)
-        self._next_gait_t = model.window_s  # the first decision waits for a full window
         self._last_t: float | None = None
         self.rotate_state: RotateState | None = None  # None: no route layer
+
+    @property
+    def gait(self) -> Gait:
+        """The gait being walked (the chooser's)."""
+        return self.gaits.gait
 
     @property
     def mapper(self) -> CostMapper:
@@ -151,7 +156,7 @@ class Navigator:
         )
         if fresh and obs.rgb_t != self.last_frame_t:
             self.last_frame_t = obs.rgb_t
-            m, labels = self.pipeline.frame(obs.rgb, obs.t, s, self.gait, pose=obs.pose)
+            m, labels = self.pipeline.frame(obs.rgb, obs.t, s, pose=obs.pose)
             self.maps = m
             if self.cfg.method.surface:  # the image's share of eq. 6 onto the planner's ground grid
                 pixels, carried = None, None
@@ -164,18 +169,8 @@ class Navigator:
             return True, labels
         if not fresh:
             shape = (self.camera.height, self.camera.width) if obs.rgb is None else obs.rgb.shape[:2]
-            self.maps = self.pipeline.blind(shape, s, self.gait)  # type: ignore[arg-type]
+            self.maps = self.pipeline.blind(shape, s)  # type: ignore[arg-type]
         return False, None
-
-    def _choose_gait(self, t: float, features: np.ndarray | None) -> Gait:
-        if not self.policy.from_proprio:  # the map policy decided with the frame (a fixed gait never changes)
-            return self.maps.gait if self.maps is not None else self.gait
-        if features is None or t < self._next_gait_t:
-            return self.gait
-        gait = self.policy(GaitInput(self.gait, features))
-        # decide once per hop; after a switch, wait for a window that holds only the new gait
-        self._next_gait_t = t + (self.model.window_s if gait != self.gait else self.model.hop_s)
-        return gait
 
     def act(self, obs: Observation, goal: tuple[float, float]) -> Decision:
         """The command for this observation (goal in the odometry frame)."""
@@ -194,7 +189,7 @@ class Navigator:
             # the window's feel belongs to the ground walked during it: the terrain at its middle
             self.pipeline.feel(obs.t, s, self.gait, self.poses[len(self.poses) // 2])
             new_frame, labels = self._look(obs, s)
-        self.gait = self._choose_gait(obs.t, features)
+        self.gaits.at_step(obs.t, features)  # a proprioceptive policy's hop (a map policy chose with the frame)
         # beams at the sensor's maximum hit nothing; without that number every finite range is an obstacle
         ranges, range_max = obs.ranges, float(obs.extra.get("range_max", math.inf))  # type: ignore[arg-type]
         if self.cfg.method.obstacles == "stereo" and "stereo_ranges" in obs.extra:  # a backend without it: ranges

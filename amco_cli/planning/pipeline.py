@@ -1,6 +1,7 @@
 """One per-frame perception pipeline, used by the Navigator and by ``amco costmaps``: segmentation →
 terrain memory → reliability and the enabled map layers, coupled (eq. 6) → the terrain ahead → the
-gait of a map policy (eq. 2); plus the one definition of the terrain underfoot for eq. 3."""
+gait recorded with the maps (the pipeline's ``GaitChooser``, eq. 2 for a map policy); plus the one definition of
+the terrain underfoot for eq. 3."""
 
 from __future__ import annotations
 
@@ -15,7 +16,7 @@ from amco_cli.perception.proprio import EllipseModel
 from amco_cli.perception.reliability import ReliabilityEstimator
 from amco_cli.perception.segmentation import Segmenter
 from amco_cli.perception.terrain_memory import TerrainMemory
-from amco_cli.planning.gaits import GaitInput, GaitPolicy, MapGait
+from amco_cli.planning.gaits import GaitChooser, MapGait
 
 Pose = tuple[float, float, float]
 
@@ -32,16 +33,16 @@ class FramePipeline:
         *,
         maps: tuple[str, ...] | list[str] = ("general", "history", "proprio"),
         use_reliability: bool = True,
-        policy: GaitPolicy | None = None,
+        gaits: GaitChooser | None = None,
     ) -> None:
         self.cfg = cfg
         self.segmenter: Segmenter | None = segmenter
         self.mapper = CostMapper(cfg, model, reliability, maps=maps, use_reliability=use_reliability)
         self.camera = PinholeCamera.from_config(cfg.camera)
         self.memory = TerrainMemory()
-        self.policy: GaitPolicy = policy if policy is not None else MapGait(model)
+        #: the gait being walked and its one rule (default: eq. 2's map policy from trot)
+        self.gaits: GaitChooser = gaits if gaits is not None else GaitChooser(MapGait(model))
         self._masks: dict[tuple[int, int], np.ndarray] = {}
-        self.last_gait = Gait.TROT  # the gait recorded with the latest frame's maps
 
     # ---- eq. 2's patch ------------------------------------------------------------------------------
     def patch_mask(self, height: int, width: int) -> np.ndarray:
@@ -87,21 +88,20 @@ class FramePipeline:
         return self.segmenter(rgb)
 
     def frame(
-        self, rgb: np.ndarray | None, t: float, s: float | None, walking: Gait, *,
+        self, rgb: np.ndarray | None, t: float, s: float | None, *,
         pose: Pose | None = None, labels: np.ndarray | None = None,
     ) -> tuple[CostMapResult, np.ndarray]:
         """Maps of one frame (segmented here unless ``labels`` are given) and its labels. With a pose the
-        labels are remembered on the ground. The gait recorded with the maps is the map policy's (eq. 2)
-        when the pipeline's policy decides from what it sees, else the one being walked."""
+        labels are remembered on the ground. The gait recorded with the maps is the chooser's for this frame
+        (:meth:`GaitChooser.at_frame`: the map policy's, eq. 2, else the one being walked)."""
         if labels is None:
             labels = self.segment(rgb)  # type: ignore[arg-type]
         if pose is not None:
             self.memory.update(labels, pose, self.camera)
         terrain = self.terrain_ahead(labels)
-        gait = walking if self.policy.from_proprio else self.policy(GaitInput(walking, None, terrain))
-        self.last_gait = gait
+        gait = self.gaits.at_frame(terrain)
         return self.mapper(rgb, labels, s, t, gait, terrain), labels
 
-    def blind(self, image_hw: tuple[int, int], s: float | None, walking: Gait) -> CostMapResult:
+    def blind(self, image_hw: tuple[int, int], s: float | None) -> CostMapResult:
         """No usable image: ξ = 0, proprioception carries the map, the gait stays."""
-        return self.mapper.blind(image_hw, s, walking)
+        return self.mapper.blind(image_hw, s, self.gaits.gait)
