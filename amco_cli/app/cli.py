@@ -437,12 +437,11 @@ def navigate_cmd(
 ) -> None:
     """Drive a robot toward a goal with one method (AMCO by default) on a backend; writes a run directory."""
     import math
-    import time
 
     from rich.live import Live
     from rich.text import Text
 
-    from amco_cli.app.navigate_command import blind_note, navigate
+    from amco_cli.app.navigate_command import navigate
     from amco_cli.core.config import method_config_path
 
     if time_limit is not None and not (math.isfinite(time_limit) and time_limit > 0):
@@ -458,24 +457,7 @@ def navigate_cmd(
     if scenario is None:  # the configured one, else the backend's own default (a plugin's: None, its own)
         scenario = cfg.scenario.name or plugin(backend).default_scenario
     live = Live(Text(""), console=err_console, transient=True, auto_refresh=False)
-    last = [0.0]
-    t0: list[float] = []
-
-    def status(obs, decision) -> None:
-        now = time.monotonic()
-        if not t0:
-            t0.append(obs.t)  # a robot's clock is the epoch: show time since the start
-            if (note := blind_note(obs, cfg.method.obstacles)) is not None:
-                err_console.print(note, highlight=False, soft_wrap=True)
-        if now - last[0] < 0.2:
-            return
-        last[0] = now
-        c = decision.command
-        xi = "—" if math.isnan(decision.xi) else f"{decision.xi:.2f}"
-        line = (f"t {obs.t - t0[0]:6.1f} s  to goal {decision.distance_to_goal:5.2f} m  gait {c.gait.value:5s}  "
-                f"ξ {xi}  v {c.v:4.2f} m/s  ω {c.omega:+5.2f} rad/s")
-        live.update(Text(line), refresh=True)
-
+    status = _navigate_status(live, cfg.method.obstacles)
     with live:
         run = navigate(cfg, backend, scenario, out=out, frames=frames, record=record, on_step=status,
                        time_limit_s=time_limit)
@@ -499,6 +481,37 @@ def navigate_cmd(
         raise r.exception
     if code:
         raise typer.Exit(code)
+
+
+def _navigate_status(live, obstacles: str):
+    """The per-step callback of `amco navigate`: one live line (time since the start, distance, gait, ξ, command)
+    at most every 0.2 s, and once, at the start, the note of a backend that drives blind."""
+    import math
+    import time
+
+    from rich.text import Text
+
+    from amco_cli.app.navigate_command import blind_note
+
+    last = [0.0]
+    t0: list[float] = []
+
+    def status(obs, decision) -> None:
+        now = time.monotonic()
+        if not t0:
+            t0.append(obs.t)  # a robot's clock is the epoch: show time since the start
+            if (note := blind_note(obs, obstacles)) is not None:
+                err_console.print(note, highlight=False, soft_wrap=True)
+        if now - last[0] < 0.2:
+            return
+        last[0] = now
+        c = decision.command
+        xi = "—" if math.isnan(decision.xi) else f"{decision.xi:.2f}"
+        line = (f"t {obs.t - t0[0]:6.1f} s  to goal {decision.distance_to_goal:5.2f} m  gait {c.gait.value:5s}  "
+                f"ξ {xi}  v {c.v:4.2f} m/s  ω {c.omega:+5.2f} rad/s")
+        live.update(Text(line), refresh=True)
+
+    return status
 
 
 def _freeze_line(view: dict, run_dir: Path) -> str:
