@@ -8,9 +8,15 @@ from pathlib import Path
 import amco_cli
 
 PACKAGE = Path(amco_cli.__file__).parent
-#: Bottom up; a module may import its own layer and those listed before it.
-LAYERS = ("core", "perception", "mapping", "planning", "runtime", "evaluation", "app")
+#: Bottom up; a module may import its own layer and those listed before it. ``examples`` (what a third party writes
+#: on the backend contract, shipped for docs/backends.md) comes last: no layer of AMCO imports it.
+LAYERS = ("core", "perception", "mapping", "planning", "runtime", "evaluation", "app", "examples")
 BACKEND_PACKAGES = ("amco_pybullet", "amco_spot", "amco_replay")
+#: Each layer's config sections, declared beside the code that reads them (issue 43): the one upward import allowed,
+#: from the module that assembles the configuration tree; they import nothing of AMCO but the field helpers.
+SECTION_MODULES = tuple(f"amco_cli.{layer}.config" for layer in LAYERS[1:-2])
+TREE = Path("core") / "config_schema.py"
+FIELDS = "amco_cli.core.config_fields"
 
 
 def _imports(path: Path) -> list[str]:
@@ -49,6 +55,8 @@ def test_no_layer_imports_one_above_it():
         own = LAYERS.index(path.relative_to(PACKAGE).parts[0])
         for name in _imports(path):
             layer = _layer_of(name)
+            if path.relative_to(PACKAGE) == TREE and name in SECTION_MODULES:
+                continue
             if layer is not None and LAYERS.index(layer) > own:
                 bad.append(f"{path.relative_to(PACKAGE)} imports {name}")
     assert bad == []
@@ -61,4 +69,16 @@ def test_core_library_never_imports_a_backend():
         for name in _imports(path)
         if name.split(".")[0] in BACKEND_PACKAGES
     ]
+    assert bad == []
+
+
+def test_the_config_sections_of_the_layers_import_only_the_field_helpers():
+    """The core assembles the configuration tree from the layers' sections without importing any of their code."""
+    found = sorted(".".join(("amco_cli", *p.relative_to(PACKAGE).with_suffix("").parts))
+                   for p in PACKAGE.glob("*/config.py") if p.parent.name != "core")
+    assert found == sorted(SECTION_MODULES)
+    bad = [f"{name} imports {imp}"
+           for name in SECTION_MODULES
+           for imp in _imports(PACKAGE / name.split(".")[1] / "config.py")
+           if imp.split(".")[0] == "amco_cli" and imp != FIELDS]
     assert bad == []

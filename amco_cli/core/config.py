@@ -21,6 +21,9 @@ from dataclasses import fields, is_dataclass
 from pathlib import Path
 from typing import Any, Literal, Union, get_args, get_origin, get_type_hints
 
+from amco_cli.core.config_fields import Range as Range
+from amco_cli.core.config_fields import positive as positive
+from amco_cli.core.config_fields import ranged as ranged
 from amco_cli.core.config_schema import BackendConfig as BackendConfig
 from amco_cli.core.config_schema import CameraConfig as CameraConfig
 from amco_cli.core.config_schema import Config as Config
@@ -34,13 +37,10 @@ from amco_cli.core.config_schema import MethodConfig as MethodConfig
 from amco_cli.core.config_schema import PerceptionConfig as PerceptionConfig
 from amco_cli.core.config_schema import PlannerConfig as PlannerConfig
 from amco_cli.core.config_schema import ProprioMapConfig as ProprioMapConfig
-from amco_cli.core.config_schema import Range as Range
 from amco_cli.core.config_schema import ReferenceConfig as ReferenceConfig
 from amco_cli.core.config_schema import ReliabilityConfig as ReliabilityConfig
 from amco_cli.core.config_schema import RunConfig as RunConfig
 from amco_cli.core.config_schema import ScenarioConfig as ScenarioConfig
-from amco_cli.core.config_schema import positive as positive
-from amco_cli.core.config_schema import ranged as ranged
 from amco_cli.core.datatypes import GAIT_NAMES, parse_signal
 from amco_cli.core.errors import DataError, UsageError
 from amco_cli.core.errors import short_repr as _short

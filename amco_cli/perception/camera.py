@@ -8,7 +8,7 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-from amco_cli.core.config import CameraConfig
+from amco_cli.perception.config import CameraConfig
 
 
 @dataclass(frozen=True)

@@ -27,11 +27,11 @@ from typing import Protocol
 import numpy as np
 from sklearn.ensemble import RandomForestClassifier
 
-from amco_cli.core.config import MethodConfig
 from amco_cli.core.datatypes import GAITS, Gait
 from amco_cli.core.resources import resource
 from amco_cli.core.terrain import TERRAIN_TYPES, Label
 from amco_cli.perception.proprio import EllipseModel, collect_windows, log_files
+from amco_cli.planning.config import MethodConfig
 
 
 @dataclass(frozen=True)

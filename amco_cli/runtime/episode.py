@@ -19,12 +19,12 @@ import numpy as np
 
 from amco_cli.core import interrupts
 from amco_cli.core.backend import Backend, GroundTruth, Recorder, ScenarioInfo
-from amco_cli.core.config import EpisodeConfig
 from amco_cli.core.datatypes import FROZEN, GAITS, Command, Observation
 from amco_cli.core.errors import EndOfLog, RobotError
 from amco_cli.perception.features import observation_signals
 from amco_cli.perception.proprio import EllipseModel
 from amco_cli.planning.navigator import Decision, Navigator
+from amco_cli.runtime.config import EpisodeConfig
 from amco_cli.runtime.freeze import FreezeWatch
 from amco_cli.runtime.ground import GroundLog
 from amco_cli.runtime.metrics import Episode, episode_metrics
