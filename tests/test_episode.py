@@ -81,7 +81,7 @@ def test_time_limit(inbuilt):
 
 def test_a_time_limit_asked_for_is_a_stop_and_the_scenarios_a_failure(inbuilt):
     """Issue 43: --time-limit (time_limit_asked) ends the episode "stopped" (reason time_limit), not "timeout"."""
-    from amco_cli.runtime.records import outcome_of, result_record
+    from amco_cli.runtime.result_record import outcome_of, result_record
 
     cfg, nav = inbuilt
     r = run_episode(Scripted(), nav, nav.model, cfg.episode, scenario=None, seed=0, goal=(50.0, 0.0),

@@ -14,7 +14,7 @@ from amco_cli.evaluation import executors
 from amco_cli.evaluation.evaluate import EpisodeLog, EpisodeSpec, EvalPlan, done_keys, read_episodes, run_eval
 from amco_cli.evaluation.findings import findings, scenario_traits
 from amco_cli.evaluation.report import _seed_list, write_all
-from amco_cli.evaluation.stats import aggregate, results_csv, t_interval, wilson_interval
+from amco_cli.evaluation.results_table import aggregate, results_csv, t_interval, wilson_interval
 
 
 def rec(method: str, scenario: str, seed: int, success: bool = True, failure: str | None = None,

@@ -174,7 +174,7 @@ def test_navigate_writes_and_names_the_freeze_file(tmp_path):
 
 def test_the_eval_counts_a_freeze_and_writes_its_explanation_beside_the_records(tmp_path):
     from amco_cli.evaluation.evaluate import EPISODES, FREEZES, EpisodeLog, _Sink, read_episodes
-    from amco_cli.evaluation.stats import aggregate, results_csv
+    from amco_cli.evaluation.results_table import aggregate, results_csv
 
     base = {"success": False, "error": None, "normalized_trajectory_length": 1.0, "duration_s": 12.0}
     recs = [{"method": "amco", "scenario": "/x/held_out.yaml", "seed": 0, "failure": "frozen",

@@ -138,7 +138,7 @@ def test_episode_records_must_say_how_it_went(tmp_path):
     import json
 
     from amco_cli.core.errors import DataError
-    from amco_cli.evaluation.records import read_episodes
+    from amco_cli.evaluation.episode_log import read_episodes
 
     good = {"method": "amco", "scenario": "flat", "seed": 0, "success": True, "duration_s": 10.0}
     for bad, field in (({"success": "yes"}, "success"), ({"success": None}, "success"),

@@ -22,7 +22,7 @@ from amco_cli.core.config import load_config, method_config_path
 from amco_cli.core.plugins import load_backend
 from amco_cli.planning.navigator import Navigator
 from amco_cli.runtime.episode import run_episode
-from amco_cli.runtime.records import clean_json, result_record
+from amco_cli.runtime.result_record import clean_json, result_record
 
 from .conftest import ROOT
 

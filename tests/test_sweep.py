@@ -13,8 +13,8 @@ import yaml
 from amco_cli.core import files
 from amco_cli.core.errors import UsageError
 from amco_cli.evaluation import executors
+from amco_cli.evaluation.episode_log import read_episodes
 from amco_cli.evaluation.evaluate import EvalInterrupted, EvalPlan, run_eval
-from amco_cli.evaluation.records import read_episodes
 from amco_cli.evaluation.sweep import run_sweep
 from amco_cli.evaluation.sweep_spec import locate, make_sweep, parse_values, set_value, validate
 

@@ -6,8 +6,8 @@ import ast
 
 from amco_cli.core.config import METHOD_GAITS
 from amco_cli.core.datatypes import FAILURES, FROZEN, GAIT_NAMES, GAITS, Gait
-from amco_cli.evaluation import stats
-from amco_cli.evaluation.stats import results_csv
+from amco_cli.evaluation import results_table
+from amco_cli.evaluation.results_table import results_csv
 
 from .conftest import ROOT
 
@@ -33,7 +33,7 @@ def vocabulary_literals(words: set[str]) -> list[str]:
 def test_the_vocabularies_are_the_cores():
     assert GAIT_NAMES == ("trot", "crawl", "amble") == tuple(g.value for g in GAITS) == tuple(Gait)
     assert FAILURES == ("fallen", "collided", "sunk", "stuck")
-    assert stats.GAIT_NAMES is GAIT_NAMES and stats.FAILURES == (*FAILURES, FROZEN, "timeout")
+    assert results_table.GAIT_NAMES is GAIT_NAMES and results_table.FAILURES == (*FAILURES, FROZEN, "timeout")
     assert METHOD_GAITS == ("map", "pca", "rfc", *GAIT_NAMES)
 
 

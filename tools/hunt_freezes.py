@@ -23,8 +23,8 @@ from typing import Any
 from amco_pybullet.random_courses import write_courses
 
 from amco_cli.core.files import write_text
+from amco_cli.evaluation.episode_log import latest_records
 from amco_cli.evaluation.evaluate import EPISODES, make_plan, read_episodes, run_eval
-from amco_cli.evaluation.records import latest_records
 
 #: The methods the hunt drives by default (issue 42): AMCO, AMCO without history, GA-Nav.
 METHODS = ("amco", "amco-no-history", "ganav")

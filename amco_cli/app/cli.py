@@ -462,7 +462,7 @@ def navigate_cmd(
         run = navigate(cfg, backend, scenario, out=out, frames=frames, record=record, on_step=status,
                        time_limit_s=time_limit)
     r, m = run.result, run.result.metrics
-    from amco_cli.runtime.records import outcome_of
+    from amco_cli.runtime.result_record import outcome_of
 
     words, code = outcome_of(r.success, r.failure, r.stopped)
     colour = "green" if r.success else "yellow" if code == 0 else "red"  # yellow: stopped as asked
@@ -516,7 +516,7 @@ def _navigate_status(live, obstacles: str):
 
 def _freeze_line(view: dict, run_dir: Path) -> str:
     """The one line `amco navigate` prints about a freeze: when, where, and the file with the planner's view."""
-    from amco_cli.runtime.records import FREEZE_FILE
+    from amco_cli.runtime.result_record import FREEZE_FILE
 
     x, y, _ = view["pose"]
     where = run_dir / FREEZE_FILE
@@ -609,7 +609,7 @@ def _eval_summary(run, wrote: str) -> None:
 
 def _scenario_tables(rows) -> None:
     """Table II per scenario, as eval scenarios prints it."""
-    from amco_cli.evaluation.stats import failures_text, fmt_stat, fmt_success, label
+    from amco_cli.evaluation.results_table import failures_text, fmt_stat, fmt_success, label
 
     for sc in dict.fromkeys(r.scenario for r in rows):
         table = Table(title=f"{sc} (success over all trials; costs over successful trials, mean ± 95 % CI)")
@@ -671,7 +671,7 @@ def eval_scenarios_cmd(
 
 def _sweep_table(run) -> None:
     """The sweep's table: per value × method, success, IMU energy per metre, time to goal, failures."""
-    from amco_cli.evaluation.stats import failures_text, fmt_stat, fmt_success, label
+    from amco_cli.evaluation.results_table import failures_text, fmt_stat, fmt_success, label
 
     sweep = run.sweep
     table = Table(title=f"{', '.join(sweep.params)} on {sweep.stem} (success over all trials; costs over "

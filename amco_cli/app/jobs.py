@@ -38,8 +38,8 @@ from amco_cli.perception.label_files import find_label_file, read_labels
 from amco_cli.perception.proprio import EllipseModel, collect_windows, log_files
 from amco_cli.perception.reliability import estimator_from_config
 from amco_cli.perception.segmentation import make_segmenter
+from amco_cli.planning.frame_pipeline import FramePipeline
 from amco_cli.planning.gaits import GaitChooser, MapGait
-from amco_cli.planning.pipeline import FramePipeline
 
 #: a user's value for an error line, cut to 40 characters
 _short = functools.partial(short_repr, limit=40)

@@ -37,7 +37,7 @@ from amco_cli.core.plugins import (
 from amco_cli.core.terrain import colorize
 from amco_cli.planning.navigator import Decision, Navigator
 from amco_cli.runtime.episode import EpisodeResult, FrameRecord, Recorder, StepRecord, run_episode
-from amco_cli.runtime.records import FREEZE_FILE, dumps, outcome_of, result_record, take_freeze
+from amco_cli.runtime.result_record import FREEZE_FILE, dumps, outcome_of, result_record, take_freeze
 
 
 @dataclass

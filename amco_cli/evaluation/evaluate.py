@@ -29,6 +29,15 @@ from typing import Any
 from amco_cli.core.config import Config, load_config
 from amco_cli.core.errors import UsageError
 from amco_cli.core.files import _slug, lock_run_dir, make_run_dir, unlock_run_dir, write_text
+from amco_cli.evaluation.episode_log import (
+    EPISODES,
+    EpisodeLog,
+    done_keys,
+    latest_records,
+    read_episodes,
+    record_key,
+    software,
+)
 from amco_cli.evaluation.executors import Tick, _run_inline, _run_process, _run_ray, check_executor
 from amco_cli.evaluation.plan import (
     EVAL_BACKEND,
@@ -44,16 +53,7 @@ from amco_cli.evaluation.plan import (
     plan_inputs,
     resume_plan,
 )
-from amco_cli.evaluation.records import (
-    EPISODES,
-    EpisodeLog,
-    done_keys,
-    latest_records,
-    read_episodes,
-    record_key,
-    software,
-)
-from amco_cli.runtime.records import dumps, take_freeze
+from amco_cli.runtime.result_record import dumps, take_freeze
 
 #: The folder of an eval directory that holds each freeze's explanation (the planner's view when it froze), one JSON
 #: file per episode, named by its method, scenario and seed; the episode's record names its file ("explanation").

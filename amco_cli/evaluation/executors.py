@@ -19,8 +19,8 @@ from typing import Any
 from amco_cli.core.config import load_config, method_config_path
 from amco_cli.core.errors import UsageError
 from amco_cli.core.plugins import import_problem, load_backend
+from amco_cli.evaluation.episode_log import _worker_name, episode_record, error_record
 from amco_cli.evaluation.plan import EVAL_BACKEND, EpisodeSpec, EvalPlan
-from amco_cli.evaluation.records import _worker_name, episode_record, error_record
 
 #: Environment of every worker: one thread per math library, so N workers share N cores fairly, and a
 #: fixed string-hash seed, so that nothing keyed on Python's per-process string hash can make the same

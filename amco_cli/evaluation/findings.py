@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from amco_cli.evaluation.stats import (
+from amco_cli.evaluation.results_table import (
     ALPHA,
     PROPRIO_ONLY,
     Row,

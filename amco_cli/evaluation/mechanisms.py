@@ -17,8 +17,8 @@ from typing import Any
 import numpy as np
 
 from amco_cli.core.datatypes import GAIT_NAMES
-from amco_cli.evaluation.records import latest_records
-from amco_cli.evaluation.stats import ALPHA, Stat, _fmt, fisher_p, short, t_interval, welch_p
+from amco_cli.evaluation.episode_log import latest_records
+from amco_cli.evaluation.results_table import ALPHA, Stat, _fmt, fisher_p, short, t_interval, welch_p
 
 LOOKALIKE, DUSK, DUSK_CONTROL, GAIT = "mech_lookalike", "mech_dusk", "mech_dusk_control", "mech_gait"
 ADAPTIVE, FIXED = ("amco", "pronav", "rfc"), ("ganav", "inbuilt")

@@ -26,6 +26,7 @@ import numpy as np
 
 from amco_cli.core.datatypes import GAIT_NAMES
 from amco_cli.core.files import write_text
+from amco_cli.evaluation.episode_log import EPISODES, latest_records, read_episodes
 from amco_cli.evaluation.findings import (
     Finding,
     Traits,
@@ -37,8 +38,7 @@ from amco_cli.evaluation.findings import (
 from amco_cli.evaluation.mechanisms import mechanism_sections
 from amco_cli.evaluation.paper import paper_row
 from amco_cli.evaluation.plan import EvalPlan
-from amco_cli.evaluation.records import EPISODES, latest_records, read_episodes
-from amco_cli.evaluation.stats import (
+from amco_cli.evaluation.results_table import (
     ABLATIONS,
     METHOD_ORDER,
     Row,

@@ -1,6 +1,6 @@
 """What a sweep writes from its episodes.jsonl: sweep.csv (one row per value × method), report.md (the sweep's
 table) and figures/sweep.png (success rate and IMU energy per metre against the value), beside the eval's own
-results.csv, scenarios.md and figures/<scenario>.png. Statistics as the eval's (amco_cli.evaluation.stats): the
+results.csv, scenarios.md and figures/<scenario>.png. Statistics as the eval's (amco_cli.evaluation.results_table): the
 success rate over every valid trial with its Wilson interval, the costs over the successful trials with a
 Student-t interval; an episode that raised is no trial.
 """
@@ -16,9 +16,9 @@ from typing import Any
 
 from amco_cli.core.files import write_text
 from amco_cli.evaluation import report
+from amco_cli.evaluation.episode_log import latest_records
 from amco_cli.evaluation.plan import EvalPlan
-from amco_cli.evaluation.records import latest_records
-from amco_cli.evaluation.stats import FAILURES, Row, _g, failures_text, fmt_stat, fmt_success, label
+from amco_cli.evaluation.results_table import FAILURES, Row, _g, failures_text, fmt_stat, fmt_success, label
 from amco_cli.evaluation.sweep_spec import Sweep, SweepPoint, kind
 
 SWEEP_CSV = "sweep.csv"

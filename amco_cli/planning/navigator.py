@@ -24,8 +24,8 @@ from amco_cli.perception.proprio import EllipseModel
 from amco_cli.perception.reliability import ReliabilityEstimator, estimator_from_config
 from amco_cli.perception.segmentation import Segmenter, make_segmenter
 from amco_cli.perception.terrain_memory import TerrainMemory
+from amco_cli.planning.frame_pipeline import FramePipeline
 from amco_cli.planning.gaits import GaitChooser, GaitPolicy, first_gait, make_gait_policy
-from amco_cli.planning.pipeline import FramePipeline
 from amco_cli.planning.planner import ROBOT_RADIUS, DwaPlanner, GroundView, obstacle_points
 from amco_cli.planning.route import Route, RoutePlanner
 

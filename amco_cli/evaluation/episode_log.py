@@ -21,7 +21,7 @@ from typing import Any
 from amco_cli.core.errors import DataError
 from amco_cli.core.files import write_text
 from amco_cli.evaluation.plan import EpisodeSpec
-from amco_cli.runtime.records import clean_json, result_record
+from amco_cli.runtime.result_record import clean_json, result_record
 
 EPISODES = "episodes.jsonl"
 
@@ -141,7 +141,7 @@ def error_record(spec: EpisodeSpec, error: str, wall_s: float = math.nan, tb: st
 
 
 def episode_record(spec: EpisodeSpec, result: Any, track_every: int, time_limit_s: float | None) -> dict[str, Any]:
-    """The record of a finished episode (runtime.records.result_record) with who ran it, and when."""
+    """The record of a finished episode (runtime.result_record.result_record) with who ran it, and when."""
     return {
         **_base_record(spec),
         **result_record(result, track_every=track_every, time_limit_s=time_limit_s),

@@ -15,8 +15,8 @@ import numpy as np
 from amco_cli.core.datatypes import FAILURES as PHYSICAL_FAILURES
 from amco_cli.core.datatypes import FROZEN
 from amco_cli.core.datatypes import GAIT_NAMES as GAIT_NAMES
+from amco_cli.evaluation.episode_log import latest_records
 from amco_cli.evaluation.plan import EvalPlan
-from amco_cli.evaluation.records import latest_records
 
 #: Failure kinds the report counts (anything else is "other"): the simulator's physical failures, a freeze (from
 #: issue 42 on: earlier records counted a freeze as the timeout it ran into), then the time limit.
