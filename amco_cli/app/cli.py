@@ -238,15 +238,13 @@ def collect_cmd(
         nav_planner,
         proprio_log_path,
     )
-    from amco_cli.app.console import seed_list
     from amco_cli.core.datatypes import Gait
     from amco_cli.core.files import refuse_existing
     from amco_cli.planning.planner import navigation_speed
 
     check_seconds(seconds)  # before any walk: NaN would log nothing and still exit 0
     check_steer(steer)
-    for one in seed or []:
-        check_seed(one)
+    seeds = _seeds(seed, seeds_)
     cfg = _config(config, set_)
     check_speed(speed, cfg.planner.v_max)
     terrain = names(terrain)
@@ -257,7 +255,6 @@ def collect_cmd(
         gaits = [Gait.parse(g) for g in names(gait)]
     except ValueError as exc:
         raise UsageError(f"--gait: {exc}") from None
-    seeds = list(dict.fromkeys([*(seed or []), *(seed_list(seeds_, "--seeds") if seeds_ is not None else [])]))
     seeds = seeds or [cfg.run.seed]
     if backend == "pybullet":
         cfg.backend.pybullet.camera_hz = 0.0  # proprio logs need no camera: render nothing, run faster
@@ -289,6 +286,15 @@ def collect_cmd(
     if ended:
         raise DataError(f"{len(ended)} of {len(jobs)} walks ended early and wrote no log: {'; '.join(ended[:3])}"
                         + (" …" if len(ended) > 3 else ""))
+
+
+def _seeds(seed: list[int] | None, seeds: str | None) -> list[int]:
+    """``--seed`` (repeatable) and ``--seeds`` (0-4, 0,2,7-9) together, each once and checked; [] if neither."""
+    from amco_cli.app.console import seed_list
+
+    for one in seed or []:
+        check_seed(one)
+    return list(dict.fromkeys([*(seed or []), *(seed_list(seeds, "--seeds") if seeds is not None else [])]))
 
 
 @app.command("collect-images")
