@@ -234,3 +234,33 @@ def test_a_walk_that_falls_loses_its_log_only(tmp_path, monkeypatch):
     assert res.exit_code != 0 and "no log: collection on concrete with amble" in res.output
     assert "1 of 2 walks ended early and wrote no log" in str(res.exception)  # main() prints it as one line
     assert [p.name for p in tmp_path.iterdir()] == ["concrete_trot_s0.csv"]
+
+
+def test_the_fit_pools_every_log_it_is_given(tmp_path):
+    """Two logs of one pair give that pair's ellipse the windows of both (n adds up), and the fit equals one fitted
+    on the concatenated windows."""
+    from amco_cli.perception.proprio import collect_windows, log_files
+
+    from .conftest import SAMPLE_PROPRIO
+
+    cfg = load_config()
+    f = cfg.perception.features
+    one = sorted(SAMPLE_PROPRIO.glob("*_s0.csv"))
+    two = sorted(SAMPLE_PROPRIO.glob("*_s[01].csv"))
+    w1 = collect_windows(one, f.signals, f.stats, f.window_s, f.hop_s)
+    w2 = collect_windows(log_files(two), f.signals, f.stats, f.window_s, f.hop_s)
+    m1 = EllipseModel.fit(w1, f.signals, f.stats, f.window_s, f.hop_s)
+    m2 = EllipseModel.fit(w2, f.signals, f.stats, f.window_s, f.hop_s)
+    for key, e in m1.ellipses.items():
+        assert m2.ellipses[key].n == int(((w2.terrain == int(key[0])) & (w2.gait == key[1].value)).sum())
+        assert m2.ellipses[key].n > e.n
+    st = fit_stability(w2, _refit_sim)
+    assert isinstance(st, Stability) and [r.name for r in st.folds] == ["without seed 0", "without seed 1"]
+
+
+def _refit_sim(w: Windows):
+    cfg = load_config()
+    f = cfg.perception.features
+    m = EllipseModel.fit(w, f.signals, f.stats, f.window_s, f.hop_s)
+    sc = CostScales.derive(m, cfg.perception)
+    return m, sc.gamma, sc.delta
