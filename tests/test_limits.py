@@ -111,7 +111,8 @@ def test_each_limit_is_written_once_in_its_plugins_declaration():
     assert GaitController.V_MAX["trot"] == max(GaitController.V_MAX.values()) == LIMITS.v_max
     assert (GaitController.ACCEL, GaitController.ALPHA_ACCEL) == (LIMITS.accel_v, LIMITS.accel_omega)
     made, literal = limit_literals()
-    assert made == {"amco_pybullet/limits.py", "amco_spot/limits.py"}, made  # one MotionLimits(...) per plugin
+    # one MotionLimits(...) per plugin, the shipped example backend (amco_cli/examples) included
+    assert made == {"amco_pybullet/limits.py", "amco_spot/limits.py", "amco_cli/examples/point_backend.py"}, made
     assert not literal, f"a speed or yaw-rate limit written as a number outside a plugin's limits.py: {literal}"
     spot = ROOT / "backends" / "amco_spot"
     sixteen = [f.name for f in sorted(spot.glob("*.py")) if 1.6 in _numbers(f)]

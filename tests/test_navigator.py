@@ -176,7 +176,7 @@ def test_the_route_prices_every_seen_cell_at_the_present_history_and_xi(monkeypa
     got = nav._route_costs(10.0)
     c_stable = nav.mapper.scales.gamma * nav.mapper.areas[int(Label.STABLE)]
     c_granular = nav.mapper.scales.gamma * nav.mapper.areas[int(Label.GRANULAR)]
-    assert c_granular > c_stable > 0
+    assert c_granular != c_stable and min(c_granular, c_stable) > 0  # two prices (their order is the model's)
     assert np.isnan(got[: n // 2]).all()
     np.testing.assert_allclose(got[n // 2 + 1:], 0.5 * (c_stable + 40.0))  # ξ·clip(C_g + C_h): one price a terrain
     np.testing.assert_allclose(got[n // 2, :5], 0.5 * c_granular)

@@ -131,3 +131,27 @@ def test_a_sunk_foot_clears_the_bog_it_swings_out_of():
     bog = [s for s in pc.swings(rows, weight, 2.0) if pc.BOG[0] + 0.1 < s["x"] < pc.BOG[1] - 0.1]
     assert len(bog) >= 4, (len(bog), x)
     assert min(s["apex"] for s in bog) >= 0.03, [round(s["apex"], 3) for s in bog]
+
+
+def test_a_crawl_told_to_turn_in_place_on_mud_never_steps_back_and_stands():
+    """A walk at 0.09 m/s, then v = 0, ω = 0.2 rad/s (what the DWA commands before a puddle): the speed correction
+    planned a 4.4 cm backward step there and the crawl fell on mud within 2 s on 6 of 6 seeds (RFC's fall in scenario4
+    seed 3); the steps' progress now stays ≥ 0 under a command ≥ 0 and the robot turns in place."""
+    from amco_cli.core.config import load_config
+    from amco_cli.core.datatypes import Command, Gait
+    from amco_cli.core.plugins import load_backend
+
+    sim = load_backend("pybullet", load_config(overrides=["backend.pybullet.camera_hz=0"]))
+    inner = getattr(sim, "_inner", sim)
+    try:
+        obs = sim.reset("terrain:mud", 3)
+        while obs.t < 6.0:
+            obs = sim.step(Command(0.09, 0.0, Gait.CRAWL))
+        yaw0, progress = obs.pose[2], []
+        while obs.t < 10.0 and sim.truth().failure is None:
+            obs = sim.step(Command(0.0, 0.2, Gait.CRAWL))
+            progress.append(inner.controller.walk.progress)
+        assert sim.truth().failure is None and min(progress) >= 0.0
+        assert obs.pose[2] - yaw0 > 0.2  # it turns
+    finally:
+        sim.close()

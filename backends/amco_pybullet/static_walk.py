@@ -433,8 +433,11 @@ class StaticWalk:
         self.step_start = (now, bx, by)
         v_ref, w_ref = c.v_ref, c.w_ref
         prog = v_ref * self.t_step + self.K_PROGRESS * (v_ref - self.v_meas) * self.t_step
-        lim = self.PROGRESS_MAX
-        self.progress = -lim if prog < -lim else lim if prog > lim else prog
+        # the correction tracks the commanded speed and never reverses the commanded direction: a command that drops
+        # to 0 from a walk stops the steps, it does not step back (the backward step it planned, −4.4 cm, fell on mud
+        # on 6 of 6 seeds: RFC's fall in scenario4 seed 3, docs/scenarios.md "Fixed 2026-12-24: no backward step")
+        lo, hi = (0.0, self.PROGRESS_MAX) if v_ref >= 0.0 else (-self.PROGRESS_MAX, 0.0)
+        self.progress = lo if prog < lo else hi if prog > hi else prog
         self.yaw_step = w_ref * self.t_step
         # rebase: the feet targets and the shift relative to the trunk's mean path (keeps the numbers small)
         px, py = self.path
