@@ -196,7 +196,7 @@ def test_fit_ellipses_on_a_full_disk_leaves_nothing_and_a_rerun_succeeds(tmp_pat
     assert list(out_dir.iterdir()) == []  # no model without its figure, no stage, no temporary file
     r = CliRunner().invoke(app, ["fit-ellipses", "--data", str(SAMPLE_PROPRIO), "--out", str(out)])
     assert r.exit_code == 0, (r.output, r.exception)
-    assert sorted(p.name for p in out_dir.iterdir()) == ["e.png", "e.yaml"]
+    assert sorted(p.name for p in out_dir.iterdir()) == ["e.png", "e.stability.md", "e.yaml"]
 
 
 def test_fit_ellipses_model_write_failure_leaves_nothing(tmp_path, monkeypatch):

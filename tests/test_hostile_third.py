@@ -435,3 +435,140 @@ def test_a_scenario_name_that_is_not_a_string(doc, needle):
     with pytest.raises(DataError) as e:
         parse_scenario(data, "hostile.yaml", load_library())
     one_line(e, needle)
+
+
+# ---- partial outputs after a signal: each command commits its outputs together --------------------------------
+def _terminate() -> None:
+    import signal
+
+    from amco_cli.core.errors import Terminated
+
+    raise Terminated(signal.SIGTERM)
+
+
+def _amco(*args: str) -> int:
+    from amco_cli.app.cli import command
+
+    return command().main(list(args), prog_name="amco", standalone_mode=False)
+
+
+def _left(root: Path) -> list[str]:
+    return sorted(str(p.relative_to(root)) for p in root.rglob("*"))
+
+
+@pytest.mark.parametrize("at", ["backend", "second-scenario", "config"])
+def test_collect_images_stopped_leaves_nothing(tmp_path, monkeypatch, capsys, at):
+    """Issue 45: a SIGTERM left --out holding only .amco.lock, or the first scenario's folder and no config.yaml."""
+    from amco_cli.app import cli, collect
+
+    class Sim:
+        def close(self) -> None:
+            pass
+
+    def backend(name, cfg):
+        if at == "backend":
+            _terminate()
+        return Sim()
+
+    def walk(sim, name, seconds, out, *args):
+        if at == "second-scenario" and name == "stairs":
+            _terminate()
+        (Path(out) / "rgb").mkdir(parents=True)
+        (Path(out) / "proprio.csv").write_text("t\n")
+        return 0
+
+    from amco_cli.core import files
+
+    real = files.write_text
+
+    def write_text(path, text):
+        if at == "config" and Path(path).name == "config.yaml":
+            _terminate()
+        real(path, text)
+
+    monkeypatch.setattr(cli, "_backend", backend)
+    monkeypatch.setattr(collect, "collect_images", walk)
+    monkeypatch.setattr(files, "write_text", write_text)
+    monkeypatch.chdir(tmp_path)
+    code = _amco("collect-images", "--scenario", "flat,stairs", "--seconds", "1", "--out", "imgs")
+    assert code == 143, capsys.readouterr()
+    assert _left(tmp_path) == [] and not files._LOCKS
+
+
+@pytest.mark.parametrize("how", ["raised", "signal"])
+def test_fit_ellipses_stopped_between_its_moves_leaves_all_or_none(tmp_path, monkeypatch, how):
+    """Issue 45: the figure and the stability table were moved in before the model; a signal between the moves
+    left a figure without its model (or, with --force, a new figure beside the old model)."""
+    import os
+    import signal
+
+    from amco_cli.app.console import _on_signal
+    from amco_cli.app.jobs import fit_ellipses, stability_path
+    from amco_cli.core.errors import Terminated
+
+    cfg = load_config()
+    out = tmp_path / "m.yaml"
+    fit_ellipses([SAMPLE_PROPRIO], out, cfg)
+    companions = [out, out.with_suffix(".png"), stability_path(out)]
+    before = {p: p.read_bytes() for p in companions}
+    real = os.replace
+    moved: list[str] = []
+
+    def replace(src, dst):
+        real(src, dst)
+        moved.append(Path(dst).name)
+        if Path(dst) == out.with_suffix(".png"):  # the figure is in, the model not yet
+            if how == "raised":
+                _terminate()
+            signal.raise_signal(signal.SIGTERM)
+
+    previous = signal.signal(signal.SIGTERM, _on_signal)
+    try:
+        monkeypatch.setattr(os, "replace", replace)
+        with pytest.raises(Terminated):
+            fit_ellipses([SAMPLE_PROPRIO], out, cfg, force=True)
+    finally:
+        monkeypatch.undo()
+        signal.signal(signal.SIGTERM, previous)
+        signal.signal(signal.SIGHUP, signal.SIG_DFL)
+    after = {p: p.read_bytes() for p in companions}
+    assert after == before  # a fit of the same logs: the same bytes, all three there
+    if how == "raised":  # undone: the earlier fit's files put back
+        assert moved[-3:] == [".replaced.0", "m.png", "m.png"], moved  # set aside, moved in, put back
+    else:  # held until the set was whole, then delivered
+        assert moved[-1] == "m.yaml", moved
+    assert not list(tmp_path.glob(".*partial"))
+
+
+@pytest.mark.parametrize("at", ["best.pt", "commit"])
+def test_train_seg_stopped_leaves_no_best_without_its_companions(tmp_path, monkeypatch, at):
+    """Issue 45: a SIGTERM 3 s into train-seg left best.pt (or last.pt) without its companion."""
+    import os
+
+    import torch
+
+    from amco_cli.core.errors import Terminated
+    from amco_cli.perception import segnet
+
+    from .conftest import SAMPLE_SCENES
+
+    torch.set_num_threads(1)
+    real_save, real_replace = segnet._save, os.replace
+
+    def save(ckpt, path):
+        if at == "best.pt" and Path(path).name == "best.pt":
+            _terminate()
+        real_save(ckpt, path)
+
+    def replace(src, dst):
+        real_replace(src, dst)
+        if at == "commit" and Path(dst).name == "last.pt":
+            _terminate()
+
+    monkeypatch.setattr(segnet, "_save", save)
+    monkeypatch.setattr(os, "replace", replace)
+    out = tmp_path / "seg"
+    with pytest.raises(Terminated):
+        segnet.train_segmenter([SAMPLE_SCENES], out, 1, input_hw=(32, 32), batch_size=4)
+    monkeypatch.undo()
+    assert _left(tmp_path) in ([], ["seg"]), _left(tmp_path)

@@ -317,7 +317,8 @@ def collect_images_cmd(
 ) -> None:
     """Write (RGB, label) pairs and the walk's proprio log from simulator walks."""
     from amco_cli.app.collect import check_every, check_seconds, collect_images
-    from amco_cli.core.files import make_run_dir, unlock_run_dir, write_text
+    from amco_cli.core.files import commit_stage, discard_stage, make_run_dir, new_stage, write_text
+    from amco_cli.core.interrupts import held_stops
 
     check_seconds(seconds)  # before the run directory is made
     check_every(every)
@@ -329,24 +330,32 @@ def collect_images_cmd(
     s = cfg.run.seed if seed is None else seed
     check_seed(seed)
     check_seed(s + len(scenario) - 1, f"--seed + {len(scenario) - 1} (the last scenario's seed)")
-    run_dir = make_run_dir(cfg.run.root, "collect-images", cfg.run.name, out)
-    sim = _backend(backend, cfg)
+    with held_stops():  # a signal now would leave a reserved run directory with only its lock in it
+        run_dir = make_run_dir(cfg.run.root, "collect-images", cfg.run.name, out)
+        stage = new_stage(run_dir)  # every scenario's folder and config.yaml, moved in together (issue 45)
     try:
-        with _progress() as prog:
-            task = prog.add_task("images", total=len(scenario) * seconds, item="")
-            for k, name in enumerate(scenario):
-                sub = run_dir / name.replace("/", "_").removesuffix(".yaml")
+        sim = _backend(backend, cfg)
+        try:
+            with _progress() as prog:
+                task = prog.add_task("images", total=len(scenario) * seconds, item="")
+                for k, name in enumerate(scenario):
+                    sub = name.replace("/", "_").removesuffix(".yaml")
 
-                def report(done: float, total: float, k: int = k, name: str = name) -> None:
-                    prog.update(task, completed=k * seconds + done, item=name)
+                    def report(done: float, total: float, k: int = k, name: str = name) -> None:
+                        prog.update(task, completed=k * seconds + done, item=name)
 
-                cols = cfg.perception.features.signals if features_only else None
-                n = collect_images(sim, name, seconds, sub, s + k, report, cols, every)
-                console.print(f"{name}: {n} frames → {sub}")
-    finally:
-        sim.close()
-    write_text(run_dir / "config.yaml", cfg.to_yaml())
-    unlock_run_dir(run_dir)
+                    cols = cfg.perception.features.signals if features_only else None
+                    n = collect_images(sim, name, seconds, stage / sub, s + k, report, cols, every)
+                    console.print(f"{name}: {n} frames → {run_dir / sub}")
+        finally:
+            sim.close()
+        write_text(stage / "config.yaml", cfg.to_yaml())
+        with held_stops():
+            commit_stage(stage, run_dir)
+    except BaseException:
+        with held_stops():  # the clean-up is not cut short by a second signal
+            discard_stage(stage, run_dir)
+        raise
 
 
 @app.command("train-seg")

@@ -6,7 +6,6 @@ import csv
 import functools
 import io
 import math
-import os
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -18,6 +17,7 @@ from amco_cli.core.config import Config
 from amco_cli.core.datatypes import GAITS, LEGS, Gait
 from amco_cli.core.errors import AmcoError, DataError, UsageError, short_repr
 from amco_cli.core.files import (
+    commit_files,
     commit_stage,
     discard_stage,
     list_images,
@@ -122,18 +122,10 @@ def _write_model_and_figure(model: EllipseModel, out: Path, points: dict, stabil
             folders = sorted({str(Path(x.strip()).parent) for x in model.source.split(", ")})
             pool = f"{len(model.source.split(', '))} logs in {', '.join(folders)}"
             _write_or_fail(table, lambda: write_stability(stability, stage / table.name, pool))
-        # the companions first: a model on disk (what a rerun refuses to replace) always has its figure beside it
-        _write_or_fail(figure, lambda: os.replace(stage / figure.name, figure))
-        if stability is not None:
-            _write_or_fail(table, lambda: os.replace(stage / table.name, table))
-        elif table.is_file():
-            table.unlink()
-        try:
-            _write_or_fail(out, lambda: os.replace(stage / out.name, out))
-        except DataError:
-            figure.unlink(missing_ok=True)
-            table.unlink(missing_ok=True)
-            raise
+        moves = [(figure.name, figure), *([(table.name, table)] if stability is not None else []), (out.name, out)]
+        # all or none, under held signals (a model on disk always has its figure beside it); a stability table of
+        # an earlier fit goes when this fit has none
+        commit_files(stage, moves, remove=(table,) if stability is None and table.is_file() else ())
     finally:
         discard_stage(stage, stage)  # the stage alone: ``out`` is a file's path, and nothing at it is removed
 

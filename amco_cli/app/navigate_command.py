@@ -14,7 +14,6 @@ import csv
 import io
 import math
 import signal
-import threading
 from collections.abc import Callable
 from dataclasses import asdict, dataclass, fields
 from pathlib import Path
@@ -26,6 +25,7 @@ from amco_cli.core.config import Config
 from amco_cli.core.datatypes import Observation
 from amco_cli.core.errors import UsageError
 from amco_cli.core.files import commit_stage, discard_stage, make_run_dir, new_stage, unlock_run_dir, write_text
+from amco_cli.core.interrupts import SignalGate
 from amco_cli.core.plugins import (
     check_requirements,
     load_backend,
@@ -127,47 +127,8 @@ def write_outputs(stage: Path, cfg: Config, result: EpisodeResult, meta: dict, i
 
 
 #: The signals that stop a run: Ctrl-C, and SIGTERM/SIGHUP, which the CLI takes the Ctrl-C way.
-STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)
-
-
-class _SignalGate:
-    """Holds the stop signals while a run directory is reserved, written, committed or removed.
-
-    ``hold()`` replaces the Python handler of each stop signal (those left to the OS, SIG_DFL or SIG_IGN,
-    are not touched) by one that only notes the signal; ``release()`` puts the handlers back and delivers
-    the first signal noted meanwhile, as if it had arrived then; ``restore()`` puts them back and returns
-    it instead. Handlers are per process and always run in the main thread, so a signal that lands on any
-    thread waits (a per-thread mask, pthread_sigmask, would not hold one delivered to a torch thread).
-    Outside the main thread (where handlers cannot be set) the gate does nothing.
-    """
-
-    def __init__(self) -> None:
-        self._saved: dict[int, Callable[..., object]] = {}
-        self.noted: list[int] = []
-
-    def _note(self, signum: int, frame: object) -> None:
-        self.noted.append(signum)
-
-    def hold(self) -> None:
-        if threading.current_thread() is not threading.main_thread():
-            return
-        for sig in STOP_SIGNALS:
-            current = signal.getsignal(sig)
-            if callable(current) and current != self._note:
-                self._saved[sig] = current
-                signal.signal(sig, self._note)
-
-    def restore(self) -> int | None:
-        saved, self._saved = self._saved, {}
-        for sig, handler in saved.items():
-            signal.signal(sig, handler)
-        noted, self.noted = self.noted, []
-        return noted[0] if noted else None
-
-    def release(self) -> None:
-        noted = self.restore()
-        if noted is not None:
-            signal.raise_signal(noted)  # its handler runs now, here (KeyboardInterrupt, Terminated)
+#: the gate that holds the stop signals while the run directory is reserved, written or removed
+_SignalGate = SignalGate
 
 
 def _abandon(stage: Path | None, run_dir: Path) -> None:

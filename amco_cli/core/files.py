@@ -413,6 +413,39 @@ def commit_stage(stage: Path, target: str | Path, *, keep_lock: bool = False) ->
         _LOCKS[target.resolve()] = fd  # the same flocked file, now target's .amco.lock
 
 
+def commit_files(stage: Path, moves: list[tuple[str, Path]], remove: tuple[Path, ...] = ()) -> None:
+    """Move each ``stage/NAME`` onto its path and delete each of ``remove``, all or none (issue 45: a signal between
+    the moves left a model's figure without the model). The stop signals are held meanwhile (a SIGTERM takes effect
+    once the set is whole), and should a move fail or be interrupted (a full disk, a KeyboardInterrupt) those done
+    are undone: each file replaced is put back from the stage, where it was set aside. An OSError is a one-line
+    DataError naming the path."""
+    from amco_cli.core.interrupts import held_stops
+
+    done: list[tuple[Path, Path | None]] = []
+    with held_stops():
+        try:
+            for k, (name, dest) in enumerate([*moves, *((None, p) for p in remove)]):
+                backup = stage / f".replaced.{k}"
+                try:
+                    if dest.is_file() or dest.is_symlink():
+                        os.replace(dest, backup)
+                        done.append((dest, backup))
+                    else:
+                        done.append((dest, None))
+                    if name is not None:
+                        os.replace(stage / name, dest)
+                except OSError as exc:
+                    raise DataError(f"{dest}: cannot write ({exc.strerror or exc})") from None
+        except BaseException:
+            for dest, backup in reversed(done):
+                with contextlib.suppress(OSError):
+                    if backup is not None:
+                        os.replace(backup, dest)
+                    elif dest.is_file():  # a file this commit put there, where none was
+                        dest.unlink()
+            raise
+
+
 def list_images(folder: str | Path) -> list[Path]:
     """Image files of a folder, sorted by name; a clear error if there are none."""
     folder = Path(folder)

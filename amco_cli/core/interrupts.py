@@ -6,7 +6,11 @@ step."""
 
 from __future__ import annotations
 
+import contextlib
+import signal
 import sys
+import threading
+from collections.abc import Callable, Iterator
 from typing import Any
 
 _pending: KeyboardInterrupt | None = None
@@ -43,3 +47,58 @@ def install() -> None:
 
     hook.amco_notes_stops = True  # type: ignore[attr-defined]
     sys.unraisablehook = hook
+
+
+STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)
+
+
+class SignalGate:
+    """Holds the stop signals while a run directory is reserved, written, committed or removed.
+
+    ``hold()`` replaces the Python handler of each stop signal (those left to the OS, SIG_DFL or SIG_IGN,
+    are not touched) by one that only notes the signal; ``release()`` puts the handlers back and delivers
+    the first signal noted meanwhile, as if it had arrived then; ``restore()`` puts them back and returns
+    it instead. Handlers are per process and always run in the main thread, so a signal that lands on any
+    thread waits (a per-thread mask, pthread_sigmask, would not hold one delivered to a torch thread).
+    Outside the main thread (where handlers cannot be set) the gate does nothing.
+    """
+
+    def __init__(self) -> None:
+        self._saved: dict[int, Callable[..., object]] = {}
+        self.noted: list[int] = []
+
+    def _note(self, signum: int, frame: object) -> None:
+        self.noted.append(signum)
+
+    def hold(self) -> None:
+        if threading.current_thread() is not threading.main_thread():
+            return
+        for sig in STOP_SIGNALS:
+            current = signal.getsignal(sig)
+            if callable(current) and current != self._note:
+                self._saved[sig] = current
+                signal.signal(sig, self._note)
+
+    def restore(self) -> int | None:
+        saved, self._saved = self._saved, {}
+        for sig, handler in saved.items():
+            signal.signal(sig, handler)
+        noted, self.noted = self.noted, []
+        return noted[0] if noted else None
+
+    def release(self) -> None:
+        noted = self.restore()
+        if noted is not None:
+            signal.raise_signal(noted)  # its handler runs now, here (KeyboardInterrupt, Terminated)
+
+
+@contextlib.contextmanager
+def held_stops() -> Iterator[None]:
+    """The block runs whole with the stop signals held (:class:`SignalGate`); one that came meanwhile is delivered
+    when it ends (raised here: KeyboardInterrupt, Terminated), as if it had arrived then."""
+    gate = SignalGate()
+    gate.hold()
+    try:
+        yield
+    finally:
+        gate.release()

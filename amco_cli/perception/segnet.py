@@ -26,7 +26,15 @@ import torch.nn.functional as F
 from torch import nn
 
 from amco_cli.core.errors import DataError, UsageError
-from amco_cli.core.files import atomic_path, list_images, read_rgb, refuse_existing
+from amco_cli.core.files import (
+    atomic_path,
+    commit_files,
+    discard_stage,
+    list_images,
+    new_stage,
+    read_rgb,
+    refuse_existing,
+)
 from amco_cli.core.terrain import NUM_LABELS, Label
 from amco_cli.perception.label_files import find_label_file, read_labels
 
@@ -635,28 +643,39 @@ def train_segmenter(
     history: list[dict[str, float]] = []
     best: tuple[float, int, SegMetrics] | None = None
     t_start = time.perf_counter()
-    for epoch in range(1, epochs + 1):
-        loss_sum = run.epoch(train)
-        metrics = _evaluate_loaded(run.net, val, input_hw)
-        history.append(
-            {
-                "epoch": epoch,
-                "loss": round(loss_sum / run.steps_per_epoch, 4),
-                "val_miou": metrics.miou,
-                "val_pixel_accuracy": metrics.pixel_accuracy,
-            }
-        )
-        score = -1.0 if math.isnan(metrics.miou) else metrics.miou
-        extra = {**meta, "metrics": asdict(metrics), "history": list(history)}
-        ckpt = _checkpoint(run.net, arch, input_hw, epoch, extra)
-        _save(ckpt, out / "last.pt")
-        if best is None or score > best[0]:
-            best = (score, epoch, metrics)
-            _save(ckpt, out / "best.pt")
-    train_seconds = time.perf_counter() - t_start
-    assert best is not None
-    _, best_epoch, best_metrics = best
-    inference_ms = _inference_ms(out / "best.pt")
+    # every checkpoint is written into a stage beside ``out`` and the pair moved in together once the run is done:
+    # a run stopped part-way (SIGTERM at 3 s) leaves no best.pt without its last.pt (issue 45)
+    stage = new_stage(out)
+    try:
+        for epoch in range(1, epochs + 1):
+            loss_sum = run.epoch(train)
+            metrics = _evaluate_loaded(run.net, val, input_hw)
+            history.append(
+                {
+                    "epoch": epoch,
+                    "loss": round(loss_sum / run.steps_per_epoch, 4),
+                    "val_miou": metrics.miou,
+                    "val_pixel_accuracy": metrics.pixel_accuracy,
+                }
+            )
+            score = -1.0 if math.isnan(metrics.miou) else metrics.miou
+            extra = {**meta, "metrics": asdict(metrics), "history": list(history)}
+            ckpt = _checkpoint(run.net, arch, input_hw, epoch, extra)
+            _save(ckpt, stage / "last.pt")
+            if best is None or score > best[0]:
+                best = (score, epoch, metrics)
+                _save(ckpt, stage / "best.pt")
+        train_seconds = time.perf_counter() - t_start
+        assert best is not None
+        _, best_epoch, best_metrics = best
+        inference_ms = _inference_ms(stage / "best.pt")
+        try:
+            out.mkdir(parents=True, exist_ok=True)
+        except OSError as exc:
+            raise DataError(f"{out}: cannot create it ({exc.strerror or exc})") from None
+        commit_files(stage, [("last.pt", out / "last.pt"), ("best.pt", out / "best.pt")])
+    finally:
+        discard_stage(stage, stage)
     return SegReport(
         iou=best_metrics.iou,
         miou=best_metrics.miou,
