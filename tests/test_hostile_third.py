@@ -572,3 +572,76 @@ def test_train_seg_stopped_leaves_no_best_without_its_companions(tmp_path, monke
         segnet.train_segmenter([SAMPLE_SCENES], out, 1, input_hw=(32, 32), batch_size=4)
     monkeypatch.undo()
     assert _left(tmp_path) in ([], ["seg"]), _left(tmp_path)
+
+
+# ---- a signal at any moment: one line and 128 + the signal ------------------------------------------------------
+def test_a_sigterm_inside_an_import_waits_for_the_import(tmp_path, monkeypatch):
+    """Issue 45: SIGTERM while torch was imported raised Terminated inside torch's native start-up (pybind11):
+    `terminate called after throwing … error_already_set`, SIGABRT. Now the stop waits until the import is done."""
+    import importlib
+    import signal
+    import sys
+    import time
+
+    from amco_cli.app.console import _on_signal
+    from amco_cli.core.errors import Terminated
+
+    (tmp_path / "amco_slow_start.py").write_text(
+        "import os, signal, time\nos.kill(os.getpid(), signal.SIGTERM)\nfor _ in range(20):\n    time.sleep(0.01)\n"
+        "done = True\n")
+    monkeypatch.syspath_prepend(str(tmp_path))
+    previous = signal.signal(signal.SIGTERM, _on_signal)
+    try:
+        with pytest.raises(Terminated):
+            importlib.import_module("amco_slow_start")
+            time.sleep(2)  # the deferred stop lands here, once the import is done
+        assert sys.modules["amco_slow_start"].done
+    finally:
+        sys.modules.pop("amco_slow_start", None)
+        signal.signal(signal.SIGTERM, previous)
+        signal.signal(signal.SIGHUP, signal.SIG_DFL)
+
+
+#: the CLI with a SIGTERM sent to itself at a chosen moment: 'torch' (as torch's import begins) or 'exit' (from an
+#: atexit callback, once the command is over)
+SIGNAL_DRIVER = r"""
+import atexit, os, signal, sys, time
+at = sys.argv[1]
+def hook(event, args):
+    if at == "torch" and event == "import" and args[0] == "torch._C":
+        os.kill(os.getpid(), signal.SIGTERM)
+def late():
+    os.kill(os.getpid(), signal.SIGTERM)
+    time.sleep(0.5)
+if at == "exit":
+    atexit.register(late)
+sys.addaudithook(hook)
+from amco_cli.app.cli import main
+sys.argv = ["amco", *sys.argv[2:]]
+main()
+"""
+
+
+@pytest.mark.parametrize("at", ["torch", "exit"])
+def test_a_sigterm_at_start_up_or_at_exit_is_one_line_and_143(tmp_path, at):
+    """Issue 45: SIGTERM while torch was imported aborted (rc 134, a 40-line C++ stack dump); one at interpreter
+    exit printed `Exception ignored in atexit callback … Terminated: SIGTERM` and exited 0."""
+    import os
+    import signal
+    import subprocess
+    import sys
+
+    from .conftest import ROOT
+
+    args = ["navigate", "--scenario", "flat", "--time-limit", "3", "--out", str(tmp_path / "run")]
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT), str(ROOT / "backends")])}
+    proc = subprocess.run([sys.executable, "-c", SIGNAL_DRIVER, at, *(args if at == "torch" else ["--help"])],
+                          capture_output=True, text=True, timeout=120, cwd=tmp_path, env=env)
+    err = proc.stderr.strip()
+    assert "Traceback" not in err and "terminate called" not in err and "Exception ignored" not in err, err
+    if at == "torch":
+        assert proc.returncode == 143 and err == "amco: interrupted (SIGTERM)", (proc.returncode, err)
+        assert not (tmp_path / "run").exists()
+    else:  # ended by the signal itself, as its default would (a shell says 143)
+        assert proc.returncode in (143, -signal.SIGTERM) and err == "amco: interrupted (SIGTERM) while exiting", \
+            (proc.returncode, err)

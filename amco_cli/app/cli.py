@@ -18,7 +18,7 @@ from rich.progress import Progress
 from rich.table import Table
 from typer.core import TyperGroup
 
-from amco_cli.app.console import install_signal_handlers, names, progress_bar, shipped, tidy_help
+from amco_cli.app.console import install_exit_handlers, install_signal_handlers, names, progress_bar, shipped, tidy_help
 from amco_cli.core.config import Config, check_seed, load_config
 from amco_cli.core.datatypes import GAIT_NAMES
 from amco_cli.core.errors import AmcoError, DataError, Terminated, UsageError, interrupt_exit_code
@@ -843,6 +843,13 @@ def command() -> TyperGroup:
 def main() -> None:
     """Console entry point: user errors print one line and exit 1 (data) or 2 (usage)."""
     install_signal_handlers()
+    try:
+        _main()
+    finally:  # however it ends (sys.exit included), a signal at interpreter exit is one line and 128 + the signal
+        install_exit_handlers()
+
+
+def _main() -> None:
     try:
         command()(prog_name="amco")
     except AmcoError as exc:

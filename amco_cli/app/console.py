@@ -3,6 +3,7 @@ SIGTERM/SIGHUP taken the Ctrl-C way, and small option helpers."""
 
 from __future__ import annotations
 
+import contextlib
 import signal
 import time
 
@@ -99,12 +100,65 @@ def seed_list(text: str, option: str) -> list[int]:
     return list(dict.fromkeys(out))
 
 
+#: how long a stop waits for the import it landed in to finish before it is raised anyway (an import that runs a
+#: whole program would otherwise never stop)
+DEFER_MAX_S = 30.0
+_deferred_since: float | None = None
+
+
+def _in_import(frame: object) -> bool:
+    """Whether ``frame`` runs inside an import (a frame of importlib's bootstrap below it). An import may have been
+    started by native code — torch's C++ start-up imports modules through pybind11 — and an exception raised there
+    is a C++ exception that nothing catches: ``terminate called after throwing … pybind11::error_already_set``."""
+    while frame is not None:
+        if frame.f_code.co_filename.startswith("<frozen importlib._bootstrap"):  # type: ignore[attr-defined]
+            return True
+        frame = frame.f_back  # type: ignore[attr-defined]
+    return False
+
+
+def _poll_deferred(signum: int) -> None:
+    """Deliver the deferred stop again in 50 ms (its handler then runs in the main thread, as a signal's would)."""
+    import _thread
+    import threading
+
+    timer = threading.Timer(0.05, _thread.interrupt_main, (signum,))
+    timer.daemon = True
+    timer.start()
+
+
 def _on_signal(signum: int, frame: object) -> None:
     """The first SIGTERM/SIGHUP unwinds like Ctrl-C (robot stopped, outputs written); repeats are ignored so
-    that the clean-up itself cannot be cut short (SIGKILL remains the last resort)."""
+    that the clean-up itself cannot be cut short (SIGKILL remains the last resort). One that lands inside an import
+    is deferred until the import is done (issue 45: raised inside torch's native start-up, it aborted the process
+    with a C++ stack dump, rc 134)."""
+    global _deferred_since
+    now = time.monotonic()
+    if _in_import(frame) and (_deferred_since is None or now - _deferred_since < DEFER_MAX_S):
+        if _deferred_since is None:
+            _deferred_since = now
+        _poll_deferred(signum)
+        return
+    _deferred_since = None
     for sig in (signal.SIGTERM, signal.SIGHUP):
         signal.signal(sig, signal.SIG_IGN)
     raise Terminated(signum)
+
+
+def _on_late_signal(signum: int, frame: object) -> None:
+    """A stop once the command is over (at interpreter exit, while atexit callbacks run): raised there it was
+    "Exception ignored in atexit callback … Terminated" and exit status 0 (issue 45). Now one line, then the process
+    ends by the signal itself, as its default would: the conventional status (128 + the signal, 143 in a shell)."""
+    import os
+    import sys
+
+    for stream in (sys.stdout, sys.stderr):
+        with contextlib.suppress(Exception):
+            stream.flush()
+    with contextlib.suppress(OSError):
+        os.write(2, f"amco: interrupted ({signal.Signals(signum).name}) while exiting\n".encode())
+    signal.signal(signum, signal.SIG_DFL)
+    os.kill(os.getpid(), signum)
 
 
 def install_signal_handlers() -> None:
@@ -113,6 +167,13 @@ def install_signal_handlers() -> None:
     for sig in (signal.SIGTERM, signal.SIGHUP):
         signal.signal(sig, _on_signal)
     interrupts.install()
+
+
+def install_exit_handlers() -> None:
+    """The command is over (its result printed): a SIGTERM or SIGHUP from here on is :func:`_on_late_signal`."""
+    for sig in (signal.SIGTERM, signal.SIGHUP):
+        if signal.getsignal(sig) is not signal.SIG_IGN:
+            signal.signal(sig, _on_late_signal)
 
 
 #: One placeholder style in --help: what a value is, in capitals; flags show none.
