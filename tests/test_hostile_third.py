@@ -471,7 +471,7 @@ def test_collect_images_stopped_leaves_nothing(tmp_path, monkeypatch, capsys, at
         return Sim()
 
     def walk(sim, name, seconds, out, *args):
-        if at == "second-scenario" and name == "stairs":
+        if at == "second-scenario" and name == "two_patch":
             _terminate()
         (Path(out) / "rgb").mkdir(parents=True)
         (Path(out) / "proprio.csv").write_text("t\n")
@@ -490,7 +490,7 @@ def test_collect_images_stopped_leaves_nothing(tmp_path, monkeypatch, capsys, at
     monkeypatch.setattr(collect, "collect_images", walk)
     monkeypatch.setattr(files, "write_text", write_text)
     monkeypatch.chdir(tmp_path)
-    code = _amco("collect-images", "--scenario", "flat,stairs", "--seconds", "1", "--out", "imgs")
+    code = _amco("collect-images", "--scenario", "flat,two_patch", "--seconds", "1", "--out", "imgs")
     assert code == 143, capsys.readouterr()
     assert _left(tmp_path) == [] and not files._LOCKS
 
@@ -645,3 +645,63 @@ def test_a_sigterm_at_start_up_or_at_exit_is_one_line_and_143(tmp_path, at):
     else:  # ended by the signal itself, as its default would (a shell says 143)
         assert proc.returncode in (143, -signal.SIGTERM) and err == "amco: interrupted (SIGTERM) while exiting", \
             (proc.returncode, err)
+
+
+# ---- silent accepts, continued ---------------------------------------------------------------------------------
+@pytest.mark.parametrize(("goal", "needle"), [
+    ("500,0", "--goal (scenario.goal) 500,0: outside the bounds of scenario flat [-3, 30, -5, 5]"),
+    ("5.5,3.8", "--goal (scenario.goal) 5.5,3.8: inside an obstacle of scenario scenario1 (the tree at 5.5,3.8"),
+], ids=["outside", "in-a-tree"])
+def test_a_goal_on_the_command_line_outside_the_scenario_or_in_an_obstacle(tmp_path, monkeypatch, goal, needle):
+    """Issue 45: `navigate --goal 500,0` on flat was accepted (the scenario file's goal is checked); a goal inside
+    a tree too."""
+    monkeypatch.chdir(tmp_path)
+    scenario = "flat" if goal == "500,0" else "scenario1"
+    msg = cli_error("navigate", "--scenario", scenario, "--goal", goal, kind=UsageError)
+    assert msg.startswith(needle), msg
+    assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize("key", ["start", "goal"])
+def test_a_scenario_start_or_goal_inside_an_obstacle(key):
+    """Issue 45: a start or goal inside an obstacle was accepted."""
+    from amco_pybullet.scenario import load_library, parse_scenario
+
+    data = {"name": "hostile", "bounds": [-3, 20, -5, 5], "base": "concrete", "start": [0, 0, 0], "goal": [16, 0],
+            "obstacles": [{"kind": "boulder", "at": [0.2, 0.1] if key == "start" else [16, 0.3]}]}
+    with pytest.raises(DataError) as e:
+        parse_scenario(data, "hostile.yaml", load_library())
+    one_line(e, f"hostile.yaml: {key}: ", "lies inside hostile.yaml: obstacles[0] (a boulder of radius 0.4 m")
+
+
+@pytest.mark.parametrize("which", ["seg", "blur"])
+def test_a_checkpoint_with_nan_weights_is_refused_at_load(tmp_path, which):
+    """Issue 45: a segmenter with NaN weights loaded (every pixel one class); a blur network's said ξ = 0."""
+    import torch
+
+    from amco_cli.perception.blurnet import load_blur_model
+    from amco_cli.perception.segnet import load_segmenter
+
+    from .conftest import ROOT
+
+    ckpt = torch.load(ROOT / "models" / which / "default.pt", map_location="cpu", weights_only=True)
+    state = ckpt["state_dict" if which == "seg" else "model"]
+    name = next(k for k, v in state.items() if v.is_floating_point() and v.numel() > 1)
+    state[name].view(-1)[1] = float("nan")
+    bad = tmp_path / "nan.pt"
+    torch.save(ckpt, bad)
+    with pytest.raises(DataError) as e:
+        (load_segmenter if which == "seg" else load_blur_model)(bad)
+    one_line(e, f"nan.pt: {'segmenter' if which == 'seg' else 'blur network'} weight '{name}' holds 1 NaN or "
+                "infinite value(s)")
+
+
+@pytest.mark.parametrize("stem", ["nan", "inf", "-inf"])
+def test_images_named_nan_or_inf_are_refused(tmp_path, stem):
+    """Issue 45: `nan.png` gave t = NaN, which matched no row of the proprio log, silently."""
+    from amco_cli.app.jobs import image_times
+
+    images = [tmp_path / "1.0.png", tmp_path / f"{stem}.png"]
+    with pytest.raises(DataError) as e:
+        image_times(tmp_path, images)
+    one_line(e, f"{stem}.png: its name reads as t = ", "expected a finite number of seconds")

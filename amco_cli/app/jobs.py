@@ -254,6 +254,9 @@ def image_times(folder: Path, images: list[Path]) -> dict[str, float]:
                 f"{p}: cannot tell when this image was taken (name it by its time in seconds, "
                 f"or add {table.name} with columns image, t)"
             ) from None
+        if not math.isfinite(out[p.stem]):  # nan.png, inf.png: float() reads them, and t = NaN matched no log row
+            raise DataError(f"{p}: its name reads as t = {out[p.stem]} (expected a finite number of seconds; "
+                            f"or add {table.name} with columns image, t)")
     return out
 
 

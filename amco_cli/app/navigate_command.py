@@ -49,15 +49,33 @@ class NavigateRun:
 
 
 def resolve_goal(cfg: Config, backend_name: str, scenario: str | None) -> tuple[float, float] | None:
-    """--goal / scenario.goal, else the scenario file's goal; None lets a simulator use its own."""
-    if cfg.scenario.goal is not None:
-        return (float(cfg.scenario.goal[0]), float(cfg.scenario.goal[1]))
+    """--goal / scenario.goal, else the scenario file's goal; None lets a simulator use its own. A goal given on the
+    command line must lie inside the scenario's bounds and outside its obstacles (issue 45: ``--goal 500,0`` on flat
+    was accepted, and the robot walked toward it until the time limit)."""
     info = scenario_info(backend_name, scenario)
+    if cfg.scenario.goal is not None:
+        goal = (float(cfg.scenario.goal[0]), float(cfg.scenario.goal[1]))
+        layout = info.layout if info is not None else None
+        if layout is not None:
+            check_point(goal, layout, f"--goal (scenario.goal) {goal[0]:g},{goal[1]:g}", f"scenario {info.name}")
+        return goal
     if info is not None and info.goal is not None:
         return (float(info.goal[0]), float(info.goal[1]))
     if plugin(backend_name).scenario is not None:
         return None  # a backend that knows scenarios takes the goal of the one it is reset to
     raise UsageError(f"no goal for backend {backend_name!r}: pass --goal X,Y (metres, odometry frame)")
+
+
+def check_point(xy: tuple[float, float], layout: object, what: str, where: str) -> None:
+    """UsageError naming ``what`` when (x, y) is outside the layout's bounds or inside one of its obstacles."""
+    x, y = xy
+    x0, x1, y0, y1 = layout.bounds  # type: ignore[attr-defined]
+    if not (x0 < x < x1 and y0 < y < y1):
+        raise UsageError(f"{what}: outside the bounds of {where} [{x0:g}, {x1:g}, {y0:g}, {y1:g}]")
+    for o in getattr(layout, "obstacles", ()) or ():
+        if math.hypot(x - o.x, y - o.y) <= o.radius:
+            raise UsageError(f"{what}: inside an obstacle of {where} (the {o.kind} at {o.x:g},{o.y:g}, radius "
+                             f"{o.radius:g} m)")
 
 
 def blind_note(obs: Observation, obstacles: str) -> str | None:

@@ -408,6 +408,9 @@ def _build(path: Path, ckpt: dict[str, Any]) -> BlurResNet:
     except (RuntimeError, KeyError, TypeError) as exc:
         msg = " ".join(str(exc).split())[:160]
         raise DataError(f"{path}: weights do not match {meta['arch']} width {meta['width']} ({msg})") from None
+    from amco_cli.perception.segnet import check_finite_weights
+
+    check_finite_weights(ckpt["model"], path, "blur network")
     return net
 
 

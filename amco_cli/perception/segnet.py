@@ -171,6 +171,17 @@ class SegmenterModel:
 MAX_INPUT_SIDE = 2048
 
 
+def check_finite_weights(state: dict[str, Any], path: str | Path, what: str) -> None:
+    """DataError naming the file and the first tensor when a checkpoint's weights hold NaN or inf (issue 45: a
+    segmenter with NaN weights loaded and called every pixel one class; a blur network's said ξ = 0 throughout)."""
+    for name, tensor in state.items():
+        if isinstance(tensor, torch.Tensor) and tensor.is_floating_point():
+            bad = int((~torch.isfinite(tensor)).sum())
+            if bad:
+                raise DataError(f"{path}: {what} weight '{name}' holds {bad} NaN or infinite value(s) (a diverged "
+                                "training or a damaged file): not loaded")
+
+
 def load_segmenter(path: str | Path) -> SegmenterModel:
     """A segmenter from a checkpoint written by :func:`train_segmenter`; any problem is a DataError naming the file."""
     path = Path(path)
@@ -196,6 +207,7 @@ def load_segmenter(path: str | Path) -> SegmenterModel:
             raise ValueError(f"input_hw {input_hw} outside 16..{MAX_INPUT_SIDE} pixels")
         net = SegNet(cfg)
         net.load_state_dict(ckpt["state_dict"], strict=True)
+        check_finite_weights(ckpt["state_dict"], path, "segmenter")
     except (KeyError, TypeError, ValueError, IndexError, RuntimeError) as exc:
         first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
         raise DataError(f"{path}: segmenter weights do not match the architecture ({first[:160]})") from None

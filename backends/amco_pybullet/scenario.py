@@ -512,6 +512,10 @@ def parse_scenario(data: dict, where: str, library: dict[str, Material]) -> Scen
         radius = radius_range.check(o.get("radius", default_r), f"{w}.radius")
         height = height_range.check(o.get("height", default_h), f"{w}.height")
         obstacles.append(Obstacle(kind, at[0], at[1], radius, height))  # type: ignore[arg-type]
+        for key, xy in (("start", start), ("goal", goal)):  # issue 45: a robot started inside a tree was accepted
+            if xy is not None and math.hypot(xy[0] - at[0], xy[1] - at[1]) <= radius:
+                raise DataError(f"{where}: {key}: ({xy[0]:g}, {xy[1]:g}) lies inside {w} (a {kind} of radius "
+                                f"{radius:g} m at ({at[0]:g}, {at[1]:g}))")
     return Scenario(
         name=_text(_need(data, "name", where), "name", where),
         description=_text(data.get("description", ""), "description", where, empty=True),
