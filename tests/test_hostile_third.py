@@ -705,3 +705,28 @@ def test_images_named_nan_or_inf_are_refused(tmp_path, stem):
     with pytest.raises(DataError) as e:
         image_times(tmp_path, images)
     one_line(e, f"{stem}.png: its name reads as t = ", "expected a finite number of seconds")
+
+
+# ---- ranges the code can run -----------------------------------------------------------------------------------
+@pytest.mark.parametrize(("override", "needle"), [
+    ("perception.camera.fx=1.0e+300", "config key 'perception.camera.fx'"),
+    ("perception.camera.fy=1.0e+300", "config key 'perception.camera.fy'"),
+    ("perception.camera.width=4096", "perception.camera.width"),
+    ("perception.camera.height=4096", "perception.camera.height"),
+])
+def test_camera_values_past_what_the_simulator_renders_are_refused(override, needle):
+    """Issue 45: fx = fy = 1e300 (inside the declared (0, inf)) was cv2's "Can't parse ksize"; a 4096×4096 camera
+    (the declared maximum) a 448 MiB allocation traceback."""
+    with pytest.raises(UsageError) as e:
+        load_config(None, [override])
+    one_line(e, needle)
+
+
+def test_train_blur_refuses_a_huge_input_size(tmp_path, monkeypatch):
+    """Issue 45: a huge --input-size was OpenCV's "Insufficient memory" traceback."""
+    monkeypatch.chdir(tmp_path)
+    _two_images(tmp_path)
+    msg = cli_error("train-blur", "--images", str(tmp_path / "src"), "--out", "o", "--input-size", "100000",
+                    kind=UsageError)
+    assert msg == "--input-size 100000: expected 16 to 1024 px"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["src"]

@@ -530,8 +530,8 @@ def _check_blur_settings(
         raise UsageError(
             f"epochs, batch_size and samples_per_epoch must be ≥ 1 (got {epochs}, {batch_size}, {samples_per_epoch})"
         )
-    if input_size < 16:
-        raise UsageError(f"input_size must be ≥ 16 px, got {input_size}")
+    if not 16 <= input_size <= 1024:  # what a blur checkpoint's loader accepts (issue 45: a huge one was OpenCV's
+        raise UsageError(f"--input-size {input_size}: expected 16 to 1024 px")  # "Insufficient memory" traceback)
 
 
 @dataclass(frozen=True)

@@ -18,12 +18,14 @@ from amco_cli.core.config_fields import positive, ranged
 class CameraConfig:
     """Pinhole camera on the robot: image size, intrinsics (px) and mounting (m, degrees)."""
 
-    width: int = ranged(8, 4096, "px")
-    height: int = ranged(8, 4096, "px")
-    fx: float = positive("px")
-    fy: float = positive("px")
-    cx: float = ranged(0.0, 4096.0, "px")
-    cy: float = ranged(0.0, 4096.0, "px")
+    # ranges the simulator can render (issue 45: 4096×4096 was a 448 MiB allocation traceback; fx = fy = 1e300, a
+    # motion blur of 1e300 px, was cv2's "Can't parse ksize"): 2048² frames and a focal length of at most 20,000 px
+    width: int = ranged(8, 2048, "px")
+    height: int = ranged(8, 2048, "px")
+    fx: float = positive("px", 20000.0)
+    fy: float = positive("px", 20000.0)
+    cx: float = ranged(0.0, 2048.0, "px")
+    cy: float = ranged(0.0, 2048.0, "px")
     mount_height: float = positive("m", 10.0)
     mount_forward: float = ranged(-5.0, 5.0, "m")
     pitch_deg: float = ranged(-89.0, 89.0, "°", open_lo=True, open_hi=True)
