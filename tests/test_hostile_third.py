@@ -435,3 +435,298 @@ def test_a_scenario_name_that_is_not_a_string(doc, needle):
     with pytest.raises(DataError) as e:
         parse_scenario(data, "hostile.yaml", load_library())
     one_line(e, needle)
+
+
+# ---- partial outputs after a signal: each command commits its outputs together --------------------------------
+def _terminate() -> None:
+    import signal
+
+    from amco_cli.core.errors import Terminated
+
+    raise Terminated(signal.SIGTERM)
+
+
+def _amco(*args: str) -> int:
+    from amco_cli.app.cli import command
+
+    return command().main(list(args), prog_name="amco", standalone_mode=False)
+
+
+def _left(root: Path) -> list[str]:
+    return sorted(str(p.relative_to(root)) for p in root.rglob("*"))
+
+
+@pytest.mark.parametrize("at", ["backend", "second-scenario", "config"])
+def test_collect_images_stopped_leaves_nothing(tmp_path, monkeypatch, capsys, at):
+    """Issue 45: a SIGTERM left --out holding only .amco.lock, or the first scenario's folder and no config.yaml."""
+    from amco_cli.app import cli, collect
+
+    class Sim:
+        def close(self) -> None:
+            pass
+
+    def backend(name, cfg):
+        if at == "backend":
+            _terminate()
+        return Sim()
+
+    def walk(sim, name, seconds, out, *args):
+        if at == "second-scenario" and name == "two_patch":
+            _terminate()
+        (Path(out) / "rgb").mkdir(parents=True)
+        (Path(out) / "proprio.csv").write_text("t\n")
+        return 0
+
+    from amco_cli.core import files
+
+    real = files.write_text
+
+    def write_text(path, text):
+        if at == "config" and Path(path).name == "config.yaml":
+            _terminate()
+        real(path, text)
+
+    monkeypatch.setattr(cli, "_backend", backend)
+    monkeypatch.setattr(collect, "collect_images", walk)
+    monkeypatch.setattr(files, "write_text", write_text)
+    monkeypatch.chdir(tmp_path)
+    code = _amco("collect-images", "--scenario", "flat,two_patch", "--seconds", "1", "--out", "imgs")
+    assert code == 143, capsys.readouterr()
+    assert _left(tmp_path) == [] and not files._LOCKS
+
+
+@pytest.mark.parametrize("how", ["raised", "signal"])
+def test_fit_ellipses_stopped_between_its_moves_leaves_all_or_none(tmp_path, monkeypatch, how):
+    """Issue 45: the figure and the stability table were moved in before the model; a signal between the moves
+    left a figure without its model (or, with --force, a new figure beside the old model)."""
+    import os
+    import signal
+
+    from amco_cli.app.console import _on_signal
+    from amco_cli.app.jobs import fit_ellipses, stability_path
+    from amco_cli.core.errors import Terminated
+
+    cfg = load_config()
+    out = tmp_path / "m.yaml"
+    fit_ellipses([SAMPLE_PROPRIO], out, cfg)
+    companions = [out, out.with_suffix(".png"), stability_path(out)]
+    before = {p: p.read_bytes() for p in companions}
+    real = os.replace
+    moved: list[str] = []
+
+    def replace(src, dst):
+        real(src, dst)
+        moved.append(Path(dst).name)
+        if Path(dst) == out.with_suffix(".png"):  # the figure is in, the model not yet
+            if how == "raised":
+                _terminate()
+            signal.raise_signal(signal.SIGTERM)
+
+    previous = signal.signal(signal.SIGTERM, _on_signal)
+    try:
+        monkeypatch.setattr(os, "replace", replace)
+        with pytest.raises(Terminated):
+            fit_ellipses([SAMPLE_PROPRIO], out, cfg, force=True)
+    finally:
+        monkeypatch.undo()
+        signal.signal(signal.SIGTERM, previous)
+        signal.signal(signal.SIGHUP, signal.SIG_DFL)
+    after = {p: p.read_bytes() for p in companions}
+    assert after == before  # a fit of the same logs: the same bytes, all three there
+    if how == "raised":  # undone: the earlier fit's files put back
+        assert moved[-3:] == [".replaced.0", "m.png", "m.png"], moved  # set aside, moved in, put back
+    else:  # held until the set was whole, then delivered
+        assert moved[-1] == "m.yaml", moved
+    assert not list(tmp_path.glob(".*partial"))
+
+
+@pytest.mark.parametrize("at", ["best.pt", "commit"])
+def test_train_seg_stopped_leaves_no_best_without_its_companions(tmp_path, monkeypatch, at):
+    """Issue 45: a SIGTERM 3 s into train-seg left best.pt (or last.pt) without its companion."""
+    import os
+
+    import torch
+
+    from amco_cli.core.errors import Terminated
+    from amco_cli.perception import segnet
+
+    from .conftest import SAMPLE_SCENES
+
+    torch.set_num_threads(1)
+    real_save, real_replace = segnet._save, os.replace
+
+    def save(ckpt, path):
+        if at == "best.pt" and Path(path).name == "best.pt":
+            _terminate()
+        real_save(ckpt, path)
+
+    def replace(src, dst):
+        real_replace(src, dst)
+        if at == "commit" and Path(dst).name == "last.pt":
+            _terminate()
+
+    monkeypatch.setattr(segnet, "_save", save)
+    monkeypatch.setattr(os, "replace", replace)
+    out = tmp_path / "seg"
+    with pytest.raises(Terminated):
+        segnet.train_segmenter([SAMPLE_SCENES], out, 1, input_hw=(32, 32), batch_size=4)
+    monkeypatch.undo()
+    assert _left(tmp_path) in ([], ["seg"]), _left(tmp_path)
+
+
+# ---- a signal at any moment: one line and 128 + the signal ------------------------------------------------------
+def test_a_sigterm_inside_an_import_waits_for_the_import(tmp_path, monkeypatch):
+    """Issue 45: SIGTERM while torch was imported raised Terminated inside torch's native start-up (pybind11):
+    `terminate called after throwing … error_already_set`, SIGABRT. Now the stop waits until the import is done."""
+    import importlib
+    import signal
+    import sys
+    import time
+
+    from amco_cli.app.console import _on_signal
+    from amco_cli.core.errors import Terminated
+
+    (tmp_path / "amco_slow_start.py").write_text(
+        "import os, signal, time\nos.kill(os.getpid(), signal.SIGTERM)\nfor _ in range(20):\n    time.sleep(0.01)\n"
+        "done = True\n")
+    monkeypatch.syspath_prepend(str(tmp_path))
+    previous = signal.signal(signal.SIGTERM, _on_signal)
+    try:
+        with pytest.raises(Terminated):
+            importlib.import_module("amco_slow_start")
+            time.sleep(2)  # the deferred stop lands here, once the import is done
+        assert sys.modules["amco_slow_start"].done
+    finally:
+        sys.modules.pop("amco_slow_start", None)
+        signal.signal(signal.SIGTERM, previous)
+        signal.signal(signal.SIGHUP, signal.SIG_DFL)
+
+
+#: the CLI with a SIGTERM sent to itself at a chosen moment: 'torch' (as torch's import begins) or 'exit' (from an
+#: atexit callback, once the command is over)
+SIGNAL_DRIVER = r"""
+import atexit, os, signal, sys, time
+at = sys.argv[1]
+def hook(event, args):
+    if at == "torch" and event == "import" and args[0] == "torch._C":
+        os.kill(os.getpid(), signal.SIGTERM)
+def late():
+    os.kill(os.getpid(), signal.SIGTERM)
+    time.sleep(0.5)
+if at == "exit":
+    atexit.register(late)
+sys.addaudithook(hook)
+from amco_cli.app.cli import main
+sys.argv = ["amco", *sys.argv[2:]]
+main()
+"""
+
+
+@pytest.mark.parametrize("at", ["torch", "exit"])
+def test_a_sigterm_at_start_up_or_at_exit_is_one_line_and_143(tmp_path, at):
+    """Issue 45: SIGTERM while torch was imported aborted (rc 134, a 40-line C++ stack dump); one at interpreter
+    exit printed `Exception ignored in atexit callback … Terminated: SIGTERM` and exited 0."""
+    import os
+    import signal
+    import subprocess
+    import sys
+
+    from .conftest import ROOT
+
+    args = ["navigate", "--scenario", "flat", "--time-limit", "3", "--out", str(tmp_path / "run")]
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT), str(ROOT / "backends")])}
+    proc = subprocess.run([sys.executable, "-c", SIGNAL_DRIVER, at, *(args if at == "torch" else ["--help"])],
+                          capture_output=True, text=True, timeout=120, cwd=tmp_path, env=env)
+    err = proc.stderr.strip()
+    assert "Traceback" not in err and "terminate called" not in err and "Exception ignored" not in err, err
+    if at == "torch":
+        assert proc.returncode == 143 and err == "amco: interrupted (SIGTERM)", (proc.returncode, err)
+        assert not (tmp_path / "run").exists()
+    else:  # ended by the signal itself, as its default would (a shell says 143)
+        assert proc.returncode in (143, -signal.SIGTERM) and err == "amco: interrupted (SIGTERM) while exiting", \
+            (proc.returncode, err)
+
+
+# ---- silent accepts, continued ---------------------------------------------------------------------------------
+@pytest.mark.parametrize(("goal", "needle"), [
+    ("500,0", "--goal (scenario.goal) 500,0: outside the bounds of scenario flat [-3, 30, -5, 5]"),
+    ("5.5,3.8", "--goal (scenario.goal) 5.5,3.8: inside an obstacle of scenario scenario1 (the tree at 5.5,3.8"),
+], ids=["outside", "in-a-tree"])
+def test_a_goal_on_the_command_line_outside_the_scenario_or_in_an_obstacle(tmp_path, monkeypatch, goal, needle):
+    """Issue 45: `navigate --goal 500,0` on flat was accepted (the scenario file's goal is checked); a goal inside
+    a tree too."""
+    monkeypatch.chdir(tmp_path)
+    scenario = "flat" if goal == "500,0" else "scenario1"
+    msg = cli_error("navigate", "--scenario", scenario, "--goal", goal, kind=UsageError)
+    assert msg.startswith(needle), msg
+    assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize("key", ["start", "goal"])
+def test_a_scenario_start_or_goal_inside_an_obstacle(key):
+    """Issue 45: a start or goal inside an obstacle was accepted."""
+    from amco_pybullet.scenario import load_library, parse_scenario
+
+    data = {"name": "hostile", "bounds": [-3, 20, -5, 5], "base": "concrete", "start": [0, 0, 0], "goal": [16, 0],
+            "obstacles": [{"kind": "boulder", "at": [0.2, 0.1] if key == "start" else [16, 0.3]}]}
+    with pytest.raises(DataError) as e:
+        parse_scenario(data, "hostile.yaml", load_library())
+    one_line(e, f"hostile.yaml: {key}: ", "lies inside hostile.yaml: obstacles[0] (a boulder of radius 0.4 m")
+
+
+@pytest.mark.parametrize("which", ["seg", "blur"])
+def test_a_checkpoint_with_nan_weights_is_refused_at_load(tmp_path, which):
+    """Issue 45: a segmenter with NaN weights loaded (every pixel one class); a blur network's said ξ = 0."""
+    import torch
+
+    from amco_cli.perception.blurnet import load_blur_model
+    from amco_cli.perception.segnet import load_segmenter
+
+    from .conftest import ROOT
+
+    ckpt = torch.load(ROOT / "models" / which / "default.pt", map_location="cpu", weights_only=True)
+    state = ckpt["state_dict" if which == "seg" else "model"]
+    name = next(k for k, v in state.items() if v.is_floating_point() and v.numel() > 1)
+    state[name].view(-1)[1] = float("nan")
+    bad = tmp_path / "nan.pt"
+    torch.save(ckpt, bad)
+    with pytest.raises(DataError) as e:
+        (load_segmenter if which == "seg" else load_blur_model)(bad)
+    one_line(e, f"nan.pt: {'segmenter' if which == 'seg' else 'blur network'} weight '{name}' holds 1 NaN or "
+                "infinite value(s)")
+
+
+@pytest.mark.parametrize("stem", ["nan", "inf", "-inf"])
+def test_images_named_nan_or_inf_are_refused(tmp_path, stem):
+    """Issue 45: `nan.png` gave t = NaN, which matched no row of the proprio log, silently."""
+    from amco_cli.app.jobs import image_times
+
+    images = [tmp_path / "1.0.png", tmp_path / f"{stem}.png"]
+    with pytest.raises(DataError) as e:
+        image_times(tmp_path, images)
+    one_line(e, f"{stem}.png: its name reads as t = ", "expected a finite number of seconds")
+
+
+# ---- ranges the code can run -----------------------------------------------------------------------------------
+@pytest.mark.parametrize(("override", "needle"), [
+    ("perception.camera.fx=1.0e+300", "config key 'perception.camera.fx'"),
+    ("perception.camera.fy=1.0e+300", "config key 'perception.camera.fy'"),
+    ("perception.camera.width=4096", "perception.camera.width"),
+    ("perception.camera.height=4096", "perception.camera.height"),
+])
+def test_camera_values_past_what_the_simulator_renders_are_refused(override, needle):
+    """Issue 45: fx = fy = 1e300 (inside the declared (0, inf)) was cv2's "Can't parse ksize"; a 4096×4096 camera
+    (the declared maximum) a 448 MiB allocation traceback."""
+    with pytest.raises(UsageError) as e:
+        load_config(None, [override])
+    one_line(e, needle)
+
+
+def test_train_blur_refuses_a_huge_input_size(tmp_path, monkeypatch):
+    """Issue 45: a huge --input-size was OpenCV's "Insufficient memory" traceback."""
+    monkeypatch.chdir(tmp_path)
+    _two_images(tmp_path)
+    msg = cli_error("train-blur", "--images", str(tmp_path / "src"), "--out", "o", "--input-size", "100000",
+                    kind=UsageError)
+    assert msg == "--input-size 100000: expected 16 to 1024 px"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["src"]

@@ -14,7 +14,6 @@ import csv
 import io
 import math
 import signal
-import threading
 from collections.abc import Callable
 from dataclasses import asdict, dataclass, fields
 from pathlib import Path
@@ -26,6 +25,7 @@ from amco_cli.core.config import Config
 from amco_cli.core.datatypes import Observation
 from amco_cli.core.errors import UsageError
 from amco_cli.core.files import commit_stage, discard_stage, make_run_dir, new_stage, unlock_run_dir, write_text
+from amco_cli.core.interrupts import SignalGate
 from amco_cli.core.plugins import (
     check_requirements,
     load_backend,
@@ -49,15 +49,33 @@ class NavigateRun:
 
 
 def resolve_goal(cfg: Config, backend_name: str, scenario: str | None) -> tuple[float, float] | None:
-    """--goal / scenario.goal, else the scenario file's goal; None lets a simulator use its own."""
-    if cfg.scenario.goal is not None:
-        return (float(cfg.scenario.goal[0]), float(cfg.scenario.goal[1]))
+    """--goal / scenario.goal, else the scenario file's goal; None lets a simulator use its own. A goal given on the
+    command line must lie inside the scenario's bounds and outside its obstacles (issue 45: ``--goal 500,0`` on flat
+    was accepted, and the robot walked toward it until the time limit)."""
     info = scenario_info(backend_name, scenario)
+    if cfg.scenario.goal is not None:
+        goal = (float(cfg.scenario.goal[0]), float(cfg.scenario.goal[1]))
+        layout = info.layout if info is not None else None
+        if layout is not None:
+            check_point(goal, layout, f"--goal (scenario.goal) {goal[0]:g},{goal[1]:g}", f"scenario {info.name}")
+        return goal
     if info is not None and info.goal is not None:
         return (float(info.goal[0]), float(info.goal[1]))
     if plugin(backend_name).scenario is not None:
         return None  # a backend that knows scenarios takes the goal of the one it is reset to
     raise UsageError(f"no goal for backend {backend_name!r}: pass --goal X,Y (metres, odometry frame)")
+
+
+def check_point(xy: tuple[float, float], layout: object, what: str, where: str) -> None:
+    """UsageError naming ``what`` when (x, y) is outside the layout's bounds or inside one of its obstacles."""
+    x, y = xy
+    x0, x1, y0, y1 = layout.bounds  # type: ignore[attr-defined]
+    if not (x0 < x < x1 and y0 < y < y1):
+        raise UsageError(f"{what}: outside the bounds of {where} [{x0:g}, {x1:g}, {y0:g}, {y1:g}]")
+    for o in getattr(layout, "obstacles", ()) or ():
+        if math.hypot(x - o.x, y - o.y) <= o.radius:
+            raise UsageError(f"{what}: inside an obstacle of {where} (the {o.kind} at {o.x:g},{o.y:g}, radius "
+                             f"{o.radius:g} m)")
 
 
 def blind_note(obs: Observation, obstacles: str) -> str | None:
@@ -127,47 +145,8 @@ def write_outputs(stage: Path, cfg: Config, result: EpisodeResult, meta: dict, i
 
 
 #: The signals that stop a run: Ctrl-C, and SIGTERM/SIGHUP, which the CLI takes the Ctrl-C way.
-STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)
-
-
-class _SignalGate:
-    """Holds the stop signals while a run directory is reserved, written, committed or removed.
-
-    ``hold()`` replaces the Python handler of each stop signal (those left to the OS, SIG_DFL or SIG_IGN,
-    are not touched) by one that only notes the signal; ``release()`` puts the handlers back and delivers
-    the first signal noted meanwhile, as if it had arrived then; ``restore()`` puts them back and returns
-    it instead. Handlers are per process and always run in the main thread, so a signal that lands on any
-    thread waits (a per-thread mask, pthread_sigmask, would not hold one delivered to a torch thread).
-    Outside the main thread (where handlers cannot be set) the gate does nothing.
-    """
-
-    def __init__(self) -> None:
-        self._saved: dict[int, Callable[..., object]] = {}
-        self.noted: list[int] = []
-
-    def _note(self, signum: int, frame: object) -> None:
-        self.noted.append(signum)
-
-    def hold(self) -> None:
-        if threading.current_thread() is not threading.main_thread():
-            return
-        for sig in STOP_SIGNALS:
-            current = signal.getsignal(sig)
-            if callable(current) and current != self._note:
-                self._saved[sig] = current
-                signal.signal(sig, self._note)
-
-    def restore(self) -> int | None:
-        saved, self._saved = self._saved, {}
-        for sig, handler in saved.items():
-            signal.signal(sig, handler)
-        noted, self.noted = self.noted, []
-        return noted[0] if noted else None
-
-    def release(self) -> None:
-        noted = self.restore()
-        if noted is not None:
-            signal.raise_signal(noted)  # its handler runs now, here (KeyboardInterrupt, Terminated)
+#: the gate that holds the stop signals while the run directory is reserved, written or removed
+_SignalGate = SignalGate
 
 
 def _abandon(stage: Path | None, run_dir: Path) -> None:
