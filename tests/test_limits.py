@@ -155,6 +155,8 @@ def limit_literals() -> tuple[set[str], list[str]]:
             elif isinstance(node, ast.Call):
                 pairs = [(k.arg or "", k.value) for k in node.keywords]
             for name, value in pairs:
-                if limit_name.search(name) and _copies_a_limit(value, hard) and not rel.endswith("/limits.py"):
+                # a plugin's limits.py, or the shipped one-file example backend, whose MotionLimits is its declaration
+                own = rel.endswith("/limits.py") or rel == "amco_cli/examples/point_backend.py"
+                if limit_name.search(name) and _copies_a_limit(value, hard) and not own:
                     literal.append(f"{rel}:{node.lineno} {name}")
     return made, literal

@@ -175,7 +175,9 @@ def test_light_profile_checked():
 
 def test_obstacle_radius_bounded_by_the_world():
     rejects(base(obstacles=[pole(radius=1e9)]), "obstacles[0].radius", "half the bounds")
-    assert parse_scenario(base(obstacles=[pole(radius=11.5)]), FILE, LIB).obstacles[0].radius == 11.5
+    # 11.5 m (half the 23 m bounds) passes the radius bound; it is refused only because the start lies inside it
+    rejects(base(obstacles=[pole(radius=11.5)]), "start", "lies inside")
+    assert parse_scenario(base(obstacles=[pole(radius=1.5)]), FILE, LIB).obstacles[0].radius == 1.5
 
 
 def test_obstacle_outside_the_bounds_and_unknown_keys():

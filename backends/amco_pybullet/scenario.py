@@ -449,6 +449,15 @@ def _bounds(v: Any, where: str) -> tuple[float, float, float, float]:
     return b  # type: ignore[return-value]
 
 
+def _outside_obstacle(where: str, w: str, ob: Obstacle, points: dict[str, Any]) -> None:
+    """A start or goal inside an obstacle is a one-line DataError (issue 45: a robot started inside a tree was
+    accepted)."""
+    for key, xy in points.items():
+        if xy is not None and math.hypot(xy[0] - ob.x, xy[1] - ob.y) <= ob.radius:
+            raise DataError(f"{where}: {key}: ({xy[0]:g}, {xy[1]:g}) lies inside {w} (a {ob.kind} of radius "
+                            f"{ob.radius:g} m at ({ob.x:g}, {ob.y:g}))")
+
+
 def parse_scenario(data: dict, where: str, library: dict[str, Material]) -> Scenario:
     """A Scenario from its YAML mapping, every key checked: every number finite, lengths > 0, every position
     inside the bounds, the world's size and its lists within the limits above (one line naming the key)."""
@@ -512,10 +521,7 @@ def parse_scenario(data: dict, where: str, library: dict[str, Material]) -> Scen
         radius = radius_range.check(o.get("radius", default_r), f"{w}.radius")
         height = height_range.check(o.get("height", default_h), f"{w}.height")
         obstacles.append(Obstacle(kind, at[0], at[1], radius, height))  # type: ignore[arg-type]
-        for key, xy in (("start", start), ("goal", goal)):  # issue 45: a robot started inside a tree was accepted
-            if xy is not None and math.hypot(xy[0] - at[0], xy[1] - at[1]) <= radius:
-                raise DataError(f"{where}: {key}: ({xy[0]:g}, {xy[1]:g}) lies inside {w} (a {kind} of radius "
-                                f"{radius:g} m at ({at[0]:g}, {at[1]:g}))")
+        _outside_obstacle(where, w, obstacles[-1], {"start": start, "goal": goal})
     return Scenario(
         name=_text(_need(data, "name", where), "name", where),
         description=_text(data.get("description", ""), "description", where, empty=True),
