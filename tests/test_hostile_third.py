@@ -730,3 +730,60 @@ def test_train_blur_refuses_a_huge_input_size(tmp_path, monkeypatch):
                     kind=UsageError)
     assert msg == "--input-size 100000: expected 16 to 1024 px"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["src"]
+
+
+# ---- replay: rate and start_s at extreme values run promptly or are one line ------------------------------------
+@pytest.mark.parametrize(("sets", "needle"), [
+    (["backend.replay.rate=1.0e-9"], "'backend.replay.rate': expected 0 (as fast as possible) or a pace of at least "
+                                     "0.01 (100× slower than real time), got 1e-09"),
+    (["backend.replay.rate=1.0e-300"], "'backend.replay.rate': expected 0 (as fast as possible) or a pace of at "
+                                       "least 0.01"),
+    (["backend.replay.start_s=1.0e+300", "backend.replay.rate=1.0e+300"],
+     "'backend.replay.start_s': expected a value in [0, 1000000000] s, got 1e+300"),
+    (["backend.replay.end_s=1.0e+300"], "'backend.replay.end_s': expected a value in (0, 1000000000] s"),
+    (["backend.replay.step_hz=1.0e+12"], "'backend.replay.step_hz': expected a value in [1, 10000] Hz"),
+    (["backend.replay.step_hz=1.0e-300"], "'backend.replay.step_hz': expected a value in [1, 10000] Hz"),
+    (["backend.replay.tolerance_s=1.0e+300"], "'backend.replay.tolerance_s': expected a value in (0, 86400] s"),
+    (["backend.replay.image_tolerance_s=1.0e+300"], "'backend.replay.image_tolerance_s': expected a value in (0, "
+                                                    "86400] s"),
+], ids=["rate-1e-9", "rate-1e-300", "start-1e300", "end-1e300", "step-hz-1e12", "step-hz-1e-300", "tol-1e300",
+        "image-tol-1e300"])
+def test_replay_options_that_would_wait_for_ever_or_overflow_are_one_line(tmp_path, sets, needle):
+    """Issue 45: a pace of 1e-9 slept for ever in the first step (1e-300: "timestamp out of range for platform
+    time_t"); start_s, end_s or a tolerance of 1e300 were `OverflowError: cannot convert float infinity to integer`;
+    step_hz 1e12 made a control period of 0 ns, so log time never advanced and the episode never ended."""
+    from .test_replay import replay, write_bag
+
+    path = write_bag(tmp_path, "mcap-file", duration=0.2)
+    with pytest.raises(UsageError) as e:
+        replay(path, *sets).reset(None, 0)
+    one_line(e, "config key ", needle)
+
+
+@pytest.mark.parametrize("flavour", ["ros1", "sqlite3", "mcap-file"])
+def test_replay_at_the_bounds_of_rate_and_start_s_ends_in_seconds(tmp_path, flavour):
+    """Issue 45's other corners, at the declared bounds: a start past the log's end (with any pace) is one line at
+    reset, before anything is read (with a day's tolerance it began a run of stale samples at t = 5 s of a 0.2 s
+    log); the slowest pace with a start near the end ends at once."""
+    import time
+
+    from amco_cli.core.datatypes import Command
+    from amco_cli.core.errors import EndOfLog
+
+    from .test_replay import replay, write_bag
+
+    path = write_bag(tmp_path, flavour, duration=0.2)
+    t0 = time.monotonic()
+    for sets, start in ((["backend.replay.start_s=1.0e+9", "backend.replay.rate=1.0e+300"], "1e+09"),
+                        (["backend.replay.start_s=5", "backend.replay.rate=0.01", "backend.replay.tolerance_s=86400"],
+                         "5")):
+        with pytest.raises(DataError) as e:
+            replay(path, *sets).reset(None, 0)
+        one_line(e, str(path), f"start_s {start} is past the end of the log (its last message at 0.200 s)")
+    backend = replay(path, "backend.replay.start_s=0.19", "backend.replay.rate=0.01")
+    backend.reset(None, 0)
+    with pytest.raises(EndOfLog):
+        for _ in range(3):
+            backend.step(Command.stop())
+    backend.close()
+    assert time.monotonic() - t0 < 10

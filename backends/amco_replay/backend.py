@@ -25,6 +25,7 @@ from amco_cli.core.errors import DataError, EndOfLog, UsageError
 
 from . import decode
 from .bag import BagLog, Stream, one_line
+from .config import MIN_RATE
 from .spot import SPOT_JOINT_NAMES
 
 #: Streams without which there is no observation (a configured one that is null is not read).
@@ -56,8 +57,9 @@ class ReplayBackend(BackendBase):
         rc = self.cfg.backend.replay
         if rc.step_hz <= 0:
             raise UsageError("config key 'backend.replay.step_hz': expected a rate > 0")
-        if rc.rate < 0:
-            raise UsageError("config key 'backend.replay.rate': expected 0 (as fast as possible) or a pace > 0")
+        if rc.rate < 0 or 0 < rc.rate < MIN_RATE:  # a pace of 1e-9 slept for ever (issue 45)
+            raise UsageError(f"config key 'backend.replay.rate': expected 0 (as fast as possible) or a pace of at "
+                             f"least {MIN_RATE:g} (100× slower than real time), got {rc.rate:g}")
         if rc.tolerance_s <= 0 or (rc.image_tolerance_s is not None and rc.image_tolerance_s <= 0):
             raise UsageError("config key 'backend.replay.tolerance_s': expected seconds > 0")
         if rc.start_s < 0 or (rc.end_s is not None and rc.end_s <= rc.start_s):
@@ -98,8 +100,13 @@ class ReplayBackend(BackendBase):
         self._image_cache: tuple[int, np.ndarray] | None = None
         self._seq = 0
         start_ns = self.t0_ns + round(rc.start_s * 1e9)
+        if rc.start_s > 0 and self.log.end_ns is not None and start_ns > self.log.end_ns + SLACK_NS:
+            # no message is usable (issue 45: a start past the end with a long tolerance began a run of stale data)
+            raise DataError(f"{self.log.path}: start_s {rc.start_s:g} is past the end of the log (its last message "
+                            f"at {(self.log.end_ns - 1 - self.t0_ns) / 1e9:.3f} s)")
         self.end_ns = None if rc.end_s is None else self.t0_ns + round(rc.end_s * 1e9)
-        read_from = start_ns - max(self.tol_ns, self.image_tol_ns) if rc.start_s > 0 else None
+        # (within the bag clock's int64 ns: a start past its end reads nothing, and says so below)
+        read_from = min(max(start_ns - max(self.tol_ns, self.image_tol_ns), 0), 2**63 - 1) if rc.start_s > 0 else None
         self._iter = self.log.messages(read_from)
         # the first observation: every required stream has a sample, and the start time is reached
         first = start_ns

@@ -77,6 +77,7 @@ class BagLog:
         self.ros1 = False
         self.streams: dict[str, Stream] = {}
         self.start_ns = 0
+        self.end_ns: int | None = None  # just after the last message (rosbags' end_time); None: unknown
         self._by_conn: dict[tuple, tuple[Stream, object]] = {}
 
     # ---- opening -----------------------------------------------------------------------------
@@ -116,6 +117,8 @@ class BagLog:
             self._resolve()
             start = int(reader.start_time)
             self.start_ns = start if 0 < start < 2**63 - 1 else 0
+            end = int(reader.end_time)
+            self.end_ns = end if self.start_ns < end < 2**63 else None
         except BaseException:
             self.close()
             raise
