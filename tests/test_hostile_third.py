@@ -787,3 +787,53 @@ def test_replay_at_the_bounds_of_rate_and_start_s_ends_in_seconds(tmp_path, flav
             backend.step(Command.stop())
     backend.close()
     assert time.monotonic() - t0 < 10
+
+
+# ---- fit-ellipses streams its logs ------------------------------------------------------------------------------
+def _big_log(path: Path, rows: int, cell=lambda i, k, v: v) -> Path:
+    """A labelled proprio log of ``rows`` samples (~100 bytes each), two terrains; ``cell`` may rewrite a value."""
+    import numpy as np
+
+    rng = np.random.default_rng(0)
+    vals = rng.normal(size=(rows, len(SIGNALS)))
+    with path.open("w") as fh:
+        fh.write(",".join(["t", *SIGNALS, "terrain", "gait"]) + "\n")
+        for i in range(rows):
+            cells = [cell(i, k, f"{v:.6g}") for k, v in enumerate(vals[i])]
+            fh.write(f"{i * 0.02:.4f}," + ",".join(cells) + (",sand,trot\n" if i < rows // 2 else ",concrete,trot\n"))
+    return path
+
+
+def test_fit_ellipses_reads_a_large_log_in_bounded_memory(tmp_path):
+    """Issue 45: a 245 MB log was a MemoryError: it was read whole into lists of strings (~10-15× its size), and
+    every window's samples were copied at once to take their std. Now the rows are streamed into arrays and the
+    windows taken a batch at a time: reading and cutting a 4 MB log peaks at about twice its size (a fixed chunk
+    of rows, then the numbers), and the features are those of the whole-file read."""
+    import tracemalloc
+
+    from amco_cli.perception.proprio import collect_windows
+
+    path = _big_log(tmp_path / "big.csv", 40_000)
+    size = path.stat().st_size
+    tracemalloc.start()
+    try:
+        w = collect_windows([path], SIGNALS, ["mean", "std"], 4.0, 0.5)
+        _, peak = tracemalloc.get_traced_memory()
+    finally:
+        tracemalloc.stop()
+    assert size > 3_500_000 and peak < 3 * size, (size, peak)
+    assert len(w.features) > 1000 and len(set(w.terrain.tolist())) == 2
+
+
+@pytest.mark.parametrize(("cell", "needle"), [
+    (lambda i, k, v: "x" if (i, k) == (30_000, 2) else v, f"row 30002, column {SIGNALS[2]}: 'x' is not a number"),
+    (lambda i, k, v: "nan" if (i, k) in ((25_000, 0), (9_000, 3)) else v,
+     f"row 25002, column {SIGNALS[0]}: nan (expected a finite number)"),
+], ids=["not-a-number", "not-finite"])
+def test_a_bad_cell_past_the_first_chunk_is_named_by_its_row(tmp_path, cell, needle):
+    """The streamed read reports what the whole-file read did: the row of the first bad cell, column by column."""
+    from amco_cli.perception.features import read_log
+
+    with pytest.raises(DataError) as e:
+        read_log(_big_log(tmp_path / "big.csv", 32_000, cell), SIGNALS, labelled=True)
+    one_line(e, "big.csv: ", needle)

@@ -6,6 +6,7 @@ import csv
 import functools
 import itertools
 from collections import Counter
+from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -41,77 +42,144 @@ class ProprioLog:
     gait: np.ndarray | None  # (N,) gait names, or None
 
 
+#: rows parsed at a time: the log is streamed, so what a read holds is its numbers (8 bytes each), never its text
+#: as Python strings (issue 45: a 245 MB log read whole into lists was a MemoryError, ~15× its size)
+CHUNK_ROWS = 4096
+#: windows whose statistics are taken at once (cut_windows)
+WINDOW_BATCH = 512
+
+
 def read_log(path: str | Path, signals: list[str], labelled: bool) -> ProprioLog:
-    """Read a CSV proprio log (format: datasets/README.md), checking every value."""
+    """Read a CSV proprio log (format: datasets/README.md), checking every value.
+
+    The rows are streamed in chunks of :data:`CHUNK_ROWS` and each chunk's needed columns converted at once, so the
+    memory a read takes is about that of its numbers; the errors (and which of several is reported) are those of
+    reading every row first and then checking column by column: a short row, then column t (a cell that is not a
+    number before one that is not finite, then time going backwards), then each signal in order, then the labels."""
     path = Path(path)
     if not path.exists():
         raise DataError(f"{path}: proprio log not found")
-    rows = read_csv_rows(path)
-    if not rows:
+    rows = iter_csv_rows(path)
+    header_row = next(rows, None)
+    if header_row is None:
         raise DataError(f"{path}: empty proprio log (expected a CSV header)")
-    header = [h.strip() for h in rows[0]]
-    body = [r for r in rows[1:] if r]
+    header = [h.strip() for h in header_row]
     needed = ["t", *signals] + (["terrain", "gait"] if labelled else [])
     missing = [c for c in needed if c not in header]
     if missing:
+        _drain(rows)  # a file that cannot be read says so first, wherever it fails
         raise DataError(f"{path}: missing column(s) {', '.join(missing)}")
-    check_header(path, header)  # the column dict below would silently keep the later of two
-    if len(body) < 2:
-        raise DataError(f"{path}: expected at least 2 rows of samples, found {len(body)}")
-    for i, r in enumerate(body):
-        if len(r) != len(header):
-            raise DataError(f"{path}: row {i + 2} has {len(r)} fields, expected {len(header)} (truncated?)")
+    try:
+        check_header(path, header)  # the column dict below would silently keep the later of two
+    except DataError:
+        _drain(rows)
+        raise
     col = {name: j for j, name in enumerate(header)}
-
-    def numeric(name: str) -> np.ndarray:
-        j = col[name]
-        try:
-            arr = np.array([r[j] for r in body], dtype=float)
-        except ValueError:
-            bad = next(i for i, r in enumerate(body) if not _is_float(r[j]))
-            raise DataError(f"{path}: row {bad + 2}, column {name}: {_short(body[bad][j])} is not a number") \
-                from None
-        nonfinite = ~np.isfinite(arr)
-        if nonfinite.any():
-            bad = int(np.argmax(nonfinite))
-            raise DataError(f"{path}: row {bad + 2}, column {name}: {_short(body[bad][j].strip(), quote=False)} "
+    numeric_cols = ["t", *signals]
+    idx = [col[name] for name in numeric_cols]
+    jt, jg = (col["terrain"], col["gait"]) if labelled else (-1, -1)
+    # per numeric column, the first row (body index) and cell that is not a number / not finite
+    not_number: dict[int, tuple[int, str]] = {}
+    not_finite: dict[int, tuple[int, str]] = {}
+    label_error: tuple[int, str] | None = None
+    cache: dict[tuple[str, str], tuple[int, str]] = {}
+    cap = _line_count(path)  # at least the rows to come: the arrays are allocated once
+    t = np.empty(cap)
+    values = np.empty((cap, len(signals)))
+    terrain = np.empty(cap if labelled else 0, dtype=np.int64)
+    gait = np.empty(cap if labelled else 0, dtype=object)
+    n = 0  # body rows so far (blank lines skipped, as they always were: row numbers count non-blank rows)
+    while chunk := [r for r in itertools.islice(rows, CHUNK_ROWS) if r]:
+        for i, r in enumerate(chunk):
+            if len(r) != len(header):
+                if (total := n + len(chunk) + _drain(rows)) < 2:
+                    raise DataError(f"{path}: expected at least 2 rows of samples, found {total}")
+                raise DataError(f"{path}: row {n + i + 2} has {len(r)} fields, expected {len(header)} (truncated?)")
+        if n + len(chunk) > len(t):  # the file grew while read
+            cap = 2 * (n + len(chunk))
+            t, values = np.resize(t, cap), np.resize(values, (cap, len(signals)))
+            terrain, gait = np.resize(terrain, cap if labelled else 0), np.resize(gait, cap if labelled else 0)
+        for k, j in enumerate(idx):
+            cells = [r[j] for r in chunk]
+            column = t[n:n + len(chunk)] if k == 0 else values[n:n + len(chunk), k - 1]
+            try:
+                column[:] = np.array(cells, dtype=float)
+            except ValueError:
+                if k not in not_number:
+                    bad = next(i for i, c in enumerate(cells) if not _is_float(c))
+                    not_number[k] = (n + bad, cells[bad])
+                continue
+            if k not in not_finite and not (finite := np.isfinite(column)).all():
+                bad = int(np.argmin(finite))
+                not_finite[k] = (n + bad, cells[bad])
+        if labelled:
+            for i, r in enumerate(chunk):
+                key = (r[jt], r[jg])
+                if key not in cache:
+                    if label_error is not None:
+                        break
+                    try:
+                        cache[key] = (int(parse_terrain(r[jt])), Gait.parse(r[jg]).value)
+                    except ValueError as exc:  # the message quotes the cell: cut a hostile one short
+                        msg = str(exc)
+                        for cell in key:
+                            msg = msg.replace(repr(cell), _short(cell))
+                        label_error = (n + i, msg)
+                        break
+                terrain[n + i], gait[n + i] = cache[key]
+        n += len(chunk)
+    if n < 2:
+        raise DataError(f"{path}: expected at least 2 rows of samples, found {n}")
+    for k, name in enumerate(numeric_cols):
+        if k in not_number:
+            bad, cell = not_number[k]
+            raise DataError(f"{path}: row {bad + 2}, column {name}: {_short(cell)} is not a number")
+        if k in not_finite:
+            bad, cell = not_finite[k]
+            raise DataError(f"{path}: row {bad + 2}, column {name}: {_short(cell.strip(), quote=False)} "
                             "(expected a finite number)")
-        return arr
+        if k == 0 and np.any(np.diff(t[:n]) < 0):
+            bad = int(np.argmax(np.diff(t[:n]) < 0)) + 1
+            raise DataError(f"{path}: row {bad + 2}: time goes backwards (column t must not decrease)")
+    if label_error is not None:
+        raise DataError(f"{path}: row {label_error[0] + 2}: {label_error[1]}")
+    return ProprioLog(str(path), t[:n], values[:n], list(signals), terrain[:n] if labelled else None,
+                      gait[:n] if labelled else None)
 
-    t = numeric("t")
-    if np.any(np.diff(t) < 0):
-        bad = int(np.argmax(np.diff(t) < 0)) + 1
-        raise DataError(f"{path}: row {bad + 2}: time goes backwards (column t must not decrease)")
-    values = np.stack([numeric(s) for s in signals], axis=1)
-    terrain = gait = None
-    if labelled:
-        terrain = np.empty(len(body), dtype=np.int64)
-        gait = np.empty(len(body), dtype=object)
-        cache: dict[tuple[str, str], tuple[int, str]] = {}
-        jt, jg = col["terrain"], col["gait"]
-        for i, r in enumerate(body):
-            key = (r[jt], r[jg])
-            if key not in cache:
-                try:
-                    cache[key] = (int(parse_terrain(r[jt])), Gait.parse(r[jg]).value)
-                except ValueError as exc:  # the message quotes the cell: cut a hostile one short
-                    msg = str(exc)
-                    for cell in key:
-                        msg = msg.replace(repr(cell), _short(cell))
-                    raise DataError(f"{path}: row {i + 2}: {msg}") from None
-            terrain[i], gait[i] = cache[key]
-    return ProprioLog(str(path), t, values, list(signals), terrain, gait)
+
+def _drain(rows: Iterator[list[str]]) -> int:
+    """Read the rest of a CSV stream (raising its read errors), counting the rows that are not blank."""
+    return sum(1 for r in rows if r)
+
+
+def _line_count(path: Path) -> int:
+    """Lines of a file (a last one without its newline counted): an upper bound of its CSV rows."""
+    count, last = 0, b"\n"
+    try:
+        with path.open("rb") as fh:
+            while block := fh.read(1 << 20):
+                count += block.count(b"\n")
+                last = block[-1:]
+    except OSError as exc:
+        raise DataError(f"{path}: cannot read ({exc.strerror or exc})") from None
+    return count + (last != b"\n")
 
 
 def read_csv_rows(path: str | Path) -> list[list[str]]:
     """The rows of a CSV file (UTF-8, a spreadsheet's BOM dropped), for AMCO's CSV inputs (proprio logs,
     ``timestamps.csv``); unreadable, non-UTF-8 or malformed (a field over the csv module's 128 kB limit, a NUL
     byte) is a one-line DataError naming the file and line."""
+    return list(iter_csv_rows(path))
+
+
+def iter_csv_rows(path: str | Path) -> Iterator[list[str]]:
+    """:func:`read_csv_rows` one row at a time (the same one-line errors, raised where the row is read)."""
     path = Path(path)
+    reader = None
     try:
         with path.open(newline="", encoding="utf-8-sig") as fh:
             reader = csv.reader(fh)
-            return list(reader)
+            yield from reader
     except FileNotFoundError:
         raise DataError(f"{path}: file not found") from None
     except IsADirectoryError:
@@ -119,20 +187,34 @@ def read_csv_rows(path: str | Path) -> list[list[str]]:
     except UnicodeDecodeError:
         raise _not_utf8(path) from None
     except csv.Error as exc:
-        raise DataError(f"{path}: line {reader.line_num}: not a CSV row ({str(exc)[:80]})") from None
+        raise DataError(f"{path}: line {reader.line_num if reader else 0}: not a CSV row ({str(exc)[:80]})") from None
     except OSError as exc:
         raise DataError(f"{path}: cannot read ({exc.strerror or exc})") from None
 
 
 def _not_utf8(path: Path) -> DataError:
     """The DataError of a file that is not UTF-8, naming the line and byte (the decoder's own offset is within
-    one buffered block, so the file is read again as bytes to find them)."""
+    one buffered block, so the file is read again as bytes, a block at a time, to find them)."""
+    import codecs
+
+    decoder = codecs.getincrementaldecoder("utf-8")()  # not -sig: a BOM is valid UTF-8, and offsets stay offsets
+    offset = lines = 0
     try:
-        data = path.read_bytes()
-        data.decode("utf-8")  # not -sig: a BOM is valid UTF-8, and offsets stay offsets in the file
-    except UnicodeDecodeError as exc:
-        line = data[: exc.start].count(b"\n") + 1
-        return DataError(f"{path}: line {line}: not UTF-8 text (byte {exc.start})")
+        with path.open("rb") as fh:
+            while True:
+                block = fh.read(1 << 20)
+                try:
+                    decoder.decode(block, final=not block)
+                except UnicodeDecodeError as exc:
+                    # exc.object: the bytes of an unfinished character held from the block before (no newline
+                    # among them), then this block
+                    start = offset - (len(exc.object) - len(block)) + exc.start
+                    line = lines + exc.object[: exc.start].count(b"\n") + 1
+                    return DataError(f"{path}: line {line}: not UTF-8 text (byte {start})")
+                if not block:
+                    break
+                lines += block.count(b"\n")
+                offset += len(block)
     except OSError:
         pass
     return DataError(f"{path}: not UTF-8 text")
@@ -207,7 +289,10 @@ def cut_windows(log: ProprioLog, window_s: float, hop_s: float, stats: list[str]
         seg = log.values[a:b].T  # (C, n)
         win = np.lib.stride_tricks.sliding_window_view(seg, length, axis=1)[:, ::hop]  # (C, M, L)
         win = np.moveaxis(win, 1, 0)  # (M, C, L)
-        feats.append(window_stats(win, stats))
+        # a batch of windows at a time: a statistic such as std makes a temporary of every sample of every window
+        # it is given (issue 45: all of a 245 MB log's windows at once would be ~1.4 GB); per window the same digits
+        feats.append(np.concatenate([window_stats(win[i:i + WINDOW_BATCH], stats)
+                                     for i in range(0, len(win), WINDOW_BATCH)]))
         ends = a + np.arange(win.shape[0]) * hop + length - 1
         tend.append(log.t[ends])
         terr.append(log.terrain[ends] if log.terrain is not None else np.full(len(ends), -1))
