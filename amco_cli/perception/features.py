@@ -75,76 +75,93 @@ def read_log(path: str | Path, signals: list[str], labelled: bool) -> ProprioLog
         _drain(rows)
         raise
     col = {name: j for j, name in enumerate(header)}
-    numeric_cols = ["t", *signals]
-    idx = [col[name] for name in numeric_cols]
-    jt, jg = (col["terrain"], col["gait"]) if labelled else (-1, -1)
-    # per numeric column, the first row (body index) and cell that is not a number / not finite
-    not_number: dict[int, tuple[int, str]] = {}
-    not_finite: dict[int, tuple[int, str]] = {}
-    label_error: tuple[int, str] | None = None
-    cache: dict[tuple[str, str], tuple[int, str]] = {}
-    cap = _line_count(path)  # at least the rows to come: the arrays are allocated once
-    t = np.empty(cap)
-    values = np.empty((cap, len(signals)))
-    terrain = np.empty(cap if labelled else 0, dtype=np.int64)
-    gait = np.empty(cap if labelled else 0, dtype=object)
-    n = 0  # body rows so far (blank lines skipped, as they always were: row numbers count non-blank rows)
+    body = _LogBody(path, header, [col[name] for name in ["t", *signals]],
+                    (col["terrain"], col["gait"]) if labelled else None)
     while chunk := [r for r in itertools.islice(rows, CHUNK_ROWS) if r]:
         for i, r in enumerate(chunk):
             if len(r) != len(header):
-                if (total := n + len(chunk) + _drain(rows)) < 2:
+                if (total := body.n + len(chunk) + _drain(rows)) < 2:
                     raise DataError(f"{path}: expected at least 2 rows of samples, found {total}")
-                raise DataError(f"{path}: row {n + i + 2} has {len(r)} fields, expected {len(header)} (truncated?)")
-        if n + len(chunk) > len(t):  # the file grew while read
-            cap = 2 * (n + len(chunk))
-            t, values = np.resize(t, cap), np.resize(values, (cap, len(signals)))
-            terrain, gait = np.resize(terrain, cap if labelled else 0), np.resize(gait, cap if labelled else 0)
-        for k, j in enumerate(idx):
+                raise DataError(f"{path}: row {body.n + i + 2} has {len(r)} fields, expected {len(header)} "
+                                "(truncated?)")
+        body.add(chunk)
+    n = body.n
+    if n < 2:
+        raise DataError(f"{path}: expected at least 2 rows of samples, found {n}")
+    for k, name in enumerate(["t", *signals]):
+        if k in body.not_number:
+            bad, cell = body.not_number[k]
+            raise DataError(f"{path}: row {bad + 2}, column {name}: {_short(cell)} is not a number")
+        if k in body.not_finite:
+            bad, cell = body.not_finite[k]
+            raise DataError(f"{path}: row {bad + 2}, column {name}: {_short(cell.strip(), quote=False)} "
+                            "(expected a finite number)")
+        if k == 0 and np.any(np.diff(body.t[:n]) < 0):
+            bad = int(np.argmax(np.diff(body.t[:n]) < 0)) + 1
+            raise DataError(f"{path}: row {bad + 2}: time goes backwards (column t must not decrease)")
+    if body.label_error is not None:
+        raise DataError(f"{path}: row {body.label_error[0] + 2}: {body.label_error[1]}")
+    return ProprioLog(str(path), body.t[:n], body.values[:n], list(signals),
+                      body.terrain[:n] if labelled else None, body.gait[:n] if labelled else None)
+
+
+class _LogBody:
+    """A proprio log's rows, added a chunk at a time into arrays allocated once (the file's line count bounds the
+    rows), noting per numeric column the first cell (body row, text) that is not a number and that is not finite,
+    and the first row whose labels do not parse; read_log raises them in the order of a whole-file read."""
+
+    def __init__(self, path: Path, header: list[str], idx: list[int], labels: tuple[int, int] | None) -> None:
+        cap = _line_count(path)
+        self.idx, self.labels, self.n = idx, labels, 0
+        self.t = np.empty(cap)
+        self.values = np.empty((cap, len(idx) - 1))
+        self.terrain = np.empty(cap if labels else 0, dtype=np.int64)
+        self.gait = np.empty(cap if labels else 0, dtype=object)
+        self.not_number: dict[int, tuple[int, str]] = {}
+        self.not_finite: dict[int, tuple[int, str]] = {}
+        self.label_error: tuple[int, str] | None = None
+        self._cache: dict[tuple[str, str], tuple[int, str]] = {}
+
+    def add(self, chunk: list[list[str]]) -> None:
+        n, m = self.n, len(chunk)
+        if n + m > len(self.t):  # the file grew while read
+            cap = 2 * (n + m)
+            self.t, self.values = np.resize(self.t, cap), np.resize(self.values, (cap, self.values.shape[1]))
+            if self.labels:
+                self.terrain, self.gait = np.resize(self.terrain, cap), np.resize(self.gait, cap)
+        for k, j in enumerate(self.idx):
             cells = [r[j] for r in chunk]
-            column = t[n:n + len(chunk)] if k == 0 else values[n:n + len(chunk), k - 1]
+            column = self.t[n:n + m] if k == 0 else self.values[n:n + m, k - 1]
             try:
                 column[:] = np.array(cells, dtype=float)
             except ValueError:
-                if k not in not_number:
+                if k not in self.not_number:
                     bad = next(i for i, c in enumerate(cells) if not _is_float(c))
-                    not_number[k] = (n + bad, cells[bad])
+                    self.not_number[k] = (n + bad, cells[bad])
                 continue
-            if k not in not_finite and not (finite := np.isfinite(column)).all():
+            if k not in self.not_finite and not (finite := np.isfinite(column)).all():
                 bad = int(np.argmin(finite))
-                not_finite[k] = (n + bad, cells[bad])
-        if labelled:
-            for i, r in enumerate(chunk):
-                key = (r[jt], r[jg])
-                if key not in cache:
-                    if label_error is not None:
-                        break
-                    try:
-                        cache[key] = (int(parse_terrain(r[jt])), Gait.parse(r[jg]).value)
-                    except ValueError as exc:  # the message quotes the cell: cut a hostile one short
-                        msg = str(exc)
-                        for cell in key:
-                            msg = msg.replace(repr(cell), _short(cell))
-                        label_error = (n + i, msg)
-                        break
-                terrain[n + i], gait[n + i] = cache[key]
-        n += len(chunk)
-    if n < 2:
-        raise DataError(f"{path}: expected at least 2 rows of samples, found {n}")
-    for k, name in enumerate(numeric_cols):
-        if k in not_number:
-            bad, cell = not_number[k]
-            raise DataError(f"{path}: row {bad + 2}, column {name}: {_short(cell)} is not a number")
-        if k in not_finite:
-            bad, cell = not_finite[k]
-            raise DataError(f"{path}: row {bad + 2}, column {name}: {_short(cell.strip(), quote=False)} "
-                            "(expected a finite number)")
-        if k == 0 and np.any(np.diff(t[:n]) < 0):
-            bad = int(np.argmax(np.diff(t[:n]) < 0)) + 1
-            raise DataError(f"{path}: row {bad + 2}: time goes backwards (column t must not decrease)")
-    if label_error is not None:
-        raise DataError(f"{path}: row {label_error[0] + 2}: {label_error[1]}")
-    return ProprioLog(str(path), t[:n], values[:n], list(signals), terrain[:n] if labelled else None,
-                      gait[:n] if labelled else None)
+                self.not_finite[k] = (n + bad, cells[bad])
+        if self.labels:
+            self._add_labels(chunk)
+        self.n += m
+
+    def _add_labels(self, chunk: list[list[str]]) -> None:
+        jt, jg = self.labels  # type: ignore[misc]
+        for i, r in enumerate(chunk):
+            key = (r[jt], r[jg])
+            if key not in self._cache:
+                if self.label_error is not None:
+                    return
+                try:
+                    self._cache[key] = (int(parse_terrain(r[jt])), Gait.parse(r[jg]).value)
+                except ValueError as exc:  # the message quotes the cell: cut a hostile one short
+                    msg = str(exc)
+                    for cell in key:
+                        msg = msg.replace(repr(cell), _short(cell))
+                    self.label_error = (self.n + i, msg)
+                    return
+            self.terrain[self.n + i], self.gait[self.n + i] = self._cache[key]
 
 
 def _drain(rows: Iterator[list[str]]) -> int:
