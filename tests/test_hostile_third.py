@@ -837,3 +837,61 @@ def test_a_bad_cell_past_the_first_chunk_is_named_by_its_row(tmp_path, cell, nee
     with pytest.raises(DataError) as e:
         read_log(_big_log(tmp_path / "big.csv", 32_000, cell), SIGNALS, labelled=True)
     one_line(e, "big.csv: ", needle)
+
+
+#: pip's console-script launcher for `amco` (the file is named amco), with a stop sent to itself as the named module
+#: starts to import — before main() has installed its handlers
+EARLY_LAUNCHER = r"""
+import os, signal, sys
+sig, at = getattr(signal, os.environ["AMCO_TEST_SIGNAL"]), os.environ["AMCO_TEST_AT"]
+def hook(event, args):
+    if event == "import" and args[0] == at:
+        os.kill(os.getpid(), sig)
+sys.addaudithook(hook)
+import re
+from amco_cli.app.cli import main
+if __name__ == '__main__':
+    sys.argv[0] = re.sub(r'(-script\.pyw|\.exe)?$', '', sys.argv[0])
+    sys.exit(main())
+"""
+
+
+@pytest.mark.parametrize(("sig", "at", "rc", "line"), [
+    ("SIGTERM", "numpy", 143, "amco: interrupted (SIGTERM)"),
+    ("SIGTERM", "typer", 143, "amco: interrupted (SIGTERM)"),
+    ("SIGHUP", "rich", 129, "amco: interrupted (SIGHUP)"),
+    ("SIGINT", "numpy", 130, "amco: interrupted"),
+])
+def test_a_stop_while_the_console_script_loads_is_one_line(tmp_path, sig, at, rc, line):
+    """Issue 45: a SIGTERM in the ~0.3 s before main() installed its handlers (numpy, typer, rich and the config
+    schema being imported) ended the process by the default action without a word (status -15); a Ctrl-C then was
+    a KeyboardInterrupt traceback. Now the package's first statement installs a one-line handler, in the console
+    script only; a library import keeps the caller's handlers."""
+    import os
+    import subprocess
+    import sys
+
+    from .conftest import ROOT
+
+    launcher = tmp_path / "amco"
+    launcher.write_text(EARLY_LAUNCHER)
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT), str(ROOT / "backends")]),
+           "AMCO_TEST_SIGNAL": sig, "AMCO_TEST_AT": at}
+    proc = subprocess.run([sys.executable, str(launcher), "--help"], capture_output=True, text=True, timeout=60,
+                          cwd=tmp_path, env=env)
+    assert (proc.returncode, proc.stderr.strip(), proc.stdout) == (rc, line, ""), (proc.returncode, proc.stderr)
+
+
+def test_importing_the_library_leaves_the_callers_signal_handlers():
+    """The early handlers are the console script's: a program importing amco_cli keeps its own (and its defaults)."""
+    import os
+    import subprocess
+    import sys
+
+    from .conftest import ROOT
+
+    code = ("import signal\nimport amco_cli.app.cli\nprint(signal.getsignal(signal.SIGTERM) is signal.SIG_DFL, "
+            "signal.getsignal(signal.SIGINT) is signal.default_int_handler)")
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT), str(ROOT / "backends")])}
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60, env=env)
+    assert out.stdout.split() == ["True", "True"], out

@@ -164,6 +164,9 @@ def _on_late_signal(signum: int, frame: object) -> None:
 def install_signal_handlers() -> None:
     """SIGTERM and SIGHUP take the Ctrl-C path in the main thread; a stop that Python drops on its way (raised
     inside a weakref or ``__del__`` callback) is noted and raised again by the episode loop (core.interrupts)."""
+    from amco_cli import _startup
+
+    _startup.release()  # the early handlers of the console script's loading (amco_cli/_startup.py)
     for sig in (signal.SIGTERM, signal.SIGHUP):
         signal.signal(sig, _on_signal)
     interrupts.install()
