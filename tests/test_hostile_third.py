@@ -895,3 +895,42 @@ def test_importing_the_library_leaves_the_callers_signal_handlers():
     env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT), str(ROOT / "backends")])}
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60, env=env)
     assert out.stdout.split() == ["True", "True"], out
+
+
+# ---- the second fuzz pass (tests/test_fuzz_readers.py): what it found, as cases --------------------------------
+def test_a_bag_whose_embedded_definition_does_not_parse_is_a_bounded_line(tmp_path):
+    """Issue 45 fuzz: rosbags' parse error quotes the whole embedded definition (every nested type of
+    nav_msgs/Odometry): a message of ~3,200 characters. Now a library's message is quoted to 100 characters."""
+    from .test_replay import replay, write_bag
+
+    path = write_bag(tmp_path, "mcap-file", duration=0.2)
+    path.write_bytes(path.read_bytes().replace(b"string child_frame_id", b"%tring child_frame_id"))
+    with pytest.raises(DataError) as e:
+        replay(path).reset(None, 0)
+    msg = one_line(e, "topic '/odometry': its embedded definition of nav_msgs/msg/Odometry cannot be parsed (")
+    assert len(msg) < 400 and msg.endswith("…)"), len(msg)
+
+
+@pytest.mark.parametrize(("which", "key", "value", "needle"), [
+    ("seg", "version", "tensors", "segmenter checkpoint version tensor("),
+    ("blur", "version", "tensors", "blur checkpoint version tensor("),
+    ("seg", "classes", 5, "checkpoint classes 5 do not match the AMCO labels"),
+    ("seg", "format", "tensors", "not an AMCO segmenter checkpoint"),
+])
+def test_a_checkpoint_entry_of_another_type_is_one_line(tmp_path, which, key, value, needle):
+    """Issue 45 fuzz: a tensor `version` was `RuntimeError: Boolean value of Tensor with more than one value is
+    ambiguous` (segmenter and blur network); `classes: 5` was list(5)'s TypeError."""
+    import torch
+
+    from amco_cli.perception.blurnet import load_blur_model
+    from amco_cli.perception.segnet import load_segmenter
+
+    from .conftest import ROOT
+
+    ckpt = torch.load(ROOT / "models" / which / "default.pt", map_location="cpu", weights_only=True)
+    ckpt[key] = torch.zeros(3) if value == "tensors" else value
+    bad = tmp_path / "m.pt"
+    torch.save(ckpt, bad)
+    with pytest.raises(DataError) as e:
+        (load_segmenter if which == "seg" else load_blur_model)(bad)
+    one_line(e, "m.pt: ", needle)

@@ -377,9 +377,11 @@ def load_checkpoint(path: str | Path) -> dict[str, Any]:
     except Exception as exc:  # torch raises many types for a bad file: all mean "not a checkpoint"
         first = str(exc).strip().splitlines()[0][:120] if str(exc).strip() else type(exc).__name__
         raise DataError(f"{path}: not a readable torch checkpoint ({first})") from None
-    if not isinstance(ckpt, dict) or ckpt.get("format") != FORMAT_NAME:
+    from amco_cli.perception.segnet import is_exactly  # an entry of the very type expected (a tensor never compares)
+
+    if not isinstance(ckpt, dict) or not is_exactly(ckpt.get("format"), FORMAT_NAME):
         raise _meta_error(path, f"not a blur-network checkpoint (no format '{FORMAT_NAME}')")
-    if ckpt.get("version") != FORMAT_VERSION:
+    if not is_exactly(ckpt.get("version"), FORMAT_VERSION):
         raise _meta_error(
             path, f"blur checkpoint version {_short(ckpt.get('version'))} unsupported (expected {FORMAT_VERSION})"
         )
@@ -405,7 +407,7 @@ def _build(path: Path, ckpt: dict[str, Any]) -> BlurResNet:
     net = BlurResNet(meta["arch"], float(meta["width"]))
     try:
         net.load_state_dict(ckpt["model"], strict=True)
-    except (RuntimeError, KeyError, TypeError) as exc:
+    except (RuntimeError, KeyError, TypeError, ValueError, AttributeError) as exc:
         msg = " ".join(str(exc).split())[:160]
         raise DataError(f"{path}: weights do not match {meta['arch']} width {meta['width']} ({msg})") from None
     from amco_cli.perception.segnet import check_finite_weights

@@ -25,7 +25,7 @@ import torch
 import torch.nn.functional as F
 from torch import nn
 
-from amco_cli.core.errors import DataError, UsageError
+from amco_cli.core.errors import DataError, UsageError, short_repr
 from amco_cli.core.files import (
     atomic_path,
     commit_files,
@@ -182,6 +182,12 @@ def check_finite_weights(state: dict[str, Any], path: str | Path, what: str) -> 
                                 "training or a damaged file): not loaded")
 
 
+def is_exactly(value: object, expected: str | int) -> bool:
+    """``value`` is ``expected``, of its very type (a tensor, a bool or a float never equals a format's name or
+    version: comparing one would give a tensor, or a True for 1.0)."""
+    return type(value) is type(expected) and value == expected
+
+
 def load_segmenter(path: str | Path) -> SegmenterModel:
     """A segmenter from a checkpoint written by :func:`train_segmenter`; any problem is a DataError naming the file."""
     path = Path(path)
@@ -191,15 +197,20 @@ def load_segmenter(path: str | Path) -> SegmenterModel:
         ckpt = torch.load(path, map_location="cpu", weights_only=True)
     except Exception as exc:  # torch raises many kinds for a file that is not a checkpoint
         raise DataError(f"{path}: not a segmenter checkpoint ({type(exc).__name__})") from None
-    if not isinstance(ckpt, dict) or ckpt.get("format") != FORMAT:
+    # each entry's type is checked before its value is compared (issue 45 fuzz: a tensor `version` made `!=` a
+    # tensor, and `if` on it a RuntimeError traceback; `classes: 5` was `list(5)`'s TypeError)
+    if not isinstance(ckpt, dict) or not is_exactly(ckpt.get("format"), FORMAT):
         raise DataError(f"{path}: not an AMCO segmenter checkpoint (format is not {FORMAT!r})")
-    if ckpt.get("version") != FORMAT_VERSION:
+    if not is_exactly(ckpt.get("version"), FORMAT_VERSION):
         raise DataError(
-            f"{path}: segmenter checkpoint version {ckpt.get('version')!r} (this AMCO reads {FORMAT_VERSION})"
+            f"{path}: segmenter checkpoint version {short_repr(ckpt.get('version'), 40)} (this AMCO reads "
+            f"{FORMAT_VERSION})"
         )
     classes = ckpt.get("classes")
-    if list(classes or []) != list(CLASS_NAMES):
-        raise DataError(f"{path}: checkpoint classes {classes} do not match the AMCO labels {list(CLASS_NAMES)}")
+    if not isinstance(classes, list | tuple) or len(classes) != len(CLASS_NAMES) \
+            or not all(is_exactly(c, n) for c, n in zip(classes, CLASS_NAMES, strict=True)):
+        raise DataError(f"{path}: checkpoint classes {short_repr(classes, 80)} do not match the AMCO labels "
+                        f"{list(CLASS_NAMES)}")
     try:
         cfg = SegNetConfig.from_dict(ckpt["arch"])
         input_hw = (int(ckpt["input_hw"][0]), int(ckpt["input_hw"][1]))
@@ -208,7 +219,7 @@ def load_segmenter(path: str | Path) -> SegmenterModel:
         net = SegNet(cfg)
         net.load_state_dict(ckpt["state_dict"], strict=True)
         check_finite_weights(ckpt["state_dict"], path, "segmenter")
-    except (KeyError, TypeError, ValueError, IndexError, RuntimeError) as exc:
+    except (KeyError, TypeError, ValueError, IndexError, RuntimeError, AttributeError, OverflowError) as exc:
         first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
         raise DataError(f"{path}: segmenter weights do not match the architecture ({first[:160]})") from None
     net.eval()

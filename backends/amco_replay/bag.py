@@ -31,9 +31,16 @@ STREAM_TYPES: dict[str, tuple[str, ...]] = {
 STORAGE_SUFFIXES = (".mcap", ".db3")
 
 
+#: the most characters of a library's message quoted in one of ours (rosbags quotes a whole embedded definition)
+QUOTE_MAX = 100
+
+
 def one_line(exc: BaseException | str) -> str:
-    """An exception's message on one line."""
+    """An exception's message on one line, at most QUOTE_MAX characters (issue 45 fuzz: an embedded definition that
+    did not parse was quoted whole, a message of kilobytes)."""
     text = " ".join(str(exc).split())
+    if len(text) > QUOTE_MAX:
+        text = text[: QUOTE_MAX - 1] + "…"
     return text or type(exc).__name__
 
 
