@@ -730,3 +730,207 @@ def test_train_blur_refuses_a_huge_input_size(tmp_path, monkeypatch):
                     kind=UsageError)
     assert msg == "--input-size 100000: expected 16 to 1024 px"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["src"]
+
+
+# ---- replay: rate and start_s at extreme values run promptly or are one line ------------------------------------
+@pytest.mark.parametrize(("sets", "needle"), [
+    (["backend.replay.rate=1.0e-9"], "'backend.replay.rate': expected 0 (as fast as possible) or a pace of at least "
+                                     "0.01 (100× slower than real time), got 1e-09"),
+    (["backend.replay.rate=1.0e-300"], "'backend.replay.rate': expected 0 (as fast as possible) or a pace of at "
+                                       "least 0.01"),
+    (["backend.replay.start_s=1.0e+300", "backend.replay.rate=1.0e+300"],
+     "'backend.replay.start_s': expected a value in [0, 1000000000] s, got 1e+300"),
+    (["backend.replay.end_s=1.0e+300"], "'backend.replay.end_s': expected a value in (0, 1000000000] s"),
+    (["backend.replay.step_hz=1.0e+12"], "'backend.replay.step_hz': expected a value in [1, 10000] Hz"),
+    (["backend.replay.step_hz=1.0e-300"], "'backend.replay.step_hz': expected a value in [1, 10000] Hz"),
+    (["backend.replay.tolerance_s=1.0e+300"], "'backend.replay.tolerance_s': expected a value in (0, 86400] s"),
+    (["backend.replay.image_tolerance_s=1.0e+300"], "'backend.replay.image_tolerance_s': expected a value in (0, "
+                                                    "86400] s"),
+], ids=["rate-1e-9", "rate-1e-300", "start-1e300", "end-1e300", "step-hz-1e12", "step-hz-1e-300", "tol-1e300",
+        "image-tol-1e300"])
+def test_replay_options_that_would_wait_for_ever_or_overflow_are_one_line(tmp_path, sets, needle):
+    """Issue 45: a pace of 1e-9 slept for ever in the first step (1e-300: "timestamp out of range for platform
+    time_t"); start_s, end_s or a tolerance of 1e300 were `OverflowError: cannot convert float infinity to integer`;
+    step_hz 1e12 made a control period of 0 ns, so log time never advanced and the episode never ended."""
+    from .test_replay import replay, write_bag
+
+    path = write_bag(tmp_path, "mcap-file", duration=0.2)
+    with pytest.raises(UsageError) as e:
+        replay(path, *sets).reset(None, 0)
+    one_line(e, "config key ", needle)
+
+
+@pytest.mark.parametrize("flavour", ["ros1", "sqlite3", "mcap-file"])
+def test_replay_at_the_bounds_of_rate_and_start_s_ends_in_seconds(tmp_path, flavour):
+    """Issue 45's other corners, at the declared bounds: a start past the log's end (with any pace) is one line at
+    reset, before anything is read (with a day's tolerance it began a run of stale samples at t = 5 s of a 0.2 s
+    log); the slowest pace with a start near the end ends at once."""
+    import time
+
+    from amco_cli.core.datatypes import Command
+    from amco_cli.core.errors import EndOfLog
+
+    from .test_replay import replay, write_bag
+
+    path = write_bag(tmp_path, flavour, duration=0.2)
+    t0 = time.monotonic()
+    for sets, start in ((["backend.replay.start_s=1.0e+9", "backend.replay.rate=1.0e+300"], "1e+09"),
+                        (["backend.replay.start_s=5", "backend.replay.rate=0.01", "backend.replay.tolerance_s=86400"],
+                         "5")):
+        with pytest.raises(DataError) as e:
+            replay(path, *sets).reset(None, 0)
+        one_line(e, str(path), f"start_s {start} is past the end of the log (its last message at 0.200 s)")
+    backend = replay(path, "backend.replay.start_s=0.19", "backend.replay.rate=0.01")
+    backend.reset(None, 0)
+    with pytest.raises(EndOfLog):
+        for _ in range(3):
+            backend.step(Command.stop())
+    backend.close()
+    assert time.monotonic() - t0 < 10
+
+
+# ---- fit-ellipses streams its logs ------------------------------------------------------------------------------
+def _big_log(path: Path, rows: int, cell=lambda i, k, v: v) -> Path:
+    """A labelled proprio log of ``rows`` samples (~100 bytes each), two terrains; ``cell`` may rewrite a value."""
+    import numpy as np
+
+    rng = np.random.default_rng(0)
+    vals = rng.normal(size=(rows, len(SIGNALS)))
+    with path.open("w") as fh:
+        fh.write(",".join(["t", *SIGNALS, "terrain", "gait"]) + "\n")
+        for i in range(rows):
+            cells = [cell(i, k, f"{v:.6g}") for k, v in enumerate(vals[i])]
+            fh.write(f"{i * 0.02:.4f}," + ",".join(cells) + (",sand,trot\n" if i < rows // 2 else ",concrete,trot\n"))
+    return path
+
+
+def test_fit_ellipses_reads_a_large_log_in_bounded_memory(tmp_path):
+    """Issue 45: a 245 MB log was a MemoryError: it was read whole into lists of strings (~10-15× its size), and
+    every window's samples were copied at once to take their std. Now the rows are streamed into arrays and the
+    windows taken a batch at a time: reading and cutting a 4 MB log peaks at about twice its size (a fixed chunk
+    of rows, then the numbers), and the features are those of the whole-file read."""
+    import tracemalloc
+
+    from amco_cli.perception.proprio import collect_windows
+
+    path = _big_log(tmp_path / "big.csv", 40_000)
+    size = path.stat().st_size
+    tracemalloc.start()
+    try:
+        w = collect_windows([path], SIGNALS, ["mean", "std"], 4.0, 0.5)
+        _, peak = tracemalloc.get_traced_memory()
+    finally:
+        tracemalloc.stop()
+    assert size > 3_500_000 and peak < 3 * size, (size, peak)
+    assert len(w.features) > 1000 and len(set(w.terrain.tolist())) == 2
+
+
+@pytest.mark.parametrize(("cell", "needle"), [
+    (lambda i, k, v: "x" if (i, k) == (30_000, 2) else v, f"row 30002, column {SIGNALS[2]}: 'x' is not a number"),
+    (lambda i, k, v: "nan" if (i, k) in ((25_000, 0), (9_000, 3)) else v,
+     f"row 25002, column {SIGNALS[0]}: nan (expected a finite number)"),
+], ids=["not-a-number", "not-finite"])
+def test_a_bad_cell_past_the_first_chunk_is_named_by_its_row(tmp_path, cell, needle):
+    """The streamed read reports what the whole-file read did: the row of the first bad cell, column by column."""
+    from amco_cli.perception.features import read_log
+
+    with pytest.raises(DataError) as e:
+        read_log(_big_log(tmp_path / "big.csv", 32_000, cell), SIGNALS, labelled=True)
+    one_line(e, "big.csv: ", needle)
+
+
+#: pip's console-script launcher for `amco` (the file is named amco), with a stop sent to itself as the named module
+#: starts to import — before main() has installed its handlers
+EARLY_LAUNCHER = r"""
+import os, signal, sys
+sig, at = getattr(signal, os.environ["AMCO_TEST_SIGNAL"]), os.environ["AMCO_TEST_AT"]
+def hook(event, args):
+    if event == "import" and args[0] == at:
+        os.kill(os.getpid(), sig)
+sys.addaudithook(hook)
+import re
+from amco_cli.app.cli import main
+if __name__ == '__main__':
+    sys.argv[0] = re.sub(r'(-script\.pyw|\.exe)?$', '', sys.argv[0])
+    sys.exit(main())
+"""
+
+
+@pytest.mark.parametrize(("sig", "at", "rc", "line"), [
+    ("SIGTERM", "numpy", 143, "amco: interrupted (SIGTERM)"),
+    ("SIGTERM", "typer", 143, "amco: interrupted (SIGTERM)"),
+    ("SIGHUP", "rich", 129, "amco: interrupted (SIGHUP)"),
+    ("SIGINT", "numpy", 130, "amco: interrupted"),
+])
+def test_a_stop_while_the_console_script_loads_is_one_line(tmp_path, sig, at, rc, line):
+    """Issue 45: a SIGTERM in the ~0.3 s before main() installed its handlers (numpy, typer, rich and the config
+    schema being imported) ended the process by the default action without a word (status -15); a Ctrl-C then was
+    a KeyboardInterrupt traceback. Now the package's first statement installs a one-line handler, in the console
+    script only; a library import keeps the caller's handlers."""
+    import os
+    import subprocess
+    import sys
+
+    from .conftest import ROOT
+
+    launcher = tmp_path / "amco"
+    launcher.write_text(EARLY_LAUNCHER)
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT), str(ROOT / "backends")]),
+           "AMCO_TEST_SIGNAL": sig, "AMCO_TEST_AT": at}
+    proc = subprocess.run([sys.executable, str(launcher), "--help"], capture_output=True, text=True, timeout=60,
+                          cwd=tmp_path, env=env)
+    assert (proc.returncode, proc.stderr.strip(), proc.stdout) == (rc, line, ""), (proc.returncode, proc.stderr)
+
+
+def test_importing_the_library_leaves_the_callers_signal_handlers():
+    """The early handlers are the console script's: a program importing amco_cli keeps its own (and its defaults)."""
+    import os
+    import subprocess
+    import sys
+
+    from .conftest import ROOT
+
+    code = ("import signal\nimport amco_cli.app.cli\nprint(signal.getsignal(signal.SIGTERM) is signal.SIG_DFL, "
+            "signal.getsignal(signal.SIGINT) is signal.default_int_handler)")
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT), str(ROOT / "backends")])}
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60, env=env)
+    assert out.stdout.split() == ["True", "True"], out
+
+
+# ---- the second fuzz pass (tests/test_fuzz_readers.py): what it found, as cases --------------------------------
+def test_a_bag_whose_embedded_definition_does_not_parse_is_a_bounded_line(tmp_path):
+    """Issue 45 fuzz: rosbags' parse error quotes the whole embedded definition (every nested type of
+    nav_msgs/Odometry): a message of ~3,200 characters. Now a library's message is quoted to 100 characters."""
+    from .test_replay import replay, write_bag
+
+    path = write_bag(tmp_path, "mcap-file", duration=0.2)
+    path.write_bytes(path.read_bytes().replace(b"string child_frame_id", b"%tring child_frame_id"))
+    with pytest.raises(DataError) as e:
+        replay(path).reset(None, 0)
+    msg = one_line(e, "topic '/odometry': its embedded definition of nav_msgs/msg/Odometry cannot be parsed (")
+    assert len(msg) < 400 and msg.endswith("…)"), len(msg)
+
+
+@pytest.mark.parametrize(("which", "key", "value", "needle"), [
+    ("seg", "version", "tensors", "segmenter checkpoint version tensor("),
+    ("blur", "version", "tensors", "blur checkpoint version tensor("),
+    ("seg", "classes", 5, "checkpoint classes 5 do not match the AMCO labels"),
+    ("seg", "format", "tensors", "not an AMCO segmenter checkpoint"),
+])
+def test_a_checkpoint_entry_of_another_type_is_one_line(tmp_path, which, key, value, needle):
+    """Issue 45 fuzz: a tensor `version` was `RuntimeError: Boolean value of Tensor with more than one value is
+    ambiguous` (segmenter and blur network); `classes: 5` was list(5)'s TypeError."""
+    import torch
+
+    from amco_cli.perception.blurnet import load_blur_model
+    from amco_cli.perception.segnet import load_segmenter
+
+    from .conftest import ROOT
+
+    ckpt = torch.load(ROOT / "models" / which / "default.pt", map_location="cpu", weights_only=True)
+    ckpt[key] = torch.zeros(3) if value == "tensors" else value
+    bad = tmp_path / "m.pt"
+    torch.save(ckpt, bad)
+    with pytest.raises(DataError) as e:
+        (load_segmenter if which == "seg" else load_blur_model)(bad)
+    one_line(e, "m.pt: ", needle)

@@ -31,9 +31,16 @@ STREAM_TYPES: dict[str, tuple[str, ...]] = {
 STORAGE_SUFFIXES = (".mcap", ".db3")
 
 
+#: the most characters of a library's message quoted in one of ours (rosbags quotes a whole embedded definition)
+QUOTE_MAX = 100
+
+
 def one_line(exc: BaseException | str) -> str:
-    """An exception's message on one line."""
+    """An exception's message on one line, at most QUOTE_MAX characters (issue 45 fuzz: an embedded definition that
+    did not parse was quoted whole, a message of kilobytes)."""
     text = " ".join(str(exc).split())
+    if len(text) > QUOTE_MAX:
+        text = text[: QUOTE_MAX - 1] + "…"
     return text or type(exc).__name__
 
 
@@ -77,6 +84,7 @@ class BagLog:
         self.ros1 = False
         self.streams: dict[str, Stream] = {}
         self.start_ns = 0
+        self.end_ns: int | None = None  # just after the last message (rosbags' end_time); None: unknown
         self._by_conn: dict[tuple, tuple[Stream, object]] = {}
 
     # ---- opening -----------------------------------------------------------------------------
@@ -116,6 +124,8 @@ class BagLog:
             self._resolve()
             start = int(reader.start_time)
             self.start_ns = start if 0 < start < 2**63 - 1 else 0
+            end = int(reader.end_time)
+            self.end_ns = end if self.start_ns < end < 2**63 else None
         except BaseException:
             self.close()
             raise
