@@ -208,3 +208,34 @@ def test_a_route_point_behind_the_robot_turns_it_on_the_spot(route):
     # the point ahead again (facing the goal): the DWA decides, and drives forward
     d = nav.act(Observation(6.0, z, z, z, np.ones(4, dtype=bool), 5.0, 48.0, (0.0, 0.0, 0.0)), (5.8, 0.0))
     assert d.command.v > 0.0
+
+
+def test_forward_gain_bearing_by_hand():
+    from amco_cli.planning.planner import forward_gain_bearing
+
+    # tan b = r / heading_weight: 2 m at 0.5 m/rad → atan(4) = 75.96°; far points → 90°; on the point → 0
+    assert math.degrees(forward_gain_bearing(2.0, 0.5)) == pytest.approx(75.963756, abs=1e-6)
+    assert math.degrees(forward_gain_bearing(1e6, 0.5)) == pytest.approx(90.0, abs=1e-4)
+    assert forward_gain_bearing(0.0, 0.5) == 0.0
+
+
+def test_a_route_point_abeam_where_going_forward_gains_nothing_turns_it_on_the_spot():
+    """The freeze of issue 42's hunt (random-0-008 / random-0-005, seed 0): the route's look-ahead point 1.9 m away
+    at 81° (under route_rotate_deg, 90°), the DWA's best sample from rest was v = 0 with |ω| < 0.003 and the robot
+    stood for stuck_s. Going forward there raises the goal term (tan 81° > 1.9 / 0.5), so the rule turns it on the
+    spot; the DWA alone (the rule's old threshold) stands still."""
+    cfg = load_config([ROOT / "configs" / "methods" / "inbuilt.yaml"], ["planner.route=grid"])
+    z = np.zeros(12)
+    yaw = -math.radians(81.0)  # the goal 5 m along +x, the route's look-ahead point 2 m: 81° left of the heading
+    obs = Observation(1.0, z, z, z, np.ones(4, dtype=bool), 5.0, 48.0, (0.0, 0.0, yaw))
+    planner = Navigator.from_config(cfg, 0.02).planner
+    c, s_ = math.cos(yaw), math.sin(yaw)
+    goal_r = (c * 1.9, -s_ * 1.9)  # a point 1.9 m away at 81°, in the robot's frame
+    alone = planner.plan(goal_r, 0.0, 0.0, Gait.TROT, 0.02, np.zeros((0, 2)), None)
+    assert alone.v == 0.0  # the DWA's own optimum: stand (the freeze)
+    nav = Navigator.from_config(cfg, 0.02)
+    d = nav.act(obs, (5.0, 0.0))
+    st = nav.rotate_state
+    assert st.active and st.bearing_deg == pytest.approx(81.0, abs=1.0), st
+    assert st.threshold_deg == pytest.approx(math.degrees(math.atan2(2.0, 0.5)), abs=2.0), st
+    assert d.command.v == 0.0 and d.command.omega == pytest.approx(cfg.planner.accel_omega * 0.02)  # left, at the limit

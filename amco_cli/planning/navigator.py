@@ -26,7 +26,7 @@ from amco_cli.perception.segmentation import Segmenter, make_segmenter
 from amco_cli.perception.terrain_memory import TerrainMemory
 from amco_cli.planning.frame_pipeline import FramePipeline
 from amco_cli.planning.gaits import GaitChooser, GaitPolicy, first_gait, make_gait_policy
-from amco_cli.planning.planner import ROBOT_RADIUS, DwaPlanner, GroundView, obstacle_points
+from amco_cli.planning.planner import ROBOT_RADIUS, DwaPlanner, GroundView, forward_gain_bearing, obstacle_points
 from amco_cli.planning.route import Route, RoutePlanner
 
 
@@ -50,7 +50,8 @@ class Decision:
 @dataclass(frozen=True)
 class RotateState:
     """The route layer's rotate rule at the last step: the bearing of the route's point from the heading, the
-    threshold beyond which the robot turns on the spot (planner.route_rotate_deg), and whether it did."""
+    threshold beyond which the robot turns on the spot (planner.route_rotate_deg, or the bearing beyond which going
+    forward no longer lowers the DWA's goal term, whichever is smaller), and whether it did."""
 
     bearing_deg: float
     threshold_deg: float
@@ -203,11 +204,15 @@ class Navigator:
         if self.cfg.method.surface:
             surface = GroundView(self.ground, obs.pose, self.mapper.proprio_near(s), self.mapper.scales.range_m)
         off = abs(math.atan2(goal_r[1], goal_r[0]))  # the point's bearing from the heading
-        rotating = route is not None and off > math.radians(self.cfg.planner.route_rotate_deg)
+        pl = self.cfg.planner
+        # the rule's threshold: route_rotate_deg, or sooner where going forward no longer lowers the DWA's own goal
+        # term (forward_gain_bearing: the freezes of issue 42 stood at 81° and 88° from a point 1.9 m away)
+        limit = min(math.radians(pl.route_rotate_deg), forward_gain_bearing(math.hypot(*goal_r), pl.heading_weight))
+        rotating = route is not None and off > limit
         if route is not None:
-            self.rotate_state = RotateState(math.degrees(off), self.cfg.planner.route_rotate_deg, rotating)
+            self.rotate_state = RotateState(math.degrees(off), math.degrees(limit), rotating)
         if rotating:
-            # the route's point behind the side-to-side axis: no forward arc gains on it, turn on the spot
+            # the route's point where no forward arc gains on it: turn on the spot
             plan = self.planner.rotate(goal_r, self.command.v, self.command.omega, period)
         else:
             plan = self.planner.plan(goal_r, self.command.v, self.command.omega, self.gait, period, obstacles, surface)

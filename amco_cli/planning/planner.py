@@ -103,6 +103,14 @@ def rollouts(v: np.ndarray, w: np.ndarray, horizon: float, dt: float) -> tuple[n
     return _arcs(np.asarray(v, dtype=float), np.asarray(w, dtype=float), t)
 
 
+def forward_gain_bearing(distance: float, heading_weight: float) -> float:
+    """The bearing (rad) of a goal beyond which going straight ahead no longer lowers the DWA's goal term: a step ds
+    forward changes distance + heading_weight·|heading error| by (−cos b + heading_weight·sin b / r)·ds, which is
+    negative only while tan b < r / heading_weight (r the goal's distance). Beyond it, every slow forward sample
+    scores worse than standing, and only a rotation gains (the freezes of issue 42, docs/method.md "Routes")."""
+    return math.atan2(max(distance, 0.0), heading_weight) if heading_weight > 0 else math.pi / 2
+
+
 #: Slowest speed a path's curvature is taken at (m/s): a sample slower than this (standing, turning in
 #: place) is scored on the path of curvature ω/V_PATH_MIN, so stopping is no way around a path's cost.
 V_PATH_MIN = 0.1
