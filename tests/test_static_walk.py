@@ -155,3 +155,29 @@ def test_a_crawl_told_to_turn_in_place_on_mud_never_steps_back_and_stands():
         assert obs.pose[2] - yaw0 > 0.2  # it turns
     finally:
         sim.close()
+
+
+def test_a_crawl_turning_in_place_on_rocks_stands_its_turn_bounded():
+    """A walk, then a turn in place at ω = 0.2 rad/s on rocks (seed 0): 0.13 rad a step fell at 9.5 s; the step's turn
+    is bounded by YAW_STEP_MAX and the robot turns, slower, and stands."""
+    from amco_pybullet.static_walk import StaticWalk
+
+    from amco_cli.core.config import load_config
+    from amco_cli.core.datatypes import Command, Gait
+    from amco_cli.core.plugins import load_backend
+
+    sim = load_backend("pybullet", load_config(overrides=["backend.pybullet.camera_hz=0"]))
+    inner = getattr(sim, "_inner", sim)
+    try:
+        obs = sim.reset("terrain:rocks", 0)
+        while obs.t < 6.0:
+            obs = sim.step(Command(0.09, 0.0, Gait.CRAWL))
+        yaw0, turns = obs.pose[2], []
+        while obs.t < 12.0 and sim.truth().failure is None:
+            obs = sim.step(Command(0.0, 0.2, Gait.CRAWL))
+            turns.append(abs(inner.controller.walk.yaw_step))
+        assert sim.truth().failure is None
+        assert max(turns) <= StaticWalk.YAW_STEP_MAX
+        assert math.remainder(obs.pose[2] - yaw0, 2 * math.pi) > 0.2  # it turns
+    finally:
+        sim.close()

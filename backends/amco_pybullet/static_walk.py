@@ -235,6 +235,10 @@ class StaticWalk:
     # point: 2·0.15 / 4
     PROGRESS_MAX = 0.075
     K_PROGRESS = 0.5  # the step's progress corrects this share of the last steps' speed error
+    #: rad: the largest turn of one step (≈ 0.07 rad/s at the 0.65–0.75 s steps); swept 2026-12-24, no source: a turn
+    #: in place after a walk (gravel, rocks, sand, mud × seeds 0–3) fell 4/16 unbounded (0.13 rad), 1/16 at 0.08, 0/16
+    #: at 0.05
+    YAW_STEP_MAX = 0.05
     # --- lift-off and swing ----------------------------------------------------------------------------------------
     T_UNLOAD = 0.06  # s: the leaving foot's force share ramps to zero (the clock crawl's LOAD_OUT: 0.08 × 0.8 s)
     LIFT_LOAD = 0.06  # fraction of the weight the leaving foot may still carry when it lifts ...
@@ -438,7 +442,10 @@ class StaticWalk:
         # on 6 of 6 seeds: RFC's fall in scenario4 seed 3, docs/scenarios.md "Fixed 2026-12-24: no backward step")
         lo, hi = (0.0, self.PROGRESS_MAX) if v_ref >= 0.0 else (-self.PROGRESS_MAX, 0.0)
         self.progress = lo if prog < lo else hi if prog > hi else prog
-        self.yaw_step = w_ref * self.t_step
+        # the trunk's turn over the feet in one step, bounded: a turn in place on poor foothold (ω 0.2 rad/s, 0.13 rad a
+        # step) fell on 4 of 16 method-free walks, 1 of 16 at 0.08 rad, 0 at YAW_STEP_MAX (docs/scenarios.md)
+        yaw = w_ref * self.t_step
+        self.yaw_step = -self.YAW_STEP_MAX if yaw < -self.YAW_STEP_MAX else min(yaw, self.YAW_STEP_MAX)
         # rebase: the feet targets and the shift relative to the trunk's mean path (keeps the numbers small)
         px, py = self.path
         for f in c.feet:
