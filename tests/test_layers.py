@@ -44,8 +44,11 @@ def _modules():
 
 
 def test_every_module_sits_in_a_layer():
-    loose = [p.name for p in PACKAGE.glob("*.py") if p.name != "__init__.py"]
+    # _startup.py: the console script's early signal handler, run first by the package's __init__ (stdlib only), so
+    # that a stop while the layers are still loading is one line (issue 45); it belongs to no layer by design
+    loose = [p.name for p in PACKAGE.glob("*.py") if p.name not in ("__init__.py", "_startup.py")]
     assert loose == [], f"modules outside a layer: {loose}"
+    assert not [n for n in _imports(PACKAGE / "_startup.py") if n.startswith("amco")]  # stdlib only
     assert {p.relative_to(PACKAGE).parts[0] for p in _modules()} == set(LAYERS)
 
 
