@@ -646,7 +646,9 @@ class SpotBackend(BackendBase):
             manager = getattr(robot, "_token_manager", None)
             if manager is not None:
                 self._close_step("token refresh", manager.stop)
-            self._close_step("channels", robot.shutdown)
+            # the channels too on a thread with the deadline: grpc's channel close blocked for good once, after an
+            # interrupt while standing up (test_an_interrupt_while_standing_up_powers_off_and_returns_the_lease, in CI)
+            self._close_step("channels", lambda: waiting.append(_in_thread(robot.shutdown, "channels")))
         deadline = time.monotonic() + CLOSE_JOIN_S
         for done in waiting:
             self._close_step("background threads", lambda d=done: d.wait(max(0.0, deadline - time.monotonic())))
