@@ -133,10 +133,9 @@ def test_a_sunk_foot_clears_the_bog_it_swings_out_of():
     assert min(s["apex"] for s in bog) >= 0.03, [round(s["apex"], 3) for s in bog]
 
 
-def test_a_crawl_told_to_turn_in_place_on_mud_never_steps_back_and_stands():
-    """A walk at 0.09 m/s, then v = 0, ω = 0.2 rad/s (what the DWA commands before a puddle): the speed correction
-    planned a 4.4 cm backward step there and the crawl fell on mud within 2 s on 6 of 6 seeds (RFC's fall in scenario4
-    seed 3); the steps' progress now stays ≥ 0 under a command ≥ 0 and the robot turns in place."""
+def _walk_then_turn(terrain: str, seed: int, until: float, read) -> tuple[float, float, list, str | None]:
+    """Crawl at 0.09 m/s for 6 s, then turn in place (v = 0, ω = 0.2 rad/s) until ``until`` or a failure; returns the
+    yaw at the turn's start and at its end, ``read(walk)`` at every turning step, and the failure."""
     from amco_cli.core.config import load_config
     from amco_cli.core.datatypes import Command, Gait
     from amco_cli.core.plugins import load_backend
@@ -144,17 +143,25 @@ def test_a_crawl_told_to_turn_in_place_on_mud_never_steps_back_and_stands():
     sim = load_backend("pybullet", load_config(overrides=["backend.pybullet.camera_hz=0"]))
     inner = getattr(sim, "_inner", sim)
     try:
-        obs = sim.reset("terrain:mud", 3)
+        obs = sim.reset(f"terrain:{terrain}", seed)
         while obs.t < 6.0:
             obs = sim.step(Command(0.09, 0.0, Gait.CRAWL))
-        yaw0, progress = obs.pose[2], []
-        while obs.t < 10.0 and sim.truth().failure is None:
+        yaw0, seen = obs.pose[2], []
+        while obs.t < until and sim.truth().failure is None:
             obs = sim.step(Command(0.0, 0.2, Gait.CRAWL))
-            progress.append(inner.controller.walk.progress)
-        assert sim.truth().failure is None and min(progress) >= 0.0
-        assert obs.pose[2] - yaw0 > 0.2  # it turns
+            seen.append(read(inner.controller.walk))
+        return yaw0, obs.pose[2], seen, sim.truth().failure
     finally:
         sim.close()
+
+
+def test_a_crawl_told_to_turn_in_place_on_mud_never_steps_back_and_stands():
+    """A walk at 0.09 m/s, then v = 0, ω = 0.2 rad/s (what the DWA commands before a puddle): the speed correction
+    planned a 4.4 cm backward step there and the crawl fell on mud within 2 s on 6 of 6 seeds (RFC's fall in scenario4
+    seed 3); the steps' progress now stays ≥ 0 under a command ≥ 0 and the robot turns in place."""
+    yaw0, yaw1, progress, failure = _walk_then_turn("mud", 3, 10.0, lambda w: w.progress)
+    assert failure is None and min(progress) >= 0.0
+    assert yaw1 - yaw0 > 0.2  # it turns
 
 
 def test_a_crawl_turning_in_place_on_rocks_stands_its_turn_bounded():
@@ -162,22 +169,7 @@ def test_a_crawl_turning_in_place_on_rocks_stands_its_turn_bounded():
     is bounded by YAW_STEP_MAX and the robot turns, slower, and stands."""
     from amco_pybullet.static_walk import StaticWalk
 
-    from amco_cli.core.config import load_config
-    from amco_cli.core.datatypes import Command, Gait
-    from amco_cli.core.plugins import load_backend
-
-    sim = load_backend("pybullet", load_config(overrides=["backend.pybullet.camera_hz=0"]))
-    inner = getattr(sim, "_inner", sim)
-    try:
-        obs = sim.reset("terrain:rocks", 0)
-        while obs.t < 6.0:
-            obs = sim.step(Command(0.09, 0.0, Gait.CRAWL))
-        yaw0, turns = obs.pose[2], []
-        while obs.t < 12.0 and sim.truth().failure is None:
-            obs = sim.step(Command(0.0, 0.2, Gait.CRAWL))
-            turns.append(abs(inner.controller.walk.yaw_step))
-        assert sim.truth().failure is None
-        assert max(turns) <= StaticWalk.YAW_STEP_MAX
-        assert math.remainder(obs.pose[2] - yaw0, 2 * math.pi) > 0.2  # it turns
-    finally:
-        sim.close()
+    yaw0, yaw1, turns, failure = _walk_then_turn("rocks", 0, 12.0, lambda w: abs(w.yaw_step))
+    assert failure is None
+    assert max(turns) <= StaticWalk.YAW_STEP_MAX
+    assert math.remainder(yaw1 - yaw0, 2 * math.pi) > 0.2  # it turns
