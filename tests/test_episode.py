@@ -100,6 +100,50 @@ def test_a_time_limit_asked_for_is_a_stop_and_the_scenarios_a_failure(inbuilt):
     assert outcome_of(False, None, "log_end") == ("stopped: the log ended", 0)
 
 
+def test_a_timeout_carries_the_planners_view_and_its_last_seconds_never_a_freeze(inbuilt):
+    """Issue 42 for time-outs: the scenario's limit running out keeps Navigator.explain's view with a progress
+    summary in ``timeout_view`` (``freeze`` stays None); the caller's own limit (a stop) keeps none."""
+    from amco_cli.runtime.result_record import FREEZE_KEY, TIMEOUT_KEY, result_record
+
+    cfg, nav = inbuilt
+    r = run_episode(Scripted(), nav, nav.model, cfg.episode, scenario=None, seed=0, goal=(50.0, 0.0), time_limit_s=1.0)
+    assert r.failure == "timeout" and r.freeze is None
+    view = r.timeout_view
+    assert view is not None and view["t"] == pytest.approx(1.0, abs=0.021) and view["dwa"]["best"]
+    assert {"pose", "goal", "command", "route", "ground", "rotate"} <= set(view)
+    p = view["progress"]  # 1 s of record, shorter than the window: all of it, 1 cm a step straight at the goal
+    assert p["window_s"] == pytest.approx(1.0, abs=0.021) and p["from_t"] == 0.0
+    assert p["gained_m"] == pytest.approx(0.5, abs=0.011) and p["path_m"] == pytest.approx(p["gained_m"])
+    assert p["v_mean"] > 0 and p["net_turn_rad"] == 0.0 and sum(p["gaits"].values()) == pytest.approx(1.0, abs=0.01)
+    rec = result_record(r)
+    assert rec[TIMEOUT_KEY] is view and FREEZE_KEY not in rec
+    r = run_episode(Scripted(), nav, nav.model, cfg.episode, scenario=None, seed=0, goal=(50.0, 0.0),
+                    time_limit_s=0.5, time_limit_asked=True)
+    assert r.stopped == "time_limit" and r.timeout_view is None and TIMEOUT_KEY not in result_record(r)
+
+
+def test_the_progress_summary_reads_the_last_ten_seconds():
+    """15 s of record: 5 s walking 0.5 m/s in trot, then 10 s creeping 2 cm/s in crawl while turning 0.1 rad/s
+    across ±π; the summary covers only the creep and turn."""
+    from amco_cli.runtime.episode import StepRecord, recent_progress
+
+    steps, walked = [], []
+    for k in range(16):
+        x = 0.5 * min(k, 5) + 0.02 * max(k - 5, 0)
+        yaw = math.remainder(3.0 + 0.1 * max(k - 5, 0), 2 * math.pi)
+        steps.append(StepRecord(float(k), x, 0.0, yaw, 0.5 if k < 5 else 0.02, 0.0 if k < 5 else 0.1,
+                                "trot" if k < 5 else "crawl", math.nan))
+        walked.append("trot" if k <= 5 else "crawl")
+    p = recent_progress(steps, walked, (20.0, 0.0))
+    assert (p["window_s"], p["from_t"], p["to_t"]) == (10.0, 5.0, 15.0)
+    assert p["gained_m"] == pytest.approx(0.2) and p["path_m"] == pytest.approx(0.2)
+    assert p["net_turn_rad"] == pytest.approx(1.0) and p["v_mean"] == pytest.approx(0.02)
+    assert p["omega_abs_mean"] == pytest.approx(0.1) and p["gaits"] == {"crawl": 1.0}
+    short = recent_progress(steps[:4], walked[:4], (20.0, 0.0))  # shorter than the window: all of it
+    assert short["window_s"] == 3.0 and short["gained_m"] == pytest.approx(1.5) and short["gaits"] == {"trot": 1.0}
+    assert recent_progress([], [], (1.0, 0.0)) == {"window_s": 0.0}
+
+
 def test_watchdog_zero_velocity_then_log_end(inbuilt):
     cfg, nav = inbuilt
     backend = Scripted(freeze_after=40, end_after=200)

@@ -1,5 +1,6 @@
 """The freeze outcome (issue 42): the rule on hand-made sequences, the planner's kept evaluation, the episode loop
-ending ``frozen`` with the planner's view, and `amco navigate` writing and naming freeze.json."""
+ending ``frozen`` with the planner's view, and `amco navigate` writing and naming freeze.json (and, at a time-out,
+timeout.json)."""
 
 from __future__ import annotations
 
@@ -148,6 +149,8 @@ def test_no_stuck_window_or_every_arc_blocked_is_no_freeze(slow_inbuilt):
     cfg, nav = slow_inbuilt
     r = run_episode(Still(None), nav, nav.model, cfg.episode, scenario=None, seed=0, time_limit_s=1.5)
     assert r.failure == "timeout" and r.freeze is None  # a replayed log, a real robot: no window, no rule
+    p = r.timeout_view["progress"]  # explained as a time-out instead: it stood (no gain, no path, no turn)
+    assert (p["gained_m"], p["path_m"], p["net_turn_rad"]) == (0.0, 0.0, 0.0) and p["v_mean"] < 0.02
     nav = Navigator.from_config(cfg, 0.02)
     r = run_episode(Still(1.0, ring_m=0.3), nav, nav.model, cfg.episode, scenario=None, seed=0, time_limit_s=1.5)
     assert r.failure == "timeout" and r.freeze is None  # boxed in: blocked, not frozen
@@ -172,15 +175,37 @@ def test_navigate_writes_and_names_the_freeze_file(tmp_path):
     assert not list(out.glob(".*.tmp*"))  # written atomically
 
 
+def test_navigate_writes_and_names_the_timeout_file(tmp_path):
+    course = tmp_path / "open.yaml"
+    course.write_text(json.dumps({
+        "name": "open", "bounds": [-3, 12, -4, 4], "base": "concrete", "start": [0, 0, 0], "goal": [6, 0],
+        "time_limit_s": 2, "stuck_s": 10, "patches": [], "obstacles": []}))
+    out = tmp_path / "run"
+    proc = run_amco("navigate", "--scenario", str(course), "--method", "inbuilt", "--out", str(out))
+    assert proc.returncode == 4, proc.stderr
+    assert "failed: the scenario's time limit ran out" in proc.stdout
+    line = [s for s in proc.stdout.splitlines() if "time ran out" in s and "timeout.json" in s]
+    assert len(line) == 1 and str(out / "timeout.json") in line[0].replace("\n", "")
+    m = json.loads((out / "metrics.json").read_text())
+    assert m["failure"] == "timeout" and m["explanation"] == "timeout.json"
+    assert "timeout_view" not in m and "freeze" not in m and not (out / "freeze.json").exists()
+    view = json.loads((out / "timeout.json").read_text())
+    assert view["t"] == pytest.approx(2.0, abs=0.021) and view["dwa"]["best"] and view["route"]["xy"]
+    assert view["progress"]["window_s"] == pytest.approx(2.0, abs=0.021) and view["progress"]["gained_m"] > 0
+    assert not list(out.glob(".*.tmp*"))  # written atomically
+
+
 def test_the_eval_counts_a_freeze_and_writes_its_explanation_beside_the_records(tmp_path):
-    from amco_cli.evaluation.evaluate import EPISODES, FREEZES, EpisodeLog, _Sink, read_episodes
+    from amco_cli.evaluation.evaluate import EPISODES, FREEZES, TIMEOUTS, EpisodeLog, _Sink, read_episodes
     from amco_cli.evaluation.results_table import aggregate, results_csv
 
     base = {"success": False, "error": None, "normalized_trajectory_length": 1.0, "duration_s": 12.0}
     recs = [{"method": "amco", "scenario": "/x/held_out.yaml", "seed": 0, "failure": "frozen",
              "freeze": {"t": 11.5, "pose": [1.0, 2.0, 0.1]}, **base},
-            {"method": "amco", "scenario": "/x/held_out.yaml", "seed": 1, "failure": "timeout", **base}]
-    sink = _Sink(EpisodeLog(tmp_path / EPISODES), None, 0, 2)
+            {"method": "amco", "scenario": "/x/held_out.yaml", "seed": 1, "failure": "timeout", **base},
+            {"method": "amco", "scenario": "/x/held_out.yaml", "seed": 2, "failure": "timeout",
+             "timeout_view": {"t": 12.0, "progress": {"gained_m": 0.1}}, **base}]
+    sink = _Sink(EpisodeLog(tmp_path / EPISODES), None, 0, 3)
     for r in recs:
         sink(dict(r))
     sink.log.close()
@@ -188,8 +213,12 @@ def test_the_eval_counts_a_freeze_and_writes_its_explanation_beside_the_records(
     name = f"{FREEZES}/amco__held_out__seed0.json"
     assert got[0]["explanation"] == name and "freeze" not in got[0] and "explanation" not in got[1]
     assert json.loads((tmp_path / name).read_text()) == {"t": 11.5, "pose": [1.0, 2.0, 0.1]}
+    name = f"{TIMEOUTS}/amco__held_out__seed2.json"  # a time-out's view travels the same way, into timeouts/
+    assert got[2]["explanation"] == name and "timeout_view" not in got[2] and "freeze" not in got[2]
+    assert json.loads((tmp_path / name).read_text()) == {"t": 12.0, "progress": {"gained_m": 0.1}}
+    assert not (tmp_path / FREEZES / "amco__held_out__seed2.json").exists()
     (row,) = aggregate(got)
-    assert row.failures["frozen"] == 1 and row.failures["timeout"] == 1 and row.failures["other"] == 0
+    assert row.failures["frozen"] == 1 and row.failures["timeout"] == 2 and row.failures["other"] == 0
     header, line = results_csv([row]).splitlines()
     cols = dict(zip(header.split(","), line.split(","), strict=True))
-    assert cols["failures_frozen"] == "1" and cols["failures_timeout"] == "1"
+    assert cols["failures_frozen"] == "1" and cols["failures_timeout"] == "2"

@@ -4,6 +4,7 @@ start to goal, every kind of ground; and a one-course hunt with tools/hunt_freez
 from __future__ import annotations
 
 import importlib.util
+import json
 import math
 
 import yaml
@@ -54,19 +55,45 @@ def test_courses_are_written_rerunnable(tmp_path):
     assert path.name == "random-2-000.yaml" and yaml.safe_load(path.read_text()) == random_course(2, 0)
 
 
-def test_a_one_course_hunt_lists_what_did_not_reach_the_goal(tmp_path):
+def _hunt_tool():
     spec = importlib.util.spec_from_file_location("hunt_freezes", ROOT / "tools" / "hunt_freezes.py")
     tool = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(tool)
+    return tool
+
+
+def test_a_one_course_hunt_lists_what_did_not_reach_the_goal(tmp_path):
+    tool = _hunt_tool()
     rows = tool.hunt(tmp_path / "h", 1, 0, ["inbuilt"], time_limit_s=2.0, executor="inline")
     # 2 s: no course's goal (8 m or more away) is within reach, so the one episode ran out of its time
     assert [(r["course"], r["method"], r["seed"], r["failure"]) for r in rows] == [
         ("random-0-000", "inbuilt", 0, "timeout")]
+    (row,) = rows  # explained: the eval wrote its view into timeouts/, the row reads its J term and last seconds
+    assert row["explanation"] == "timeouts/inbuilt__random-0-000__seed0.json"
+    view = json.loads((tmp_path / "h" / "eval" / row["explanation"]).read_text())
+    assert row["gained_10s_m"] == round(view["progress"]["gained_m"], 3) and row["path_10s_m"] > 0
+    assert row["dominant_term"].split()[0] in ("goal", "heading", "obs", "sur") and row["gaits_10s"]
     md = (tmp_path / "h" / "hunt.md").read_text()
     assert md.startswith("# Freeze hunt: 1 episodes; 0 frozen, 0 stuck, 1 timeout")
+    assert f"| {row['dominant_term']} | {row['gained_10s_m']:+.2f} m gained in 2 s, path " in md
     course = tmp_path / "h" / "eval" / "scenarios" / "random-0-000.yaml"  # written by the eval (--random 1 --seed 0)
     assert yaml.safe_load(course.read_text()) == random_course(0, 0)
     assert (tmp_path / "h" / "hunt.csv").read_text().splitlines()[0] == ",".join(tool.COLUMNS)
     again = tool.hunt(tmp_path / "h", 1, 0, ["inbuilt"], time_limit_s=2.0, executor="inline")  # resumed: nothing new
     assert again == rows
     assert len((tmp_path / "h" / "eval" / "episodes.jsonl").read_text().splitlines()) == 1
+
+
+def test_the_hunt_names_the_dominant_term_of_j_and_the_last_seconds():
+    tool = _hunt_tool()
+    best = {"J": 5.0, "J_goal": 1.0, "J_heading": 0.2, "J_obs": 0.3, "J_sur": 3.5}
+    view = {"dwa": {"evaluated": True, "best": [best, {**best, "J_goal": 9.0}]},
+            "progress": {"window_s": 10.0, "gained_m": 0.01234, "path_m": 0.05, "v_mean": 0.011, "omega_abs_mean": 0.4,
+                         "gaits": {"trot": 0.75, "crawl": 0.25}}}
+    cols = tool.view_columns(view)  # the best sample (the first) only: sur holds J, 70 %
+    assert cols == {"dominant_term": "sur 70%", "window_10s_s": 10.0, "gained_10s_m": 0.012, "path_10s_m": 0.05,
+                    "v_mean_10s": 0.011, "omega_abs_mean_10s": 0.4, "gaits_10s": "trot 75% crawl 25%"}
+    view["dwa"]["evaluated"] = False  # the rotate rule turned that step: the DWA's last best, marked so
+    assert tool.dominant_term(view) == "rotating; sur 70%"
+    assert tool.dominant_term({"dwa": None}) == "" and tool.view_columns(None)["gained_10s_m"] == ""
+    assert tool.view_columns({"dwa": {"best": [best]}})["gained_10s_m"] == ""  # a freeze's view: no progress

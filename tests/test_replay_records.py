@@ -22,7 +22,7 @@ from amco_cli.core.config import load_config, method_config_path
 from amco_cli.core.plugins import load_backend
 from amco_cli.planning.navigator import Navigator
 from amco_cli.runtime.episode import run_episode
-from amco_cli.runtime.result_record import clean_json, result_record
+from amco_cli.runtime.result_record import TIMEOUT_KEY, clean_json, result_record
 
 from .conftest import ROOT
 
@@ -40,6 +40,9 @@ CASES = {
 }
 #: what depends on the machine's speed, not on the simulation
 WALL_KEYS = ("wall_s", "cpu_s")
+#: what the stored records predate and metrics.json does not hold: a time-out's explanation (its own file, read off
+#: the last decision the digest already covers)
+NEWER_KEYS = (TIMEOUT_KEY,)
 
 
 def replay(method: str, seconds: float, overrides: list[str]) -> dict:
@@ -66,7 +69,8 @@ def replay(method: str, seconds: float, overrides: list[str]) -> dict:
                              time_limit_s=seconds, on_step=feed)
     finally:
         backend.close()
-    rec = {k: v for k, v in clean_json(result_record(result, track_every=10)).items() if k not in WALL_KEYS}
+    rec = {k: v for k, v in clean_json(result_record(result, track_every=10)).items()
+           if k not in WALL_KEYS + NEWER_KEYS}
     return {"digest": digest.hexdigest(), "record": rec}
 
 

@@ -516,7 +516,8 @@ def navigate_cmd(
 
 
 def _print_outcome(method: str, where: str, run) -> int:
-    """The episode's one-line outcome, where it was written, and a freeze's explanation file; its exit code."""
+    """The episode's one-line outcome, where it was written, and a freeze's or time-out's explanation file; its exit
+    code."""
     from amco_cli.runtime.result_record import outcome_of
 
     r, m = run.result, run.result.metrics
@@ -530,6 +531,8 @@ def _print_outcome(method: str, where: str, run) -> int:
     console.print(f"wrote {run.run_dir}")
     if r.freeze is not None:
         console.print(_freeze_line(r.freeze, run.run_dir), highlight=False)
+    if r.timeout_view is not None:
+        console.print(_timeout_line(r.timeout_view, run.run_dir), highlight=False)
     return code
 
 
@@ -571,6 +574,17 @@ def _freeze_line(view: dict, run_dir: Path) -> str:
     x, y, _ = view["pose"]
     where = run_dir / FREEZE_FILE
     return f"the planner froze at t {view['t']:.1f} s at ({x:.2f}, {y:.2f}): its view then is in {where}"
+
+
+def _timeout_line(view: dict, run_dir: Path) -> str:
+    """The one line `amco navigate` prints about a time-out: where, the last seconds' gain, and the explanation file."""
+    from amco_cli.runtime.result_record import TIMEOUT_FILE
+
+    x, y, _ = view["pose"]
+    p = view.get("progress") or {}
+    gained = f", {p['gained_m']:.2f} m gained in its last {p['window_s']:.0f} s" if "gained_m" in p else ""
+    return (f"the time ran out at t {view['t']:.1f} s at ({x:.2f}, {y:.2f}){gained}: the planner's view then is in "
+            f"{run_dir / TIMEOUT_FILE}")
 
 
 MethodsOpt = Annotated[

@@ -37,7 +37,16 @@ from amco_cli.core.plugins import (
 from amco_cli.core.terrain import colorize
 from amco_cli.planning.navigator import Decision, Navigator
 from amco_cli.runtime.episode import EpisodeResult, FrameRecord, Recorder, StepRecord, run_episode
-from amco_cli.runtime.result_record import FREEZE_FILE, dumps, outcome_of, result_record, take_freeze
+from amco_cli.runtime.result_record import (
+    FREEZE_FILE,
+    FREEZE_KEY,
+    TIMEOUT_FILE,
+    TIMEOUT_KEY,
+    dumps,
+    outcome_of,
+    result_record,
+    take_freeze,
+)
 
 
 @dataclass
@@ -107,7 +116,7 @@ def _named(exc: OSError, path: Path) -> OSError:
 def write_outputs(stage: Path, cfg: Config, result: EpisodeResult, meta: dict, info: ScenarioInfo | None,
                   shown: Path | None = None) -> None:
     """metrics.json, trajectory.csv, perception.csv, trajectory.png and config.yaml into ``stage`` (and freeze.json,
-    the planner's view, where it froze).
+    the planner's view, where it froze; timeout.json, that view and its last seconds, where the time ran out).
 
     An OSError (a full disk, a quota) names the file it was writing, as ``shown / NAME`` when ``shown`` (the
     run directory the stage becomes) is given: the stage is hidden and removed on failure.
@@ -123,9 +132,10 @@ def write_outputs(stage: Path, cfg: Config, result: EpisodeResult, meta: dict, i
             raise _named(exc, where / name) from None
 
     rec = {**meta, **result_record(result)}
-    view = take_freeze(rec, FREEZE_FILE)
-    if view is not None:
-        put(FREEZE_FILE, dumps(view) + "\n")
+    for name, key in ((FREEZE_FILE, FREEZE_KEY), (TIMEOUT_FILE, TIMEOUT_KEY)):
+        view = take_freeze(rec, name, key)
+        if view is not None:
+            put(name, dumps(view) + "\n")
     put("metrics.json", dumps(rec, indent=2) + "\n")
     put("trajectory.csv", _csv(result.steps, StepRecord))
     put("perception.csv", _csv(result.frames, FrameRecord))

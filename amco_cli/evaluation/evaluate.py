@@ -59,11 +59,14 @@ from amco_cli.evaluation.plan import (
     resume_plan,
 )
 from amco_cli.evaluation.random_eval import draw_courses, write_courses
-from amco_cli.runtime.result_record import dumps, take_freeze
+from amco_cli.runtime.result_record import FREEZE_KEY, TIMEOUT_KEY, dumps, take_freeze
 
 #: The folder of an eval directory that holds each freeze's explanation (the planner's view when it froze), one JSON
 #: file per episode, named by its method, scenario and seed; the episode's record names its file ("explanation").
 FREEZES = "freezes"
+#: The folder that holds each time-out's explanation (the planner's view when the time ran out, and its last
+#: seconds' progress) in the same way, named under "explanation" of its record too.
+TIMEOUTS = "timeouts"
 
 __all__ = [
     "EPISODES",
@@ -166,10 +169,11 @@ class _Sink:
     def __call__(self, rec: dict[str, Any]) -> None:
         if rec.get("failure") == "interrupted":  # a stopped episode is not a result; resume runs it again
             return
-        name = f"{FREEZES}/{_slug(rec['method'])}__{_slug(Path(str(rec['scenario'])).stem)}__seed{rec['seed']}.json"
-        view = take_freeze(rec, name)
-        if view is not None:  # the planner's view when it froze, beside the records (written before the record)
-            write_text(self.log.path.parent / name, dumps(view) + "\n")
+        stem = f"{_slug(rec['method'])}__{_slug(Path(str(rec['scenario'])).stem)}__seed{rec['seed']}.json"
+        for folder, key in ((FREEZES, FREEZE_KEY), (TIMEOUTS, TIMEOUT_KEY)):
+            view = take_freeze(rec, f"{folder}/{stem}", key)
+            if view is not None:  # the planner's view when it froze or timed out, beside the records (written first)
+                write_text(self.log.path.parent / folder / stem, dumps(view) + "\n")
         self.log.append(rec)
         self.ran += 1
         if self.progress is not None:

@@ -2,7 +2,7 @@
 until the goal is reached, the time is up, the backend reports a failure, the planner freezes (runtime/freeze.py:
 on a backend whose scenario names a stuck window), its data ends, or the user stops it. Whatever ends the episode,
 the record is returned, so outputs are never lost; a freeze's record holds the planner's view at that moment
-(``EpisodeResult.freeze``).
+(``EpisodeResult.freeze``), a time-out's the same view with its last seconds' progress (``EpisodeResult.timeout_view``).
 
 A watchdog guards real robots: when no new observation arrives (``obs.t`` does not advance) for
 ``episode.stale_observation_s`` of wall-clock time, the command becomes zero velocity.
@@ -10,6 +10,7 @@ A watchdog guards real robots: when no new observation arrives (``obs.t`` does n
 
 from __future__ import annotations
 
+import bisect
 import math
 import time
 from collections.abc import Callable
@@ -31,6 +32,8 @@ from amco_cli.runtime.metrics import Episode, episode_metrics
 
 #: Default time limit where neither the config nor the scenario gives one.
 DEFAULT_TIME_LIMIT_S = 120.0
+#: The span a time-out's progress summary covers, back from its end (s).
+PROGRESS_WINDOW_S = 10.0
 
 
 @dataclass
@@ -86,6 +89,9 @@ class EpisodeResult:
     #: why the episode ended as asked, which is neither a success nor a failure (issue 43): ``time_limit`` (the
     #: caller's own limit, navigate's --time-limit) or ``log_end`` (a replayed log ran out); None otherwise
     stopped: str | None = None
+    #: a time-out's explanation (failure ``timeout`` only, never the caller's ``time_limit``): the planner's view when
+    #: the time ran out (Navigator.explain) with ``progress``, its last seconds (:func:`recent_progress`); else None
+    timeout_view: dict[str, object] | None = None
 
     @property
     def outcome(self) -> str:
@@ -117,6 +123,7 @@ class _Loop:
     stale_stops: int = 0
     watch: FreezeWatch | None = None  # the freeze rule, where the scenario names a stuck window
     freeze: dict[str, object] | None = None  # the planner's view when it froze
+    timeout_view: dict[str, object] | None = None  # the planner's view, and its last seconds, when the time ran out
     ts: list[float] = field(default_factory=list)
     xy: list[tuple[float, float]] = field(default_factory=list)
     accel: list[np.ndarray] = field(default_factory=list)
@@ -215,8 +222,49 @@ def _drive(
                 loop.stopped = "time_limit"
             else:
                 loop.failure = "timeout"
+                loop.timeout_view = _timeout_view(loop, navigator, goal, decision)
             break
         loop.obs = backend.step(loop.command)  # type: ignore[attr-defined]
+
+
+def recent_progress(steps: list[StepRecord], walked: list[str], goal: tuple[float, float],
+                    window_s: float = PROGRESS_WINDOW_S) -> dict[str, object]:
+    """The last ``window_s`` of the record in a few numbers (metres gained on the goal, path, net turn, mean commanded
+    v and |ω|, each walked gait's share), so a reader of a time-out sees whether the robot crept, turned or stood."""
+    if not steps:
+        return {"window_s": 0.0}
+    end = steps[-1].t
+    i0 = max(bisect.bisect_right(steps, end - window_s, key=lambda s: s.t) - 1, 0)
+    span = steps[i0:]
+    xy = np.array([(s.x, s.y) for s in span], dtype=float)
+    to_goal = np.hypot(goal[0] - xy[:, 0], goal[1] - xy[:, 1])
+    turned = np.diff(np.array([s.yaw for s in span], dtype=float))
+    turned = (turned + math.pi) % (2 * math.pi) - math.pi  # across ±π
+    dt = np.diff(np.array([s.t for s in span], dtype=float))
+    v = np.array([s.v for s in span], dtype=float)
+    w = np.abs(np.array([s.omega for s in span], dtype=float))
+    if dt.sum() > 0:  # each step's command holds until the next step
+        v_mean, w_mean = float(v[:-1] @ dt / dt.sum()), float(w[:-1] @ dt / dt.sum())
+    else:
+        v_mean, w_mean = float(v[-1]), float(w[-1])
+    # walked[k]: the gait step k's observation was walked with, i.e. over (t[k-1], t[k]]
+    gaits = (walked[i0 + 1:] or walked[-1:]) if len(walked) == len(steps) else []
+    return {
+        "window_s": float(end - span[0].t), "from_t": float(span[0].t), "to_t": float(end),
+        "gained_m": float(to_goal[0] - to_goal[-1]), "path_m": float(np.hypot(*np.diff(xy, axis=0).T).sum()),
+        "net_turn_rad": float(turned.sum()), "v_mean": v_mean, "omega_abs_mean": w_mean,
+        "gaits": {g: round(gaits.count(g) / len(gaits), 3) for g in dict.fromkeys(gaits)},
+    }
+
+
+def _timeout_view(loop: _Loop, navigator: Navigator, goal: tuple[float, float],
+                  decision: Decision) -> dict[str, object]:
+    """A time-out's explanation, built once when the time runs out: the planner's view (as a freeze's, at the
+    episode's time) and the last :data:`PROGRESS_WINDOW_S` of progress, to tell why the goal was not reached."""
+    view = navigator.explain(loop.obs, goal, decision)
+    view["t"] = loop.obs.t - loop.t0
+    view["progress"] = recent_progress(loop.steps, loop.walked, goal)
+    return view
 
 
 def _metrics(loop: _Loop, model: EllipseModel, goal: tuple[float, float]) -> tuple[Episode, dict[str, object]]:
@@ -300,4 +348,4 @@ def run_episode(
     return EpisodeResult(goal, loop.start, loop.success, loop.failure, error, loop.steps, loop.frames, metrics,
                          time.monotonic() - wall0, loop.stale_stops,
                          ground.summary(ep.imu_accel, ep.xy) if ground else None, exc_out,
-                         time.process_time() - cpu0, loop.freeze, loop.stopped)
+                         time.process_time() - cpu0, loop.freeze, loop.stopped, loop.timeout_view)

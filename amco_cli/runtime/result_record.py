@@ -34,12 +34,17 @@ FREEZE_KEY = "freeze"
 EXPLANATION_KEY = "explanation"
 #: The file beside a navigate run's metrics.json that explains a freeze.
 FREEZE_FILE = "freeze.json"
+#: The key of a record that holds a time-out's explanation (failure ``timeout``: the planner's view and the last
+#: seconds' progress) on its way to its file, named under "explanation" like a freeze's; never "freeze".
+TIMEOUT_KEY = "timeout_view"
+#: The file beside a navigate run's metrics.json that explains a time-out.
+TIMEOUT_FILE = "timeout.json"
 
 
-def take_freeze(rec: dict[str, Any], name: str) -> dict[str, Any] | None:
-    """Move a freeze's explanation out of ``rec`` (it goes into a file of its own): the record then names that file,
-    ``name``, under "explanation". None (and ``rec`` unchanged) without a freeze."""
-    view = rec.pop(FREEZE_KEY, None)
+def take_freeze(rec: dict[str, Any], name: str, key: str = FREEZE_KEY) -> dict[str, Any] | None:
+    """Move a freeze's explanation (or, with ``key`` TIMEOUT_KEY, a time-out's) out of ``rec`` into a file of its
+    own, named ``name`` under "explanation"; None (and ``rec`` unchanged) without one."""
+    view = rec.pop(key, None)
     if view is not None:
         rec[EXPLANATION_KEY] = name
     return view
@@ -74,6 +79,8 @@ def result_record(result: EpisodeResult, *, track_every: int | None = None,
         rec["ground"] = result.ground
     if result.freeze is not None:  # the planner's view when it froze: the writer moves it into a file of its own
         rec[FREEZE_KEY] = result.freeze
+    if result.timeout_view is not None:  # the same, where the scenario's time ran out
+        rec[TIMEOUT_KEY] = result.timeout_view
     if track_every is not None:
         idx = list(range(0, len(steps), max(1, track_every)))
         if steps and idx[-1] != len(steps) - 1:
