@@ -37,12 +37,25 @@ def test_a_command_above_the_threshold_restarts_the_window():
     assert _feed(FreezeWatch(2.0), steps) == [False] * 7 + [True, True]
 
 
-def test_every_arc_blocked_is_not_a_freeze():
-    # every sampled arc collides at t = 1.0: blocked, not frozen; the window restarts after it (frozen at t = 3.5)
-    steps = [(0.5 * k, 0.0, 5.0, 0.0, 0 if k == 2 else 40) for k in range(9)]
-    assert _feed(FreezeWatch(2.0), steps) == [False] * 7 + [True, True]
+def test_every_arc_blocked_at_most_steps_is_not_a_freeze():
+    # every sampled arc collides at 3 of the window's 5 steps: boxed in, not frozen; at 2 of 5 it is a freeze
+    assert not any(_feed(FreezeWatch(2.0), [(0.5 * k, 0.0, 5.0, 0.0, 0 if k % 5 in (0, 2, 4) else 40)
+                                            for k in range(5)]))
+    assert _feed(FreezeWatch(2.0), [(0.5 * k, 0.0, 5.0, 0.0, 0 if k in (1, 3) else 40) for k in range(5)])[-1] is True
+    # blocked at every step: never frozen
+    assert not any(_feed(FreezeWatch(2.0), [(0.5 * k, 0.0, 5.0, 0.0, 0) for k in range(12)]))
     # the rotate rule's steps (feasible None) count as open
     assert _feed(FreezeWatch(2.0), [(0.5 * k, 0.0, 5.0, 0.0, None) for k in range(5)])[-1] is True
+
+
+def test_a_blocked_step_now_and_then_does_not_restart_the_window():
+    # random-0-014 (pass 4 of the freeze hunt): a robot dithering at an obstacle's edge meets a blocked step every
+    # 0.5–2 s; one blocked step at t = 1.0 used to restart the window (first freeze at t = 3.5), now it is at t = 2.0
+    steps = [(0.5 * k, 0.0, 5.0, 0.0, 0 if k == 2 else 40) for k in range(9)]
+    assert _feed(FreezeWatch(2.0), steps) == [False] * 4 + [True] * 5
+    # the blocked steps leave the window with their time: 2 blocked of 5, then 3 of 5 (boxed in), then 2 of 5
+    steps = [(0.5 * k, 0.0, 5.0, 0.0, 0 if k in (1, 3, 5) else 40) for k in range(8)]
+    assert _feed(FreezeWatch(2.0), steps) == [False] * 4 + [True, False, True, True]
 
 
 def test_turning_or_gaining_on_the_goal_is_progress():
