@@ -169,12 +169,17 @@ def test_no_stuck_window_or_every_arc_blocked_is_no_freeze(slow_inbuilt):
     assert r.failure == "timeout" and r.freeze is None  # boxed in: blocked, not frozen
 
 
-def test_navigate_writes_and_names_the_freeze_file(tmp_path):
+def _open_course(tmp_path, time_limit_s: float, stuck_s: float):
+    """An open concrete course 6 m long with the given limits, and the run folder beside it."""
     course = tmp_path / "open.yaml"
     course.write_text(json.dumps({
         "name": "open", "bounds": [-3, 12, -4, 4], "base": "concrete", "start": [0, 0, 0], "goal": [6, 0],
-        "time_limit_s": 30, "stuck_s": 2, "patches": [], "obstacles": []}))
-    out = tmp_path / "run"
+        "time_limit_s": time_limit_s, "stuck_s": stuck_s, "patches": [], "obstacles": []}))
+    return course, tmp_path / "run"
+
+
+def test_navigate_writes_and_names_the_freeze_file(tmp_path):
+    course, out = _open_course(tmp_path, 30, 2)
     proc = run_amco("navigate", "--scenario", str(course), "--method", "inbuilt", "--out", str(out),
                     *[a for s in SLOW for a in ("--set", s)])
     assert proc.returncode == 4, proc.stderr
@@ -189,11 +194,7 @@ def test_navigate_writes_and_names_the_freeze_file(tmp_path):
 
 
 def test_navigate_writes_and_names_the_timeout_file(tmp_path):
-    course = tmp_path / "open.yaml"
-    course.write_text(json.dumps({
-        "name": "open", "bounds": [-3, 12, -4, 4], "base": "concrete", "start": [0, 0, 0], "goal": [6, 0],
-        "time_limit_s": 2, "stuck_s": 10, "patches": [], "obstacles": []}))
-    out = tmp_path / "run"
+    course, out = _open_course(tmp_path, 2, 10)
     proc = run_amco("navigate", "--scenario", str(course), "--method", "inbuilt", "--out", str(out))
     assert proc.returncode == 4, proc.stderr
     assert "failed: the scenario's time limit ran out" in proc.stdout
