@@ -16,6 +16,7 @@ from amco_cli.evaluation import executors
 from amco_cli.evaluation.episode_log import read_episodes
 from amco_cli.evaluation.evaluate import EvalInterrupted, EvalPlan, run_eval
 from amco_cli.evaluation.sweep import run_sweep
+from amco_cli.evaluation.sweep_axis import axis_label
 from amco_cli.evaluation.sweep_spec import locate, make_sweep, parse_values, set_value, validate
 
 #: a small course: a named patch with physics, one without a physics mapping, a profile of light, an obstacle
@@ -283,3 +284,17 @@ def test_a_sigterm_during_the_set_up_leaves_nothing_resume_cannot_read(tmp_path,
     assert run.eval.ran == 8 and (out / "sweep.yaml").is_file() and not list(out.parent.glob(".*partial"))
     episodes.clear()
     assert run_sweep(resume=out, executor="inline", figures=False).eval.ran == 0 and episodes == []
+
+
+@pytest.mark.parametrize("params, text", [
+    (["patches.deep-mud.physics.soil_depth"], "firm layer under the deep mud (m)"),  # the published depth sweep
+    (["patches.bog-1.physics.soil_depth", "patches.bog-2.physics.soil_depth"], "firm layer under bog 1 and bog 2 (m)"),
+    (["lighting.profile.1.1", "lighting.profile.2.1"], "light at the profile's points 1 and 2 (lux)"),
+    (["lighting.lux"], "light (lux)"),
+    (["patches.mud.physics.friction"], "friction of the mud"),
+    (["patches.a.physics.friction", "patches.b.physics.soil_depth"],  # two fields: no words for both, the paths
+     "patches.a.physics.friction, patches.b.physics.soil_depth"),
+    (["goal.0"], "goal.0"),
+])
+def test_the_sweep_axis_is_named_in_words_with_its_unit(params, text):
+    assert axis_label(params) == text

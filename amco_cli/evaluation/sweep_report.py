@@ -19,6 +19,7 @@ from amco_cli.evaluation import report
 from amco_cli.evaluation.episode_log import latest_records
 from amco_cli.evaluation.plan import EvalPlan
 from amco_cli.evaluation.results_table import FAILURES, Row, _g, failures_text, fmt_stat, fmt_success, label
+from amco_cli.evaluation.sweep_axis import axis_label
 from amco_cli.evaluation.sweep_spec import Sweep, SweepPoint, kind
 
 SWEEP_CSV = "sweep.csv"
@@ -98,8 +99,9 @@ def write_sweep_figure(out: Path, rows: list[SweepRow], sweep: Sweep, confidence
             epm_err=(_nan0([s.mean - s.low for s in epm]), _nan0([s.high - s.mean for s in epm]))))
     ticks = None if numeric else [(float(k), p.text) for k, p in enumerate(sweep.points)]
     conf = f"{100 * confidence:.0f} %"
-    plot_sweep(lines, out / SWEEP_FIGURE, xlabel=", ".join(sweep.params),
-               title=f"{sweep.stem}: {', '.join(sweep.params)} swept", ticks=ticks, confidence=conf)
+    axis = axis_label(sweep.params)
+    plot_sweep(lines, out / SWEEP_FIGURE, xlabel=axis, title=f"{sweep.stem}: {axis} swept", ticks=ticks,
+               confidence=conf)
     return SWEEP_FIGURE
 
 
