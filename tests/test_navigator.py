@@ -12,6 +12,7 @@ from amco_cli import load_backend
 from amco_cli.core.config import load_config
 from amco_cli.core.datatypes import Gait, Observation
 from amco_cli.planning.navigator import Navigator
+from amco_cli.planning.planner import ROBOT_RADIUS
 from amco_cli.runtime.episode import run_episode
 
 from .conftest import ROOT
@@ -239,3 +240,64 @@ def test_a_route_point_abeam_where_going_forward_gains_nothing_turns_it_on_the_s
     assert st.active and st.bearing_deg == pytest.approx(81.0, abs=1.0), st
     assert st.threshold_deg == pytest.approx(math.degrees(math.atan2(2.0, 0.5)), abs=2.0), st
     assert d.command.v == 0.0 and d.command.omega == pytest.approx(cfg.planner.accel_omega * 0.02)  # left, at the limit
+
+
+def test_a_turn_on_the_spot_keeps_its_side_while_the_point_wobbles_about_180_degrees():
+    """docs/method.md "Five planner fixes", 5 (the freeze hunt's GA-Nav on random-0-070 and -085): the rotate rule
+    picked its side from the sign of the point's lateral offset every step; a point near 180° changed sides as the
+    robot turned and the route was replanned, and ω went +0.2 ↔ −0.2 until `frozen`. A turn begun keeps its side
+    unless the other way is shorter by more than 30° (a new route, not a wobble)."""
+    cfg = load_config([ROOT / "configs" / "methods" / "inbuilt.yaml"], ["planner.route=grid"])
+    nav = Navigator.from_config(cfg, 0.02)
+    z = np.zeros(12)
+
+    def act(t, yaw):
+        return nav.act(Observation(t, z, z, z, np.ones(4, dtype=bool), 5.0, 48.0, (0.0, 0.0, yaw)), (5.8, 0.0))
+
+    d = act(1.0, 3.10)  # the goal 178° to the right
+    assert d.command.omega < 0.0
+    for k in range(20):  # it wobbles to 178° on the left and back: the turn goes on to the right
+        d = act(1.02 + 0.02 * k, -3.10 if k % 2 == 0 else 3.12)
+        assert d.command.omega < 0.0, k
+    assert nav.rotate_state.active
+    for k in range(20):  # a new route: the point 100° to the left (260° the way begun): the turn changes sides
+        d = act(2.0 + 0.02 * k, -math.radians(100.0))
+    assert d.command.omega > 0.0
+
+
+def _scan(pose, centre, radius, beams=72, range_max=6.0):
+    """A 360° lidar scan of one round obstacle from ``pose`` (ranges, angles in the robot frame)."""
+    ang = np.linspace(-math.pi, math.pi, beams, endpoint=False)
+    x, y, yaw = pose
+    dx, dy = math.cos(yaw) * np.cos(ang) - math.sin(yaw) * np.sin(ang), math.sin(yaw) * np.cos(ang) + math.cos(
+        yaw) * np.sin(ang)
+    ox, oy = centre[0] - x, centre[1] - y
+    b = dx * ox + dy * oy
+    disc = b * b - (ox * ox + oy * oy - radius * radius)
+    hit = (disc >= 0) & (b > 0)
+    r = np.where(hit, b - np.sqrt(np.maximum(disc, 0.0)), range_max)
+    return np.minimum(r, range_max), ang
+
+
+def test_a_robot_standing_before_a_bush_on_its_line_walks_round_it():
+    """The freeze hunt's random-0-012 (issue 42; docs/method.md "Five planner fixes"): a bush (radius 0.5 m) 1.65 m
+    ahead of the start, the goal 11.4 m on. Every DWA sample committed to a 1.5 m path that ran into the bush (the
+    turns in place too), so every method stood at the start for the whole 60 s (feasible 0). The navigator (route,
+    look-ahead in line of sight, DWA with collisions on the rollout) walks round it, never within the radius."""
+    cfg = load_config([ROOT / "configs" / "methods" / "inbuilt.yaml"], ["planner.route=grid"])
+    nav = Navigator.from_config(cfg, 0.02)
+    z = np.zeros(12)
+    centre, radius, goal = (1.65, -0.13), 0.5, (11.4, -0.9)
+    pose = np.zeros(3)
+    closest = math.inf
+    for k in range(1500):  # 30 s at 50 Hz, a unicycle that does what it is told
+        ranges, ang = _scan(tuple(pose), centre, radius)
+        obs = Observation(0.02 * k, z, z, z, np.ones(4, dtype=bool), 5.0, 48.0, tuple(pose), ranges=ranges,
+                          range_angles=ang, extra={"range_max": 6.0})
+        d = nav.act(obs, goal)
+        v, w = d.command.v, d.command.omega
+        pose = pose + 0.02 * np.array([v * math.cos(pose[2]), v * math.sin(pose[2]), w])
+        closest = min(closest, math.hypot(pose[0] - centre[0], pose[1] - centre[1]) - radius)
+    print(pose, closest)
+    assert closest >= ROBOT_RADIUS - 0.02
+    assert pose[0] > 4.0  # past the bush and on towards the goal

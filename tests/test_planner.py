@@ -11,7 +11,7 @@ from amco_cli.core.config import load_config
 from amco_cli.core.datatypes import Gait
 from amco_cli.mapping.ground_grid import GroundGrid
 from amco_cli.perception.camera import PinholeCamera
-from amco_cli.planning.planner import ROBOT_RADIUS, DwaPlanner, GroundView, arc_points, rollouts
+from amco_cli.planning.planner import OBS_HORIZON, ROBOT_RADIUS, DwaPlanner, GroundView, obstacle_term, rollouts
 
 CAM = PinholeCamera.from_config(load_config().perception.camera)
 
@@ -71,9 +71,7 @@ def test_never_picks_a_colliding_rollout(planner):
     d = np.hypot(x[..., None] - wall[:, 0], y[..., None] - wall[:, 1])
     assert d.min() >= ROBOT_RADIUS
     # the path obs is scored on holds the rollout: same arc, at least as long
-    px, py = arc_points(np.array([p.v]), np.array([p.omega]), planner.path_length(Gait.TROT), 200)
     assert planner.path_length(Gait.TROT) >= p.v * planner.horizon(Gait.TROT) - 1e-9
-    assert np.hypot(px[..., None] - wall[:, 0], py[..., None] - wall[:, 1]).min() >= ROBOT_RADIUS
     box = np.array([[0.3, 0.0], [0.0, 0.3], [0.0, -0.3], [-0.3, 0.0]])  # boxed in, inside the robot radius
     stop = planner.plan((8.0, 0.0), 0.0, 0.0, Gait.TROT, 0.1, box)
     assert (stop.v, stop.omega, stop.feasible) == (0.0, 0.0, 0)
@@ -260,3 +258,48 @@ def test_a_turn_on_the_spot_slows_down_and_turns_at_the_limits():
     assert r.omega == pytest.approx(-cfg.accel_omega * 0.1)
     r = p.rotate((-1.0, 0.5), 0.01, 0.19, 0.1)
     assert r.v == 0.0 and r.omega == pytest.approx(cfg.omega_max)  # capped at ω_max
+
+
+def test_a_robot_standing_before_a_bush_on_its_line_gets_going_round_it(planner):
+    """The freeze hunt's random-0-012 (issue 42; docs/method.md "Five planner fixes", 1 and 2): a bush 1.65 m ahead of
+    a standing robot, the route's point 1.8 m off at 25° right. Every sample commits to a 1.5 m path, and the window
+    of a standing robot holds only gentle curvatures, so every path ran into the bush: with collisions on the path,
+    feasible 0 and (0, 0) — 60 s at the start for all three methods. Collisions are now on the ΔT rollout, and a
+    path that hits scores less the later and the less deep it hits."""
+    ang = np.linspace(-1.2, 1.2, 13)
+    bush = np.stack([1.65 - 0.3 * np.cos(ang), -0.13 + 0.3 * np.sin(ang)], axis=1)  # its near side, 0.3 m radius
+    v, w, pose = 0.0, 0.0, np.zeros(3)
+    first, closest = None, math.inf
+    for _ in range(500):  # 10 s at 50 Hz, the bush fixed in the world
+        c, s = math.cos(pose[2]), math.sin(pose[2])
+        rel = bush - pose[:2]
+        obs = np.stack([c * rel[:, 0] + s * rel[:, 1], -s * rel[:, 0] + c * rel[:, 1]], axis=1)
+        gx, gy = 1.63 - pose[0], -0.76 - pose[1]
+        p = planner.plan((c * gx + s * gy, -s * gx + c * gy), v, w, Gait.TROT, 0.02, obs)
+        first = p if first is None else first
+        v, w = p.v, p.omega
+        pose = pose + 0.02 * np.array([v * c, v * s, w])
+        closest = min(closest, float(np.hypot(*(bush - pose[:2]).T).min()))
+    assert first.feasible > 0  # (on the path: 0 of 105)
+    assert closest >= ROBOT_RADIUS
+    # it gets going (it stood at the start); the DWA alone then turns away from the bush and stands 0.2 m on — the
+    # navigator's route and rotate rule walk it round (test_navigator.py::test_a_robot_standing_before_a_bush_...)
+    assert math.hypot(pose[0], pose[1]) > 0.15
+
+
+def test_obstacle_term_by_hand():
+    """obs: (2 m − c_min)⁺ for a path that keeps the robot radius, plus L − s_hit for one that comes within it at arc
+    length s_hit (4 points on L = 2 m: s = 0.5, 1.0, 1.5, 2.0): how deep, and how soon."""
+    clear = np.array([
+        [3.0, 2.5, 2.2, 2.1],  # never within the horizon: 0
+        [1.5, 1.2, 0.9, 1.1],  # clears: 2 − 0.9
+        [1.0, 0.6, 0.3, 0.1],  # within the radius from s = 1.5: (2 − 0.1) + 0.5
+        [0.2, 0.1, 0.1, 0.2],  # from s = 0.5: (2 − 0.1) + 1.5
+    ])
+    got = obstacle_term(clear, 2.0)
+    np.testing.assert_allclose(got, [0.0, 1.1, OBS_HORIZON - 0.1 + 0.5, OBS_HORIZON - 0.1 + 1.5])
+    graze = obstacle_term(np.array([[1.0, ROBOT_RADIUS + 1e-9], [1.0, ROBOT_RADIUS - 1e-9]]), 1.0)
+    assert graze[0] == pytest.approx(graze[1])  # continuous where a path grazes at its end
+    # two paths that touch an obstacle point (c_min = 0: the old term was 2 m for both): the later hit scores less
+    early, late = obstacle_term(np.array([[0.0, 0.0, 0.5, 0.5], [1.0, 0.8, 0.5, 0.0]]), 2.0)
+    assert late == pytest.approx(OBS_HORIZON) and early == pytest.approx(OBS_HORIZON + 1.5)

@@ -3,6 +3,7 @@ exchange rate (1 + (β3/β1)·cost metres per metre), with hysteresis. No simula
 
 from __future__ import annotations
 
+import itertools
 import math
 import time
 
@@ -189,3 +190,59 @@ def test_a_route_past_an_obstacle_keeps_a_finite_cost():
     for goal in ((5.8, 0.0), (30.0, 3.0), (-4.0, 2.0)):
         route = planner.plan(field(29.7), (0.0, 0.0, 0.0), goal, obstacles)
         assert math.isfinite(route.cost) and len(route.xy) >= 2, (goal, route.cost)
+
+
+def test_the_route_keeps_off_a_bush_where_there_is_room():
+    """docs/method.md "Five planner fixes", 3 (the freeze hunt's random-0-012): a bush (0.5 m) on the line. Blocked only
+    within the robot radius and half a cell, the route passed 0.45 m from its surface, where every DWA path scores
+    obs; inflated as Nav2 inflates (252·exp(−10·(d − 0.45)) cost units out to 1.0 m) it keeps farther off (a
+    little: 56 cost units at 0.6 m, against 29.7 of ground)."""
+    ang = np.linspace(-math.pi, math.pi, 60, endpoint=False)
+    bush = np.stack([2.5 + 0.5 * np.cos(ang), 0.05 + 0.5 * np.sin(ang)], axis=1)
+    plain = RoutePlanner(0.2, PER_COST).plan(field(29.7), (0.0, 0.0, 0.0), (5.8, 0.0), bush)
+    inflated = RoutePlanner(0.2, PER_COST, inflation_m=1.0).plan(field(29.7), (0.0, 0.0, 0.0), (5.8, 0.0), bush)
+
+    def gap(route):  # the route's least distance to the bush's surface points, sampled every 1 cm
+        pts = route.xy
+        f = np.linspace(0.0, 1.0, 101)[:, None]
+        samples = np.concatenate([a + f * (b - a) for a, b in itertools.pairwise(pts)])
+        return float(np.hypot(samples[:, None, 0] - bush[None, :, 0], samples[:, None, 1] - bush[None, :, 1]).min())
+
+    assert 0.45 < gap(plain) < 0.55  # (measured 0.52)
+    assert gap(inflated) > gap(plain) + 0.05 and inflated.reaches_goal  # (measured 0.60)
+
+
+def test_inflated_cell_costs_by_hand():
+    """One obstacle point: a route cell at distance d costs max(ground, 1 + β3/β1·252·exp(−10·(d − 0.45))) per metre
+    for 0.45 < d ≤ 1.0, inf within 0.45, the ground's beyond."""
+    planner = RoutePlanner(0.2, PER_COST, inflation_m=1.0)
+    g = field(29.7)
+    per_m, _, m, size, corner = planner.costs(g, np.array([[0.1, 0.1]]))
+    cx = corner[0] + (np.arange(m) + 0.5) * size
+    cy = corner[1] + (np.arange(m) + 0.5) * size
+    d = np.hypot(*np.meshgrid(cx - 0.1, cy - 0.1, indexing="ij"))
+    ground = 1.0 + PER_COST * 29.7
+    ring = (d > 0.45) & (d <= 1.0)
+    expect = np.maximum(ground, 1.0 + PER_COST * 252.0 * np.exp(-10.0 * (d - 0.45)))
+    far = d > 1.0 + 0.45 + 0.2  # beyond the inflation and the footprint's reach of it
+    assert np.isinf(per_m[d <= 0.45]).all()
+    np.testing.assert_allclose(per_m[far], ground)
+    # inside the ring a cell is at least its own inflation (the footprint filter may price it by a nearer cell)
+    assert (per_m[ring] >= expect[ring] - 1e-9).all() and ring.sum() > 10
+
+
+def test_the_look_ahead_point_is_in_line_of_sight():
+    """docs/method.md "Five planner fixes", 4: 2 m along a route that bends round an obstacle, the straight line to the
+    point cuts the corner (here 0.35 m from the obstacle); the point in line of sight is the farthest whose line and
+    route keep the route's reach (0.45 m)."""
+    from amco_cli.planning.route import Route
+
+    r = Route(np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 2.0]]), 1.0, True)
+    post = np.array([[0.5, 0.5]])
+    assert r.lookahead(0.0, 0.0, 2.0) == pytest.approx((1.0, 1.0))  # its line passes the post at 0.0 m
+    x, y = r.visible_lookahead(0.0, 0.0, 2.0, post, 0.45)
+    # along the leg (1, 0) → (1, 2): the line from the origin to (1, t) passes the post at |0.5·t − 0.5| / √(1 + t²)
+    # ≥ 0.45 for t ≤ 0.097; the candidates lie every 5 cm along the route: t = 0.05 (0.10 passes it at 0.448)
+    assert (x, y) == pytest.approx((1.0, 0.05))
+    assert r.visible_lookahead(0.0, 0.0, 2.0, None, 0.45) == pytest.approx((1.0, 1.0))
+    assert r.visible_lookahead(0.0, 0.0, 2.0, np.array([[5.0, 5.0]]), 0.45) == pytest.approx((1.0, 1.0))

@@ -47,6 +47,12 @@ class Decision:
     feasible: int | None = None
 
 
+#: A turn on the spot changes sides only where the other way is shorter by more than this (rad): a route replanned
+#: while the robot turns moves a point near 180° across it by a few degrees; a new route moves it by more
+#: (docs/method.md "Five planner fixes", 5; ours, not swept).
+ROTATE_SWITCH = math.radians(30.0)
+
+
 @dataclass(frozen=True)
 class RotateState:
     """The route layer's rotate rule at the last step: the bearing of the route's point from the heading, the
@@ -93,7 +99,8 @@ class Navigator:
         pl = cfg.planner
         self.ground = GroundGrid(pl.grid_cell_m, pl.grid_size_m, pl.view_range_m)
         # the route layer over the same grid (Nav2's planner server; the DWA is its controller): planner.route
-        self.router = (RoutePlanner(pl.route_cell_m, pl.beta_sur / pl.beta_goal, ROBOT_RADIUS, pl.route_hysteresis)
+        self.router = (RoutePlanner(pl.route_cell_m, pl.beta_sur / pl.beta_goal, ROBOT_RADIUS, pl.route_hysteresis,
+                                    pl.route_inflation_m, pl.route_inflation_scaling)
                        if pl.route == "grid" else None)
         #: control steps between route replans (planner.route_hz), counted, not timed: a replay's timestamps differ
         #: from the simulator's in the last bit, and a replan one step later is another route
@@ -108,6 +115,7 @@ class Navigator:
         self.command = Command.stop()
         self._last_t: float | None = None
         self.rotate_state: RotateState | None = None  # None: no route layer
+        self._rotate_side: float | None = None  # +1 / −1: the way the rotate rule is turning (None: not turning)
 
     @property
     def gait(self) -> Gait:
@@ -212,9 +220,16 @@ class Navigator:
         if route is not None:
             self.rotate_state = RotateState(math.degrees(off), math.degrees(limit), rotating)
         if rotating:
-            # the route's point where no forward arc gains on it: turn on the spot
-            plan = self.planner.rotate(goal_r, self.command.v, self.command.omega, period)
+            # the route's point where no forward arc gains on it: turn on the spot, the same way until the rule lets go
+            # (a point near 180° changes sides as the robot turns; docs/method.md "Five planner fixes", 5)
+            bearing = math.atan2(goal_r[1], goal_r[0])  # left +
+            # the turn still to go the way begun; past half a turn by ROTATE_SWITCH the other way is the shorter by
+            # that much (the route changed, not a point at 180° that wobbles), and the turn changes sides
+            if self._rotate_side is None or (self._rotate_side * bearing) % (2 * math.pi) > math.pi + ROTATE_SWITCH:
+                self._rotate_side = 1.0 if bearing >= 0.0 else -1.0
+            plan = self.planner.rotate(goal_r, self.command.v, self.command.omega, period, self._rotate_side)
         else:
+            self._rotate_side = None
             plan = self.planner.plan(goal_r, self.command.v, self.command.omega, self.gait, period, obstacles, surface)
         self.command = Command(plan.v, plan.omega, self.gait)
         xi = self.maps.xi if (self.vision and self.maps is not None) else math.nan
@@ -297,4 +312,10 @@ class Navigator:
         route = self.router.route
         if route is None or not math.isfinite(route.cost) or len(route.xy) < 2:
             return goal, route  # no way through the grid: the DWA alone, as without a route
-        return route.lookahead(x, y, pl.route_lookahead_m), route
+        world = None
+        if len(obstacles):
+            c, s = math.cos(obs.pose[2]), math.sin(obs.pose[2])
+            world = np.stack([x + c * obstacles[:, 0] - s * obstacles[:, 1],
+                              y + s * obstacles[:, 0] + c * obstacles[:, 1]], axis=1)
+        # in line of sight: the straight line to a point past a bend round an obstacle cuts its corner
+        return route.visible_lookahead(x, y, pl.route_lookahead_m, world, self.router.reach), route

@@ -10,7 +10,11 @@ J = β1·goal + β2·obs + β3·sur.
   over the gait's path length v_max(g)·ΔT(g) (= ``horizon_m``), which holds every rollout of the
   window — not on the ΔT rollout: scored over ΔT, slowing down shortened the rollout and looked like
   a way around costly ground or a near obstacle (a slower robot crosses the same cells), and a
-  stopped robot stayed stopped. A path closer than the robot radius to an obstacle point collides.
+  stopped robot stayed stopped.
+- Collisions (eq. 9, Fox et al. 1997's admissible actions): a sample whose *ΔT rollout* passes within the robot radius
+  of an obstacle point is dropped; a standing or slow sample does not travel its path in ΔT. obs prices the path:
+  (OBS_HORIZON − clearance)⁺, plus L − s_hit where it comes within the radius at arc length s_hit, so a path that
+  hits later scores less (docs/method.md "Five planner fixes").
 - sur reads the robot-centred ground grid (``GroundView``): the vision part ξ·clip(C_g + C_h)
   back-projected with memory, plus C_p at each point's ground distance from the robot.
 """
@@ -51,7 +55,7 @@ class Evaluation:
     omega: np.ndarray  # (K,) their yaw rates (rad/s)
     goal_m: np.ndarray  # (K,) distance of the rollout's end to the goal (m)
     heading_rad: np.ndarray  # (K,) |heading error| at the rollout's end (rad)
-    obs_m: np.ndarray  # (K,) intrusion into the obstacle horizon (m)
+    obs_m: np.ndarray  # (K,) obs: intrusion into the obstacle horizon, or past a hit its path left (m)
     sur: np.ndarray  # (K,) mean cost along the path (cost units)
     total: np.ndarray  # (K,) J (collisions included: the mask says which)
     collide: np.ndarray  # (K,) bool
@@ -101,6 +105,29 @@ def rollouts(v: np.ndarray, w: np.ndarray, horizon: float, dt: float) -> tuple[n
     """Unicycle rollouts from the robot's pose (x forward, y left), exact arcs: (K, T) x and y."""
     t = np.arange(1, int(round(horizon / dt)) + 1) * dt
     return _arcs(np.asarray(v, dtype=float), np.asarray(w, dtype=float), t)
+
+
+def _point_clearance(x: np.ndarray, y: np.ndarray, obs: np.ndarray) -> np.ndarray:
+    """(K, T) distance of every point of ``x``, ``y`` to its nearest obstacle point of ``obs`` (M, 2), as one matrix
+    product, |p − o|² = |p|² − 2 p·o + |o|², laid out (M × K·T) and reduced over the obstacles."""
+    xf, yf = x.ravel(), y.ravel()
+    d2 = (obs @ np.stack([xf, yf])) * -2.0
+    d2 += (obs[:, 0] * obs[:, 0] + obs[:, 1] * obs[:, 1])[:, None]
+    near = d2.min(axis=0) + (xf * xf + yf * yf)
+    return np.sqrt(np.maximum(near, 0.0)).reshape(x.shape)
+
+
+def obstacle_term(clear: np.ndarray, length: float) -> np.ndarray:
+    """obs (m) of paths from their (K, T) point clearances at equal arc length up to ``length``: the intrusion into
+    the obstacle horizon, (OBS_HORIZON − c_min)⁺, for a path that keeps the robot radius; for one that comes within
+    it at arc length s_hit, (OBS_HORIZON − c_min) + (length − s_hit): how deep it goes and how soon (Fox et al. 1997's
+    distance along the curvature). Continuous at a graze, and next to an obstacle, where every path goes in, the
+    term still says which way is out: the one that goes in later and less deep."""
+    c_min = clear.min(axis=1)
+    base = np.clip(OBS_HORIZON - c_min, 0.0, None)
+    inside = clear < ROBOT_RADIUS
+    s_hit = (np.argmax(inside, axis=1) + 1) * (length / clear.shape[1])
+    return np.where(inside.any(axis=1), base + (length - s_hit), base)
 
 
 def forward_gain_bearing(distance: float, heading_weight: float) -> float:
@@ -256,30 +283,29 @@ class DwaPlanner:
         else:
             obs = obstacles
         if len(obs):
-            # squared distances of every path point to every obstacle point as one matrix product,
-            # |p − o|² = |p|² − 2 p·o + |o|², laid out (M × K·T) and reduced over the obstacles
-            xf, yf = px.ravel(), py.ravel()
-            d2 = (obs @ np.stack([xf, yf])) * -2.0
-            d2 += (obs[:, 0] * obs[:, 0] + obs[:, 1] * obs[:, 1])[:, None]
-            near = d2.min(axis=0) + (xf * xf + yf * yf)
-            clearance = np.sqrt(np.maximum(near.reshape(px.shape).min(axis=1), 0.0))
+            obs_term = obstacle_term(_point_clearance(px, py, obs), length)
+            # a sample collides where its ΔT rollout (not the path it is priced on) passes within the robot radius
+            collide = _point_clearance(x, y, obs).min(axis=1) < ROBOT_RADIUS
         else:
-            clearance = np.full(len(V), np.inf)
-        collide = clearance < ROBOT_RADIUS
-        obs_term = np.clip(OBS_HORIZON - clearance, 0.0, None)  # m of intrusion into the obstacle horizon
+            obs_term = np.zeros(len(V))
+            collide = np.zeros(len(V), dtype=bool)
         sur = np.zeros(len(V)) if surface is None else self.surface_cost(px, py, surface)
         total = c.beta_goal * goal_term + c.beta_obs * obs_term + c.beta_sur * sur
         self.last = Evaluation(V, W, dist, heading, obs_term, sur, total, collide,
                                (c.beta_goal, c.beta_obs, c.beta_sur, c.heading_weight))
         return total, collide
 
-    def rotate(self, goal: tuple[float, float], v_now: float, w_now: float, period: float) -> Plan:
+    def rotate(self, goal: tuple[float, float], v_now: float, w_now: float, period: float,
+               side: float | None = None) -> Plan:
         """Turn on the spot towards ``goal`` (robot frame): the speed brought down and the yaw rate taken towards
         ±ω_max, each at its acceleration limit (the route layer's turn when its point lies behind the robot's
-        side-to-side axis, docs/method.md "Routes")."""
+        side-to-side axis, docs/method.md "Routes"); ``side`` (+1 left, −1 right) keeps a turn already begun going
+        the same way, else the goal's side picks it."""
         c = self.cfg
         v = max(0.0, v_now - c.accel_v * period)
-        target = math.copysign(c.omega_max, goal[1]) if goal[1] != 0.0 else c.omega_max
+        if side is None:
+            side = 1.0 if goal[1] >= 0.0 else -1.0
+        target = math.copysign(c.omega_max, side)
         dw = c.accel_omega * period
         w = min(max(target, w_now - dw), w_now + dw)
         return Plan(v, float(np.clip(w, -c.omega_max, c.omega_max)), math.nan, 1, 1)

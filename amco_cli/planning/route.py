@@ -73,19 +73,59 @@ class Route:
         a, b = pts[k + i], pts[k + i + 1]
         return float(a[0] + f * (b[0] - a[0])), float(a[1] + f * (b[1] - a[1]))
 
+    def visible_lookahead(self, x: float, y: float, distance: float, obstacles: np.ndarray | None,
+                          reach: float, step: float = 0.05) -> tuple[float, float]:
+        """The look-ahead point in line of sight (docs/method.md "Five planner fixes", 4): the farthest point within
+        ``distance`` along the route from its point nearest (x, y) such that the route up to it, and the straight
+        line from the robot to it, keep ``reach`` (or the robot's own clearance, if it stands nearer) from every
+        obstacle point of ``obstacles`` (M, 2, odometry frame); the route's point ``step`` ahead if none does. The
+        route bends round an obstacle; the straight line to a point past the bend cuts the corner."""
+        if obstacles is None or not len(obstacles) or len(self.xy) < 2:
+            return self.lookahead(x, y, distance)
+        s = np.arange(1, int(math.ceil(distance / step - 1e-9)) + 1) * step
+        s[-1] = min(s[-1], distance)
+        pts = self.xy[int(np.argmin(np.hypot(self.xy[:, 0] - x, self.xy[:, 1] - y))):]
+        along = np.concatenate([[0.0], np.cumsum(np.hypot(np.diff(pts[:, 0]), np.diff(pts[:, 1])))])
+        cand = np.stack([np.interp(s, along, pts[:, 0]), np.interp(s, along, pts[:, 1])], axis=1)  # along the route
+        tree = cKDTree(obstacles)
+        own = float(tree.query([x, y])[0])
+        need = min(reach, own - 1e-6)
+        on_route = tree.query(cand)[0] >= need
+        ok_route = np.cumsum(~on_route) == 0  # the route itself clear up to each point
+        f = np.linspace(0.0, 1.0, 21)[1:]  # samples of the straight line from the robot, every 5 % of it
+        lx = x + f[None, :] * (cand[:, 0:1] - x)
+        ly = y + f[None, :] * (cand[:, 1:2] - y)
+        line = tree.query(np.stack([lx.ravel(), ly.ravel()], axis=1))[0].reshape(lx.shape).min(axis=1) >= need
+        ok = ok_route & line
+        k = int(np.flatnonzero(ok)[-1]) if ok.any() else 0
+        return float(cand[k, 0]), float(cand[k, 1])
+
+
+#: Nav2's cost of a cell inside the robot's inscribed radius (costmap_2d's INSCRIBED_INFLATED_OBSTACLE − 1 = 252), the
+#: inflation's cost at the blocked reach.
+INSCRIBED_COST = 252.0
+
 
 class RoutePlanner:
     """Minimum-cost routes over a :class:`GroundGrid`, with hysteresis between replans."""
 
     def __init__(self, cell_m: float = 0.2, per_cost: float = 0.05 / 2.4, robot_radius: float = 0.35,
-                 hysteresis: float = 0.05) -> None:
+                 hysteresis: float = 0.05, inflation_m: float = 0.0, inflation_scaling: float = 10.0) -> None:
         self.cell = float(cell_m)
+        self.inflation_m = float(inflation_m)  # m from an obstacle point: the inflation's reach (0: none)
+        self.inflation_scaling = float(inflation_scaling)  # 1/m: its decay past the blocked reach
         self.per_cost = float(per_cost)  # metres of route per cost unit per metre: β3 / β1
         self.radius = float(robot_radius)
         self.hysteresis = float(hysteresis)
         self.route: Route | None = None
         self._edges: dict[int, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
         self._indptr: dict[int, np.ndarray] = {}
+
+    @property
+    def reach(self) -> float:
+        """The distance from an obstacle point within which a route cell's centre is blocked (m): the robot radius
+        and half a cell; also what the look-ahead's line of sight keeps (Route.visible_lookahead)."""
+        return self.radius + 0.5 * self.cell
 
     # ---- the cell graph ------------------------------------------------------------------------------
     def _edge_list(self, m: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -131,9 +171,17 @@ class RoutePlanner:
             cy = corner[1] + (np.arange(m) + 0.5) * size
             reach = self.radius + 0.5 * size  # a cell whose centre is within half a cell of the radius
             gx, gy = np.meshgrid(cx, cy, indexing="ij")
+            far = max(reach, self.inflation_m)
             d, _ = cKDTree(obstacles_world).query(np.stack([gx.ravel(), gy.ravel()], axis=1),
-                                                  distance_upper_bound=reach * (1 + 1e-12))
-            per_m[(d <= reach).reshape(m, m)] = np.inf  # (a cell with no point within reach: d = inf)
+                                                  distance_upper_bound=far * (1 + 1e-12))
+            d = d.reshape(m, m)  # (a cell with no point within reach: d = inf)
+            # Nav2's inflation layer: past the blocked reach a cell costs 252·exp(−k·(d − reach)) cost units out to
+            # the inflation radius, combined with the ground's cost by the larger (Nav2's rule for layers), so a
+            # route keeps off an obstacle where there is room and the DWA can follow it (docs/method.md "Routes")
+            ring = (d > reach) & (d <= far)
+            inflated = np.where(ring, INSCRIBED_COST * np.exp(-self.inflation_scaling * (d - reach)), 0.0)
+            per_m = np.maximum(per_m, 1.0 + self.per_cost * inflated)
+            per_m[d <= reach] = np.inf
         return per_m, 1.0 + self.per_cost * max(prior, 0.0), m, size, corner
 
     # ---- planning ----------------------------------------------------------------------------------------
