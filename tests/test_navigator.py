@@ -246,7 +246,7 @@ def test_a_turn_on_the_spot_keeps_its_side_while_the_point_wobbles_about_180_deg
     """docs/method.md "Five planner fixes", 5 (the freeze hunt's GA-Nav on random-0-070 and -085): the rotate rule
     picked its side from the sign of the point's lateral offset every step; a point near 180° changed sides as the
     robot turned and the route was replanned, and ω went +0.2 ↔ −0.2 until `frozen`. A turn begun keeps its side
-    unless the other way is shorter by more than 30° (a new route, not a wobble)."""
+    until the rule lets go."""
     cfg = load_config([ROOT / "configs" / "methods" / "inbuilt.yaml"], ["planner.route=grid"])
     nav = Navigator.from_config(cfg, 0.02)
     z = np.zeros(12)
@@ -256,13 +256,14 @@ def test_a_turn_on_the_spot_keeps_its_side_while_the_point_wobbles_about_180_deg
 
     d = act(1.0, 3.10)  # the goal 178° to the right
     assert d.command.omega < 0.0
-    for k in range(20):  # it wobbles to 178° on the left and back: the turn goes on to the right
-        d = act(1.02 + 0.02 * k, -3.10 if k % 2 == 0 else 3.12)
+    for k in range(20):  # it wobbles to 178° on the left and back, and on to 150° on the left: still to the right
+        d = act(1.02 + 0.02 * k, -3.10 if k % 2 == 0 else (3.12 if k < 10 else -math.radians(150.0)))
         assert d.command.omega < 0.0, k
     assert nav.rotate_state.active
-    for k in range(20):  # a new route: the point 100° to the left (260° the way begun): the turn changes sides
-        d = act(2.0 + 0.02 * k, -math.radians(100.0))
-    assert d.command.omega > 0.0
+    before = act(2.0, 0.0).command.omega  # facing the point: the rule lets go
+    assert not nav.rotate_state.active
+    d = act(2.02, -math.radians(150.0))  # a new turn: its side from the point's, to the left (at accel_omega)
+    assert d.command.omega == pytest.approx(before + cfg.planner.accel_omega * 0.02)
 
 
 def _scan(pose, centre, radius, beams=72, range_max=6.0):

@@ -265,7 +265,7 @@ def test_a_robot_standing_before_a_bush_on_its_line_gets_going_round_it(planner)
     a standing robot, the route's point 1.8 m off at 25° right. Every sample commits to a 1.5 m path, and the window
     of a standing robot holds only gentle curvatures, so every path ran into the bush: with collisions on the path,
     feasible 0 and (0, 0) — 60 s at the start for all three methods. Collisions are now on the ΔT rollout, and a
-    path that hits scores less the later and the less deep it hits."""
+    path that hits scores less the later it hits."""
     ang = np.linspace(-1.2, 1.2, 13)
     bush = np.stack([1.65 - 0.3 * np.cos(ang), -0.13 + 0.3 * np.sin(ang)], axis=1)  # its near side, 0.3 m radius
     v, w, pose = 0.0, 0.0, np.zeros(3)
@@ -288,18 +288,19 @@ def test_a_robot_standing_before_a_bush_on_its_line_gets_going_round_it(planner)
 
 
 def test_obstacle_term_by_hand():
-    """obs: (2 m − c_min)⁺ for a path that keeps the robot radius, plus L − s_hit for one that comes within it at arc
-    length s_hit (4 points on L = 2 m: s = 0.5, 1.0, 1.5, 2.0): how deep, and how soon."""
+    """obs: (2 m − clearance)⁺ for a path that keeps the robot radius; (2 − 0.35) + (L − s_hit) for one that comes
+    within it at arc length s_hit (4 points on L = 2 m: s = 0.5, 1.0, 1.5, 2.0)."""
     clear = np.array([
         [3.0, 2.5, 2.2, 2.1],  # never within the horizon: 0
         [1.5, 1.2, 0.9, 1.1],  # clears: 2 − 0.9
-        [1.0, 0.6, 0.3, 0.1],  # within the radius from s = 1.5: (2 − 0.1) + 0.5
-        [0.2, 0.1, 0.1, 0.2],  # from s = 0.5: (2 − 0.1) + 1.5
+        [1.0, 0.6, 0.3, 0.1],  # within the radius from s = 1.5: 1.65 + 0.5
+        [0.2, 0.1, 0.1, 0.2],  # from s = 0.5: 1.65 + 1.5
     ])
     got = obstacle_term(clear, 2.0)
-    np.testing.assert_allclose(got, [0.0, 1.1, OBS_HORIZON - 0.1 + 0.5, OBS_HORIZON - 0.1 + 1.5])
+    np.testing.assert_allclose(got, [0.0, 1.1, OBS_HORIZON - ROBOT_RADIUS + 0.5, OBS_HORIZON - ROBOT_RADIUS + 1.5])
     graze = obstacle_term(np.array([[1.0, ROBOT_RADIUS + 1e-9], [1.0, ROBOT_RADIUS - 1e-9]]), 1.0)
     assert graze[0] == pytest.approx(graze[1])  # continuous where a path grazes at its end
-    # two paths that touch an obstacle point (c_min = 0: the old term was 2 m for both): the later hit scores less
+    # two paths that touch an obstacle point (clearance 0: the old term was 2 m for both): the later hit scores less
     early, late = obstacle_term(np.array([[0.0, 0.0, 0.5, 0.5], [1.0, 0.8, 0.5, 0.0]]), 2.0)
-    assert late == pytest.approx(OBS_HORIZON) and early == pytest.approx(OBS_HORIZON + 1.5)
+    assert late == pytest.approx(OBS_HORIZON - ROBOT_RADIUS)
+    assert early == pytest.approx(OBS_HORIZON - ROBOT_RADIUS + 1.5)

@@ -47,12 +47,6 @@ class Decision:
     feasible: int | None = None
 
 
-#: A turn on the spot changes sides only where the other way is shorter by more than this (rad): a route replanned
-#: while the robot turns moves a point near 180° across it by a few degrees; a new route moves it by more
-#: (docs/method.md "Five planner fixes", 5; ours, not swept).
-ROTATE_SWITCH = math.radians(30.0)
-
-
 @dataclass(frozen=True)
 class RotateState:
     """The route layer's rotate rule at the last step: the bearing of the route's point from the heading, the
@@ -222,11 +216,8 @@ class Navigator:
         if rotating:
             # the route's point where no forward arc gains on it: turn on the spot, the same way until the rule lets go
             # (a point near 180° changes sides as the robot turns; docs/method.md "Five planner fixes", 5)
-            bearing = math.atan2(goal_r[1], goal_r[0])  # left +
-            # the turn still to go the way begun; past half a turn by ROTATE_SWITCH the other way is the shorter by
-            # that much (the route changed, not a point at 180° that wobbles), and the turn changes sides
-            if self._rotate_side is None or (self._rotate_side * bearing) % (2 * math.pi) > math.pi + ROTATE_SWITCH:
-                self._rotate_side = 1.0 if bearing >= 0.0 else -1.0
+            if self._rotate_side is None:
+                self._rotate_side = 1.0 if goal_r[1] >= 0.0 else -1.0
             plan = self.planner.rotate(goal_r, self.command.v, self.command.omega, period, self._rotate_side)
         else:
             self._rotate_side = None

@@ -13,8 +13,8 @@ J = β1·goal + β2·obs + β3·sur.
   stopped robot stayed stopped.
 - Collisions (eq. 9, Fox et al. 1997's admissible actions): a sample whose *ΔT rollout* passes within the robot radius
   of an obstacle point is dropped; a standing or slow sample does not travel its path in ΔT. obs prices the path:
-  (OBS_HORIZON − clearance)⁺, plus L − s_hit where it comes within the radius at arc length s_hit, so a path that
-  hits later scores less (docs/method.md "Five planner fixes").
+  (OBS_HORIZON − clearance)⁺ where it clears the radius, (OBS_HORIZON − radius) + (L − s_hit) where it comes within
+  it at arc length s_hit, so a path that hits later scores less (docs/method.md "Five planner fixes").
 - sur reads the robot-centred ground grid (``GroundView``): the vision part ξ·clip(C_g + C_h)
   back-projected with memory, plus C_p at each point's ground distance from the robot.
 """
@@ -119,15 +119,14 @@ def _point_clearance(x: np.ndarray, y: np.ndarray, obs: np.ndarray) -> np.ndarra
 
 def obstacle_term(clear: np.ndarray, length: float) -> np.ndarray:
     """obs (m) of paths from their (K, T) point clearances at equal arc length up to ``length``: the intrusion into
-    the obstacle horizon, (OBS_HORIZON − c_min)⁺, for a path that keeps the robot radius; for one that comes within
-    it at arc length s_hit, (OBS_HORIZON − c_min) + (length − s_hit): how deep it goes and how soon (Fox et al. 1997's
-    distance along the curvature). Continuous at a graze, and next to an obstacle, where every path goes in, the
-    term still says which way is out: the one that goes in later and less deep."""
-    c_min = clear.min(axis=1)
-    base = np.clip(OBS_HORIZON - c_min, 0.0, None)
+    the obstacle horizon, (OBS_HORIZON − min clearance)⁺, for a path that keeps the robot radius; for one that comes
+    within it at arc length s_hit, (OBS_HORIZON − ROBOT_RADIUS) + (length − s_hit): continuous at a graze, and less
+    the later it hits (Fox et al. 1997's distance along the curvature; the robot replans long before a late hit), so
+    where every path goes in the term still says which way is out."""
+    base = np.clip(OBS_HORIZON - clear.min(axis=1), 0.0, None)
     inside = clear < ROBOT_RADIUS
     s_hit = (np.argmax(inside, axis=1) + 1) * (length / clear.shape[1])
-    return np.where(inside.any(axis=1), base + (length - s_hit), base)
+    return np.where(inside.any(axis=1), (OBS_HORIZON - ROBOT_RADIUS) + (length - s_hit), base)
 
 
 def forward_gain_bearing(distance: float, heading_weight: float) -> float:
