@@ -49,7 +49,10 @@ def loop_plan(planner: DwaPlanner, goal, v_now, w_now, gait, period, obstacles, 
             else:
                 xs.append(v / w * math.sin(w * t))
                 ys.append(v / w * (1 - math.cos(w * t)))
-        clearance = math.inf
+        clearance, s_hit = math.inf, None
+        if any(math.hypot(x - ox, y - oy) < ROBOT_RADIUS  # eq. 9: the ΔT rollout drops a sample that hits
+               for x, y in zip(xs, ys, strict=True) for ox, oy in obstacles):
+            continue
         total, count, fade = 0.0, 0, 0.0
         for k in range(1, steps + 1):  # the path: equal arc length up to the gait's path length
             arc = k * planner.path_length(gait) / steps
@@ -66,14 +69,16 @@ def loop_plan(planner: DwaPlanner, goal, v_now, w_now, gait, period, obstacles, 
                 count += 1
             fade += 1.0 - min(math.hypot(x, y) / surface.c_p_range_m, 1.0)
             for ox, oy in obstacles:
-                clearance = min(clearance, math.hypot(x - ox, y - oy))
-        if clearance < ROBOT_RADIUS:
-            continue
+                d = math.hypot(x - ox, y - oy)
+                clearance = min(clearance, d)
+                if d < ROBOT_RADIUS and s_hit is None:
+                    s_hit = arc  # the path's first point within the robot radius
         sur = (total / count if count else 0.0) + surface.c_p_near * fade / steps  # the test scene is all known
         ex, ey = goal[0] - xs[-1], goal[1] - ys[-1]
         err = abs((math.atan2(ey, ex) - w * horizon + math.pi) % (2 * math.pi) - math.pi)
         goal_term = math.hypot(ex, ey) + c.heading_weight * err
-        obs_term = max(0.0, OBS_HORIZON - clearance)
+        obs_term = (max(0.0, OBS_HORIZON - clearance) if s_hit is None
+                    else (OBS_HORIZON - ROBOT_RADIUS) + (planner.path_length(gait) - s_hit))
         J = c.beta_goal * goal_term + c.beta_obs * obs_term + c.beta_sur * sur
         if J < best_j:
             best, best_j = (float(v), float(w)), J
