@@ -27,7 +27,7 @@ from amco_cli.perception.terrain_memory import TerrainMemory
 from amco_cli.planning.frame_pipeline import FramePipeline
 from amco_cli.planning.gaits import GaitChooser, GaitPolicy, first_gait, make_gait_policy
 from amco_cli.planning.planner import ROBOT_RADIUS, DwaPlanner, GroundView, forward_gain_bearing, obstacle_points
-from amco_cli.planning.route import Route, RoutePlanner
+from amco_cli.planning.route import Route, RoutePlanner, to_world
 
 
 @dataclass
@@ -303,10 +303,6 @@ class Navigator:
         route = self.router.route
         if route is None or not math.isfinite(route.cost) or len(route.xy) < 2:
             return goal, route  # no way through the grid: the DWA alone, as without a route
-        world = None
-        if len(obstacles):
-            c, s = math.cos(obs.pose[2]), math.sin(obs.pose[2])
-            world = np.stack([x + c * obstacles[:, 0] - s * obstacles[:, 1],
-                              y + s * obstacles[:, 0] + c * obstacles[:, 1]], axis=1)
         # in line of sight: the straight line to a point past a bend round an obstacle cuts its corner
-        return route.visible_lookahead(x, y, pl.route_lookahead_m, world, self.router.reach), route
+        return route.visible_lookahead(x, y, pl.route_lookahead_m, to_world(obstacles, obs.pose),
+                                       self.router.reach), route

@@ -101,6 +101,16 @@ class Route:
         return float(cand[k, 0]), float(cand[k, 1])
 
 
+def to_world(points_robot: np.ndarray | None, pose: tuple[float, float, float]) -> np.ndarray | None:
+    """(M, 2) points in the robot frame (x forward, y left) → the odometry frame at ``pose``; None if there are none."""
+    if points_robot is None or not len(points_robot):
+        return None
+    x, y, yaw = pose
+    c, s = math.cos(yaw), math.sin(yaw)
+    ox, oy = points_robot[:, 0], points_robot[:, 1]
+    return np.stack([x + c * ox - s * oy, y + s * ox + c * oy], axis=1)
+
+
 #: Nav2's cost of a cell inside the robot's inscribed radius (costmap_2d's INSCRIBED_INFLATED_OBSTACLE − 1 = 252), the
 #: inflation's cost at the blocked reach.
 INSCRIBED_COST = 252.0
@@ -120,12 +130,18 @@ class RoutePlanner:
         self.route: Route | None = None
         self._edges: dict[int, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
         self._indptr: dict[int, np.ndarray] = {}
+        self._size = self.cell  # the route grid's cell size (m) at the last plan: cell_m rounded to the ground grid's
+
+    def reach_at(self, size: float) -> float:
+        """The distance from an obstacle point within which a route cell (side ``size``) is blocked, centre to point
+        (m): the robot radius and half a cell."""
+        return self.radius + 0.5 * size
 
     @property
     def reach(self) -> float:
-        """The distance from an obstacle point within which a route cell's centre is blocked (m): the robot radius
-        and half a cell; also what the look-ahead's line of sight keeps (Route.visible_lookahead)."""
-        return self.radius + 0.5 * self.cell
+        """The blocked reach on the route grid's cells (the last plan's cell size, else ``cell_m``): also what the
+        look-ahead's line of sight keeps (Route.visible_lookahead)."""
+        return self.reach_at(self._size)
 
     # ---- the cell graph ------------------------------------------------------------------------------
     def _edge_list(self, m: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -151,6 +167,7 @@ class RoutePlanner:
         grid's cells priced by the caller (NaN unknown), else the grid's own values."""
         k = max(1, int(round(self.cell / grid.cell)))
         m, size = grid.n // k, grid.cell * k
+        self._size = size
         vals = (grid.values if values is None else values)[: m * k, : m * k].reshape(m, k, m, k)
         known = np.isfinite(vals)
         count = known.sum(axis=(1, 3))
@@ -169,7 +186,7 @@ class RoutePlanner:
         if obstacles_world is not None and len(obstacles_world):
             cx = corner[0] + (np.arange(m) + 0.5) * size
             cy = corner[1] + (np.arange(m) + 0.5) * size
-            reach = self.radius + 0.5 * size  # a cell whose centre is within half a cell of the radius
+            reach = self.reach_at(size)  # a cell whose centre is within half a cell of the radius
             gx, gy = np.meshgrid(cx, cy, indexing="ij")
             far = max(reach, self.inflation_m)
             d, _ = cKDTree(obstacles_world).query(np.stack([gx.ravel(), gy.ravel()], axis=1),
@@ -190,13 +207,9 @@ class RoutePlanner:
         """The route from the robot to the goal on the grid now (the previous route's cells discounted by the
         hysteresis); ``obstacles_robot`` are (M, 2) points in the robot frame; ``values`` the grid's cells priced
         by the caller (aligned with the grid after its recentring on the robot), else its own values."""
-        x, y, yaw = pose
+        x, y, _ = pose
         grid.recentre(x, y)
-        obstacles = None
-        if obstacles_robot is not None and len(obstacles_robot):
-            c, s = math.cos(yaw), math.sin(yaw)
-            ox, oy = obstacles_robot[:, 0], obstacles_robot[:, 1]
-            obstacles = np.stack([x + c * ox - s * oy, y + s * ox + c * oy], axis=1)
+        obstacles = to_world(obstacles_robot, pose)
         per_m, prior_m, m, size, corner = self.costs(grid, obstacles, values)
         start = self._cell_of(x, y, corner, size, m)
         if start is None:  # (the grid is centred on the robot: never)
@@ -327,7 +340,7 @@ class RoutePlanner:
 
     def _footprint(self, size: float) -> np.ndarray:
         """The route cells under the robot standing on the centre one: centres within the radius and half a cell."""
-        reach = self.radius + 0.5 * size
+        reach = self.reach_at(size)
         k = int(reach // size)
         d = np.hypot(*np.meshgrid(np.arange(-k, k + 1), np.arange(-k, k + 1), indexing="ij")) * size
         return d <= reach + 1e-9
