@@ -86,8 +86,9 @@ planner:                     # eq. 7–9
   route_lookahead_m: 2.0     # ours: the DWA aims this far along the route (past the 1.5 m its arcs reach)
   route_hysteresis: 0.05     # ours: a new route replaces the old one only if cheaper by this fraction
   route_hz: 10.0             # ours: replans per second (the camera's rate)
-  route_rotate_deg: 90.0     # ours: the look-ahead point farther off the heading than this: turn on the spot towards
-                             # it (Nav2 RPP's rotate-to-heading; 180 = never; docs/method.md "Routes")
+  route_rotate_deg: 45.0     # Nav2 RPP's rotate_to_heading_min_angle default (0.785 rad): the look-ahead point farther
+                             # off the heading than this: turn on the spot towards it (180 = never; docs/method.md
+                             # "Routes", fix 6; 90 until 2026-12-25)
   route_inflation_m: 1.0     # ours: route cells within this of an obstacle point cost more (Nav2's inflation layer;
                              # 0 = none; docs/method.md "Five planner fixes", 3)
   route_inflation_scaling: 10.0  # Nav2's default cost_scaling_factor: 252·exp(−10·(d − reach)) cost units

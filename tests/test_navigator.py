@@ -11,8 +11,9 @@ import pytest
 from amco_cli import load_backend
 from amco_cli.core.config import load_config
 from amco_cli.core.datatypes import Gait, Observation
+from amco_cli.mapping.ground_grid import GroundGrid
 from amco_cli.planning.navigator import Navigator
-from amco_cli.planning.planner import ROBOT_RADIUS
+from amco_cli.planning.planner import ROBOT_RADIUS, DwaPlanner, GroundView
 from amco_cli.runtime.episode import run_episode
 
 from .conftest import ROOT
@@ -187,7 +188,7 @@ def test_the_route_prices_every_seen_cell_at_the_present_history_and_xi(monkeypa
 
 @pytest.mark.parametrize("route", ["grid", "none"])
 def test_a_route_point_behind_the_robot_turns_it_on_the_spot(route):
-    """planner.route: grid with the look-ahead point more than route_rotate_deg (90°) off the heading: the speed comes
+    """planner.route: grid with the look-ahead point more than route_rotate_deg (45°) off the heading: the speed comes
     down and the yaw rate goes towards the point's side, each at its acceleration limit (the DWA had stood still
     there, scoring a rotation on the arc ahead); none: the DWA decides as before."""
     cfg = load_config([ROOT / "configs" / "methods" / "inbuilt.yaml"], [f"planner.route={route}"])
@@ -222,7 +223,7 @@ def test_forward_gain_bearing_by_hand():
 
 def test_a_route_point_abeam_where_going_forward_gains_nothing_turns_it_on_the_spot():
     """The freeze of issue 42's hunt (random-0-008 / random-0-005, seed 0): the route's look-ahead point 1.9 m away
-    at 81° (under route_rotate_deg, 90°), the DWA's best sample from rest was v = 0 with |ω| < 0.003 and the robot
+    at 81° (under route_rotate_deg, then 90°), the DWA's best sample from rest was v = 0 with |ω| < 0.003 and the robot
     stood for stuck_s. Going forward there raises the goal term (tan 81° > 1.9 / 0.5), so the rule turns it on the
     spot; the DWA alone (the rule's old threshold) stands still."""
     cfg = load_config([ROOT / "configs" / "methods" / "inbuilt.yaml"], ["planner.route=grid"])
@@ -238,8 +239,49 @@ def test_a_route_point_abeam_where_going_forward_gains_nothing_turns_it_on_the_s
     d = nav.act(obs, (5.0, 0.0))
     st = nav.rotate_state
     assert st.active and st.bearing_deg == pytest.approx(81.0, abs=1.0), st
-    assert st.threshold_deg == pytest.approx(math.degrees(math.atan2(2.0, 0.5)), abs=2.0), st
+    assert st.threshold_deg == pytest.approx(cfg.planner.route_rotate_deg), st  # 45° (fix 6), inside 76° here
+    near = Navigator.from_config(cfg, 0.02).planner.rotate_threshold(0.3)  # a point 0.3 m away: forward gains to 31°
+    assert math.degrees(near) == pytest.approx(math.degrees(math.atan2(0.3, 0.5)))
     assert d.command.v == 0.0 and d.command.omega == pytest.approx(cfg.planner.accel_omega * 0.02)  # left, at the limit
+
+
+def _band_walk(rotate_deg: float, seconds: float = 20.0) -> np.ndarray:
+    """A crawl from rest at (1.81, 0.53), facing 73.7° left of +x, 0.19 m before a band of cost 200 (x ≥ 2 m) that
+    spans the way, the ground behind at 2; the route runs straight across it along y = 0.55, its point 2 m on. The DWA
+    and the rotate rule drive a unicycle; returns the final pose."""
+    cfg = load_config([ROOT / "configs" / "methods" / "amco.yaml"], [f"planner.route_rotate_deg={rotate_deg}"])
+    planner = DwaPlanner(cfg.planner)
+    pose = np.array([1.81, 0.53, math.radians(73.7)])
+    grid = GroundGrid(0.1, 12.0, 6.0)
+    grid.recentre(pose[0], pose[1])
+    grid.fill_world(lambda wx, wy: np.where(wx >= 2.0, 200.0, 2.0))
+    v = w = 0.0
+    side = None
+    for _ in range(int(seconds / 0.02)):
+        c, s = math.cos(pose[2]), math.sin(pose[2])
+        dx, dy = 2.0, 0.55 - pose[1]  # the route's point, 2 m along it
+        goal_r = (c * dx + s * dy, -s * dx + c * dy)
+        if abs(math.atan2(goal_r[1], goal_r[0])) > planner.rotate_threshold(math.hypot(*goal_r)):
+            side = side or (1.0 if goal_r[1] >= 0.0 else -1.0)
+            plan = planner.rotate(goal_r, v, w, 0.02, side)
+        else:
+            side = None
+            plan = planner.plan(goal_r, v, w, Gait.CRAWL, 0.02, np.zeros((0, 2)),
+                                GroundView(grid, tuple(pose), 100.0, 4.0))
+        v, w = plan.v, plan.omega
+        pose = pose + 0.02 * np.array([v * math.cos(pose[2]), v * math.sin(pose[2]), w])
+    return pose
+
+
+def test_a_robot_at_the_edge_of_a_band_it_must_cross_turns_to_it_and_crosses():
+    """Fix 6 (docs/method.md "Routes"; the freeze hunt's pass 6, AMCO on random-0-072): sur pulls the turn away from a
+    route point across a costly band, and the DWA turns away until the point lies at the forward-gain bearing (76° at
+    2 m), where going forward gains nothing, and stands there. With the rule at 90° the crawl never leaves the band's
+    edge; at Nav2's 45° it turns to the point and crosses."""
+    old = _band_walk(90.0)
+    assert old[0] < 1.85 and math.degrees(old[2]) == pytest.approx(76.0, abs=1.5)  # stood at the threshold
+    new = _band_walk(45.0)
+    assert new[0] > 3.0 and abs(new[1] - 0.55) < 0.6  # across 1 m of the band, near the route
 
 
 def test_a_turn_on_the_spot_keeps_its_side_while_the_point_wobbles_about_180_degrees():

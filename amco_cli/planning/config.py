@@ -49,7 +49,7 @@ class PlannerConfig:
     route_lookahead_m: float = positive("m", 50.0, default=2.0)
     route_hysteresis: float = ranged(0.0, 1.0, open_hi=True, default=0.05)
     route_hz: float = positive("Hz", 100.0, default=10.0)
-    route_rotate_deg: float = ranged(0.0, 180.0, "deg", open_lo=True, default=90.0)
+    route_rotate_deg: float = ranged(0.0, 180.0, "deg", open_lo=True, default=45.0)
     route_inflation_m: float = ranged(0.0, 10.0, "m", default=1.0)
     route_inflation_scaling: float = positive("1/m", 100.0, default=10.0)
 

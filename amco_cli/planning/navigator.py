@@ -26,7 +26,7 @@ from amco_cli.perception.segmentation import Segmenter, make_segmenter
 from amco_cli.perception.terrain_memory import TerrainMemory
 from amco_cli.planning.frame_pipeline import FramePipeline
 from amco_cli.planning.gaits import GaitChooser, GaitPolicy, first_gait, make_gait_policy
-from amco_cli.planning.planner import ROBOT_RADIUS, DwaPlanner, GroundView, forward_gain_bearing, obstacle_points
+from amco_cli.planning.planner import ROBOT_RADIUS, DwaPlanner, GroundView, obstacle_points
 from amco_cli.planning.route import Route, RoutePlanner, to_world
 
 
@@ -206,10 +206,9 @@ class Navigator:
         if self.cfg.method.surface:
             surface = GroundView(self.ground, obs.pose, self.mapper.proprio_near(s), self.mapper.scales.range_m)
         off = abs(math.atan2(goal_r[1], goal_r[0]))  # the point's bearing from the heading
-        pl = self.cfg.planner
-        # the rule's threshold: route_rotate_deg, or sooner where going forward no longer lowers the DWA's own goal
-        # term (forward_gain_bearing: the freezes of issue 42 stood at 81° and 88° from a point 1.9 m away)
-        limit = min(math.radians(pl.route_rotate_deg), forward_gain_bearing(math.hypot(*goal_r), pl.heading_weight))
+        # the rule's threshold: route_rotate_deg (45°), or sooner where going forward no longer lowers the DWA's own
+        # goal term (the freezes of issue 42 stood at 81° and 88° from a point 1.9 m away, and at 73° by a band)
+        limit = self.planner.rotate_threshold(math.hypot(*goal_r))
         rotating = route is not None and off > limit
         if route is not None:
             self.rotate_state = RotateState(math.degrees(off), math.degrees(limit), rotating)

@@ -294,6 +294,12 @@ class DwaPlanner:
                                (c.beta_goal, c.beta_obs, c.beta_sur, c.heading_weight))
         return total, collide
 
+    def rotate_threshold(self, distance: float) -> float:
+        """The bearing (rad) of the route's point beyond which the rotate rule turns the robot on the spot:
+        ``route_rotate_deg`` (Nav2's 45°), or sooner where going forward no longer lowers the goal term (a point
+        nearer than 0.5 m; docs/method.md "Routes", fix 6: at the forward-gain bearing itself the DWA stands)."""
+        return min(math.radians(self.cfg.route_rotate_deg), forward_gain_bearing(distance, self.cfg.heading_weight))
+
     def rotate(self, goal: tuple[float, float], v_now: float, w_now: float, period: float,
                side: float | None = None) -> Plan:
         """Turn on the spot towards ``goal`` (robot frame): the speed brought down and the yaw rate taken towards
