@@ -12,7 +12,7 @@ from amco_cli import load_backend
 from amco_cli.core.config import load_config
 from amco_cli.core.datatypes import Gait, Observation
 from amco_cli.mapping.ground_grid import GroundGrid
-from amco_cli.planning.navigator import Navigator
+from amco_cli.planning.navigator import Navigator, RotateRule
 from amco_cli.planning.planner import ROBOT_RADIUS, DwaPlanner, GroundView
 from amco_cli.runtime.episode import run_episode
 
@@ -251,21 +251,19 @@ def _band_walk(rotate_deg: float, seconds: float = 20.0) -> np.ndarray:
     and the rotate rule drive a unicycle; returns the final pose."""
     cfg = load_config([ROOT / "configs" / "methods" / "amco.yaml"], [f"planner.route_rotate_deg={rotate_deg}"])
     planner = DwaPlanner(cfg.planner)
+    rule = RotateRule(planner)
     pose = np.array([1.81, 0.53, math.radians(73.7)])
     grid = GroundGrid(0.1, 12.0, 6.0)
     grid.recentre(pose[0], pose[1])
     grid.fill_world(lambda wx, wy: np.where(wx >= 2.0, 200.0, 2.0))
     v = w = 0.0
-    side = None
     for _ in range(int(seconds / 0.02)):
         c, s = math.cos(pose[2]), math.sin(pose[2])
         dx, dy = 2.0, 0.55 - pose[1]  # the route's point, 2 m along it
         goal_r = (c * dx + s * dy, -s * dx + c * dy)
-        if abs(math.atan2(goal_r[1], goal_r[0])) > planner.rotate_threshold(math.hypot(*goal_r)):
-            side = side or (1.0 if goal_r[1] >= 0.0 else -1.0)
-            plan = planner.rotate(goal_r, v, w, 0.02, side)
+        if rule.check(goal_r).active:
+            plan = planner.rotate(goal_r, v, w, 0.02, rule.side)
         else:
-            side = None
             plan = planner.plan(goal_r, v, w, Gait.CRAWL, 0.02, np.zeros((0, 2)),
                                 GroundView(grid, tuple(pose), 100.0, 4.0))
         v, w = plan.v, plan.omega

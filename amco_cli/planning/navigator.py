@@ -58,6 +58,27 @@ class RotateState:
     active: bool
 
 
+class RotateRule:
+    """The route layer's turn on the spot (docs/method.md "Routes"): the robot turns towards the route's point when
+    it lies beyond :meth:`DwaPlanner.rotate_threshold` off the heading, and a turn begun keeps its side until the
+    rule lets go (a point near 180° changes sides as the robot turns; "Five planner fixes", 5)."""
+
+    def __init__(self, planner: DwaPlanner) -> None:
+        self.planner = planner
+        self.side: float | None = None  # +1 / −1: the way the rule is turning (None: not turning)
+
+    def check(self, goal_r: tuple[float, float]) -> RotateState:
+        """The rule's state for the point ``goal_r`` (robot frame), the side taken when a turn begins."""
+        off = abs(math.atan2(goal_r[1], goal_r[0]))  # the point's bearing from the heading
+        limit = self.planner.rotate_threshold(math.hypot(*goal_r))
+        rotating = off > limit
+        if not rotating:
+            self.side = None
+        elif self.side is None:
+            self.side = 1.0 if goal_r[1] >= 0.0 else -1.0
+        return RotateState(math.degrees(off), math.degrees(limit), rotating)
+
+
 def uses_vision(cfg: Config) -> bool:
     """Whether the method looks at images at all (cost map in the planner, or gait from the map)."""
     return cfg.method.surface or cfg.method.gait == "map"
@@ -109,7 +130,7 @@ class Navigator:
         self.command = Command.stop()
         self._last_t: float | None = None
         self.rotate_state: RotateState | None = None  # None: no route layer
-        self._rotate_side: float | None = None  # +1 / −1: the way the rotate rule is turning (None: not turning)
+        self.rotate_rule = RotateRule(self.planner)
 
     @property
     def gait(self) -> Gait:
@@ -205,21 +226,17 @@ class Navigator:
         surface = None
         if self.cfg.method.surface:
             surface = GroundView(self.ground, obs.pose, self.mapper.proprio_near(s), self.mapper.scales.range_m)
-        off = abs(math.atan2(goal_r[1], goal_r[0]))  # the point's bearing from the heading
-        # the rule's threshold: route_rotate_deg (45°), or sooner where going forward no longer lowers the DWA's own
-        # goal term (the freezes of issue 42 stood at 81° and 88° from a point 1.9 m away, and at 73° by a band)
-        limit = self.planner.rotate_threshold(math.hypot(*goal_r))
-        rotating = route is not None and off > limit
+        # the route's point where no forward arc gains on it (the freezes of issue 42 stood at 81° and 88° from a point
+        # 1.9 m away, and at 73° by a band): turn on the spot, the same way until the rule lets go
+        rotating = False
         if route is not None:
-            self.rotate_state = RotateState(math.degrees(off), math.degrees(limit), rotating)
-        if rotating:
-            # the route's point where no forward arc gains on it: turn on the spot, the same way until the rule lets go
-            # (a point near 180° changes sides as the robot turns; docs/method.md "Five planner fixes", 5)
-            if self._rotate_side is None:
-                self._rotate_side = 1.0 if goal_r[1] >= 0.0 else -1.0
-            plan = self.planner.rotate(goal_r, self.command.v, self.command.omega, period, self._rotate_side)
+            self.rotate_state = self.rotate_rule.check(goal_r)
+            rotating = self.rotate_state.active
         else:
-            self._rotate_side = None
+            self.rotate_rule.side = None
+        if rotating:
+            plan = self.planner.rotate(goal_r, self.command.v, self.command.omega, period, self.rotate_rule.side)
+        else:
             plan = self.planner.plan(goal_r, self.command.v, self.command.omega, self.gait, period, obstacles, surface)
         self.command = Command(plan.v, plan.omega, self.gait)
         xi = self.maps.xi if (self.vision and self.maps is not None) else math.nan

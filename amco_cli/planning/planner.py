@@ -303,9 +303,9 @@ class DwaPlanner:
     def rotate(self, goal: tuple[float, float], v_now: float, w_now: float, period: float,
                side: float | None = None) -> Plan:
         """Turn on the spot towards ``goal`` (robot frame): the speed brought down and the yaw rate taken towards
-        ±ω_max, each at its acceleration limit (the route layer's turn when its point lies behind the robot's
-        side-to-side axis, docs/method.md "Routes"); ``side`` (+1 left, −1 right) keeps a turn already begun going
-        the same way, else the goal's side picks it."""
+        ±ω_max, each at its acceleration limit (the route layer's turn when its point lies beyond
+        :meth:`rotate_threshold`, docs/method.md "Routes"); ``side`` (+1 left, −1 right) keeps a turn already begun
+        going the same way, else the goal's side picks it."""
         c = self.cfg
         v = max(0.0, v_now - c.accel_v * period)
         if side is None:
