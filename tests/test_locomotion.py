@@ -179,7 +179,7 @@ def test_crawl_crosses_concrete_to_mud_boundary():
     b = PybulletBackend(load_config(overrides=["backend.pybullet.camera_hz=0"]))
     try:
         o = b.reset(scenario, 0)
-        while o.t < 30.0:  # (the static walk crawls at ~0.1 m/s)
+        while o.t < 40.0:  # (the static walk crawls at ~0.08 m/s)
             o = b.step(Command(0.1, _heading_hold(o), Gait.CRAWL))
             assert b.truth().failure is None, (o.t, o.pose)
         assert o.pose[0] > 2.6
@@ -314,6 +314,6 @@ def test_crawl_crosses_from_sand_onto_grass():
     feet; with every foot target in the trunk frame a landing fore foot is left above the grass, the next leg lifts
     onto a diagonal, and the crawl rolls over (ProNav and RFC, mech_gait seed 1, x ≈ 13.7 m; here seed 1 of a short
     course, which fell at 8.1 s, before the crawl's proportional attitude term, K_ATT_P_STATIC)."""
-    x, roll_max, failure = _crawl_across_sand_into_grass(20.0)  # (the static walk crawls at ~0.1 m/s)
+    x, roll_max, failure = _crawl_across_sand_into_grass(28.0)  # (the static walk crawls at ~0.08 m/s)
     assert failure is None and x > 1.6, (failure, x)  # the hind feet are on the grass too
     assert roll_max < 12.0, roll_max  # the static walk: 11.2° (the clock crawl's attitude term held 7.9°)

@@ -77,6 +77,28 @@ def test_stance_forces_carry_the_weight_with_support_first():
     assert stance_forces(feet, 100.0, 10.0, 0.0, f_min=10.0) == pytest.approx([50.0, 0.0, 40.0, 10.0], abs=0.05)
 
 
+def test_stance_forces_on_four_feet_raise_the_lightest_foot_along_the_twist():
+    """Four feet at (±0.2, ±0.1) m, the COM at the centroid of fl, fr, hl — where the walk holds it for hr's swing,
+    and where hr has just landed. The least-norm share f = 25 + b·X + c·Y (Σf·x = Σf·y = 0 about the COM at
+    (0.2/3, 0.1/3): b = 100·cx/0.16, c = 100·cy/0.04) gives 41.67 / 25 / 25 / 8.33 N; with f_min = 15 the twist
+    (+1, −1, −1, +1: no change of total or moment) raises hr by 6.67 N and fl with it."""
+    cx, cy = 0.2 / 3.0, 0.1 / 3.0
+    feet = [(0, 1.0, 0.2 - cx, 0.1 - cy), (1, 1.0, 0.2 - cx, -0.1 - cy), (2, 1.0, -0.2 - cx, 0.1 - cy),
+            (3, 1.0, -0.2 - cx, -0.1 - cy)]
+    assert stance_forces(feet, 100.0, 0.0, 0.0) == pytest.approx([125 / 3, 25.0, 25.0, 25 / 3], abs=0.01)
+    f = stance_forces(feet, 100.0, 0.0, 0.0, f_min=15.0)
+    assert f == pytest.approx([145 / 3, 55 / 3, 55 / 3, 15.0], abs=0.01)
+    assert sum(fi * x for fi, (_, _, x, _) in zip(f, feet, strict=True)) == pytest.approx(0.0, abs=1e-3)
+    assert sum(fi * y for fi, (_, _, _, y) in zip(f, feet, strict=True)) == pytest.approx(0.0, abs=1e-3)
+    # every foot already over f_min: nothing moves
+    centred = [(i, 1.0, x + cx, y + cy) for i, _, x, y in feet]
+    assert stance_forces(centred, 100.0, 0.0, 0.0, f_min=15.0) == pytest.approx([25.0] * 4, abs=0.01)
+    # a foot whose share ramps (weight < 1) is bound at 0 only: hr ramping in gets no f_min
+    ramp = [*feet[:3], (3, 0.5, -0.2 - cx, -0.1 - cy)]
+    f = stance_forces(ramp, 100.0, 0.0, 0.0, f_min=15.0)
+    assert f[3] < 15.0 and f == pytest.approx(stance_forces(ramp, 100.0, 0.0, 0.0), abs=1e-9)
+
+
 def _crawl_log(scenario: dict, seconds: float, seed: int = 0):
     """The crawl at its navigation speed along y = 0, logged every physics step (tools/probe_crawl.StepLog)."""
     import probe_crawl as pc
@@ -120,6 +142,20 @@ def test_the_crawl_lifts_a_leg_only_over_three_loaded_feet():
         assert all(load[i] >= 0.15 * weight for i in range(4) if i != leg), (rows[k][0], load.round(1))
 
 
+@pytest.mark.parametrize("material", ["concrete", "sand"])
+def test_every_crawl_swing_keeps_three_feet_loaded(material):
+    """Issue 40's load check, small: through every swing of a 12 s crawl the three other feet each carry ≥ 15 % of the
+    weight for ≥ 95 % of the swing's time. The static walk before the force tracking, the centroid and the twist met
+    it on 33 % of concrete swings and 4 % of sand's (docs/scenarios.md "The load check met")."""
+    import probe_crawl as pc
+
+    rows, weight, x = _crawl_log(pc.flat_course(material), 12.0)
+    swings = pc.swings(rows, weight, 2.0)
+    assert len(swings) >= 10 and x > 0.6, (len(swings), x)
+    shares = [s["loaded"] / s["n"] for s in swings]
+    assert min(shares) >= 0.95, [round(v, 2) for v in shares]
+
+
 def test_a_sunk_foot_clears_the_bog_it_swings_out_of():
     """In a bog of wet sandy loam whose firm layer lies 6 cm down every toe's swing apex is ≥ 3 cm above the soil's
     surface (the clock crawl's hind toes never left it: −0.7 … −2.7 cm)."""
@@ -161,7 +197,9 @@ def test_a_crawl_told_to_turn_in_place_on_mud_never_steps_back_and_stands():
     seed 3); the steps' progress now stays ≥ 0 under a command ≥ 0 and the robot turns in place."""
     yaw0, yaw1, progress, failure = _walk_then_turn("mud", 3, 10.0, lambda w: w.progress)
     assert failure is None and min(progress) >= 0.0
-    assert yaw1 - yaw0 > 0.2  # it turns
+    # it turns: 0.23 rad in these 4 s before the load check's changes, 0.17 since (a turn at most YAW_RATE_MAX over a
+    # shift, the unload held T_CARRY: longer steps; docs/scenarios.md "The load check met")
+    assert yaw1 - yaw0 > 0.1
 
 
 def test_a_crawl_turning_in_place_on_rocks_stands_its_turn_bounded():

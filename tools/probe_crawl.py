@@ -236,6 +236,7 @@ def main() -> None:
     ap.add_argument("--seconds", type=float, default=100.0, help="the longest walk (a gait stops once past the bank)")
     ap.add_argument("--no-bank", action="store_true")
     ap.add_argument("--no-support", action="store_true")
+    ap.add_argument("--support-seconds", type=float, default=30.0, help="each support walk's length (the check: 30)")
     args = ap.parse_args()
     sim = limit_motion(PybulletBackend(load_config(overrides=["backend.pybullet.camera_hz=0"])), LIMITS)
     inner = unwrapped(sim)
@@ -243,7 +244,7 @@ def main() -> None:
     if not args.no_bank:
         bank_table(inner, args.depths, args.slopes, args.gaits, args.seeds, args.seconds)
     if not args.no_support:
-        support_table(inner, args.support_seeds, 30.0)
+        support_table(inner, args.support_seeds, args.support_seconds)
     print(f"\n{time.perf_counter() - t0:.0f} s wall", file=sys.stderr)
     inner.close()
 

@@ -169,17 +169,70 @@ def stance_forces(feet: list[tuple[int, float, float, float]], fz: float, mx: fl
         f1 = w * (h0 + h1 * x + h2 * y)
         if f0 + alpha * f1 < f_min and f1 < 0.0:
             alpha = (f0 - f_min) / -f1 if f0 > f_min else 0.0
-    tot = 0.0
+    a0, a1, a2 = g0 + alpha * h0, g1 + alpha * h1, g2 + alpha * h2
+    tot, low = 0.0, False
     for i, w, x, y in feet:
-        f = w * (g0 + alpha * h0 + (g1 + alpha * h1) * x + (g2 + alpha * h2) * y)
+        f = w * (a0 + a1 * x + a2 * y)
+        if f < (f_min if w >= 0.999 else 0.0):  # under its bound: f_min at full weight, 0 while its share ramps
+            low = True
         f = f if f > 0.0 else 0.0
         out[i] = f
         tot += f
+    if low and len(feet) == 4:  # (only then: four feet that all meet their bounds are left as they are)
+        fs = _twist(feet, [w * (a0 + a1 * x + a2 * y) for _, w, x, y in feet], f_min)
+        tot = 0.0
+        for (i, _, _, _), f in zip(feet, fs, strict=True):
+            f = f if f > 0.0 else 0.0
+            out[i] = f
+            tot += f
     if tot > 0.0:
         k = fz / tot
         for i, _, _, _ in feet:
             out[i] *= k
     return out
+
+
+def _twist(feet: list[tuple[int, float, float, float]], fs: list[float], f_min: float) -> list[float]:
+    """Four feet: the forces ``fs`` moved along the twist — the one load pattern t with Σt = Σt·x = Σt·y = 0, which
+    changes neither the total nor a moment — by the least amount that gives every foot of full weight ``f_min`` and
+    every other foot ≥ 0; where no amount does, the amount that leaves the worst foot best off. A balance QP's force
+    bounds would do the same: the least-norm share had left a foot that had just landed 0.09 W while the COM stood
+    at the last triangle's centroid (docs/scenarios.md "The load check met")."""
+    (_, _, x0, y0), (_, _, x1, y1), (_, _, x2, y2), (_, _, x3, y3) = feet
+    # t_k = (−1)^k · the minor of the 3 × 4 matrix [1; x; y] without column k: its null vector
+    t = [x2 * y3 - x3 * y2 - x1 * y3 + x3 * y1 + x1 * y2 - x2 * y1,
+         -(x2 * y3 - x3 * y2 - x0 * y3 + x3 * y0 + x0 * y2 - x2 * y0),
+         x1 * y3 - x3 * y1 - x0 * y3 + x3 * y0 + x0 * y1 - x1 * y0,
+         -(x1 * y2 - x2 * y1 - x0 * y2 + x2 * y0 + x0 * y1 - x1 * y0)]
+    lows = [f_min if w >= 0.999 else 0.0 for _, w, _, _ in feet]
+    lo, hi = _twist_range(fs, t, lows)
+    if lo <= hi:
+        lam = lo if lo > 0.0 else hi if hi < 0.0 else 0.0
+    else:  # infeasible: the amount where the worst foot's shortfall is smallest (a crossing of two bounds)
+        best, lam = -math.inf, 0.0
+        for a in range(4):
+            for b in range(4):
+                if t[a] > 0.0 > t[b]:
+                    cand = ((fs[b] - lows[b]) - (fs[a] - lows[a])) / (t[a] - t[b])  # equal shortfalls
+                    worst = min(fs[k] + cand * t[k] - lows[k] for k in range(4))
+                    if worst > best:
+                        best, lam = worst, cand
+    return [f + lam * tk for f, tk in zip(fs, t, strict=True)]
+
+
+def _twist_range(fs: list[float], t: list[float], lows: list[float]) -> tuple[float, float]:
+    """The interval of amounts λ for which every foot keeps fs + λ·t ≥ its bound (lo > hi: none)."""
+    lo, hi = -math.inf, math.inf
+    for f, tk, b in zip(fs, t, lows, strict=True):
+        if tk > 1e-12:
+            v = (b - f) / tk
+            lo = v if v > lo else lo
+        elif tk < -1e-12:
+            v = (b - f) / tk
+            hi = v if v < hi else hi
+        elif f < b:
+            return math.inf, -math.inf
+    return lo, hi
 
 
 @dataclass(slots=True)
@@ -198,6 +251,8 @@ class Step:
     z_land: float = 0.0
     z_reach: float = 0.0  # how far below z_land the foot reaches (m)
     z_first: float | None = None  # world height of the swinging toe at its first contact
+    t_swing: float = 0.2  # s: this swing's duration (as long as its lift needs at A_SWING_Z)
+    t_carry: float = 0.0  # s the other three feet have carried CARRY_LOAD without a break, in this unload
 
 
 class StaticWalk:
@@ -216,8 +271,11 @@ class StaticWalk:
     # ... and where each of the three feet carries this share of the weight by statics (the COM's barycentric
     # coordinates in the triangle): the check asks 15 % of every stance foot through the swing, whose own motion
     # moves ±10 % of the weight between the feet. A margin alone did not hold it: with a stride the triangle
-    # stretches, and 5.5 cm of margin left the far foot 17 %. Swept 0.22 / 0.25 / 0.28 on the bank course
-    LOAD_SHARE = 0.25
+    # stretches, and 5.5 cm of margin left the far foot 17 %. Swept 0.22 / 0.25 / 0.28 on the bank course, then
+    # (the load check, 2026-12-25) 0.26 / 0.28 / 0.30 / 0.32 / 0.333 with the force tracking: the swing takes
+    # 0.09–0.13 of the weight off the swinging leg's diagonal foot, and a third — the triangle's centroid — is the
+    # most statics gives every foot (docs/scenarios.md "The load check met")
+    LOAD_SHARE = 0.333
     GATE_MARGIN = 0.03  # m: the measured COM's margin a leg waits for before it lifts
     # m/s²: the shift's peak acceleration. Its inertial force moves the centre of pressure by h/g·a = 0.25/9.81·2
     # = 5.1 cm, inside the four-foot polygon from a COM 6 cm inside one side (13.2 cm half-track), and needs 0.2·W
@@ -239,12 +297,23 @@ class StaticWalk:
     #: in place after a walk (gravel, rocks, sand, mud × seeds 0–3) fell 4/16 unbounded (0.13 rad), 1/16 at 0.08, 0/16
     #: at 0.05
     YAW_STEP_MAX = 0.05
+    #: rad/s: the turn's peak rate over the shift, the planner's ω_max; a turn that needs longer lengthens the shift.
+    #: A 0.05 rad turn over a 0.16 s shift (0.59 rad/s peak) set the trunk's yaw ringing on the feet's horizontal
+    #: stiffness and moved the stance loads with it; swept 0.2 / 0.3 / 0.4 on the load check (0.4 failed 2 swings)
+    YAW_RATE_MAX = 0.2
     # --- lift-off and swing ----------------------------------------------------------------------------------------
     T_UNLOAD = 0.06  # s: the leaving foot's force share ramps to zero (the clock crawl's LOAD_OUT: 0.08 × 0.8 s)
     LIFT_LOAD = 0.06  # fraction of the weight the leaving foot may still carry when it lifts ...
     CARRY_LOAD = 0.18  # ... once each of the other three carries this much (issue 40's check asks 15 % in swing)
+    # s: ... without a break for this long: a landing spike (0.48 W) had opened the gate at one instant while the
+    # foot that had landed still bounced. Swept 0 / 0.05 / 0.08 (failing swings, seeds 0–1, four grounds: 8 / 3 / 1)
+    T_CARRY = 0.08
     T_SWING = 0.2  # s: the clock crawl's swing (1 Hz, duty 0.8)
     CLEARANCE = 0.06  # m: the swing's apex, toe centre above the surface the foot stood on (toe bottom 4 cm)
+    # m/s²: the swing's peak vertical acceleration, the flat swing's own (2π²·CLEARANCE/T_SWING²; no new free
+    # value): a foot sunk 5–9 cm lifts 11–15 cm, and in 0.2 s its reaction at the hip took its diagonal's load, so a
+    # deep lift's swing lasts longer (bank 9 cm, seed 0: 81 % of swings met the load check → 94 %)
+    A_SWING_Z = 2.0 * math.pi ** 2 * CLEARANCE / T_SWING ** 2
     LIFT_MIN = 0.03  # m: the apex is at least this far above the lift-off height
     LAND_BELOW = 0.01  # m: the swing aims this far below the surface the foot stood on, so it lands on load
     TD_LOAD = 0.10  # fraction of the weight that ends a swing (from TD_FROM of it on)
@@ -255,6 +324,15 @@ class StaticWalk:
     LOADED_N = 3.0  # N: a stance foot carrying more than this is on the ground ...
     OFF_GROUND_SHARE = 0.2  # ... else its weight in the force distribution is scaled by this (it reaches, lightly)
     F_MIN = 0.15  # fraction of the weight every loaded stance foot keeps before the horizontal forces' moment is served
+    # (and on four feet along the twist, stance_forces); a stance foot off the ground (not the leaving one) presses
+    # for it with this much however little the distribution gives it: a hind foot unloaded by its shift had floated
+    # 5.6 cm up and rolled the trunk 8.2° on the bank (docs/scenarios.md "The load check met", change 8)
+    # --- force tracking (legged_control's whole-body control tracks its planned contact forces): while a leg swings,
+    # each loaded stance foot adds K_FORCE × (planned − measured load), the load low-passed over T_FORCE. The plan's
+    # loads were not the ground's — the leg springs' levelling moments and the legs' dynamics set those. No published
+    # gain for this robot: swept 0 / 0.5 / 1 / 1.5 / 2 / 2.5 / 4 and the filter 2 / 5 / 10 ms on the load check
+    K_FORCE = 1.5
+    T_FORCE = 0.01  # s
     # --- stance by force: the weight (and the moment of the legs' horizontal forces) distributed over the loaded
     # feet as feed-forward, the posture held by compliant leg lengths --------------------------------------------
     # N/m: each stance leg's length spring. Three legs give the trunk 6000 N/m of height stiffness (3.5 Hz with
@@ -287,6 +365,7 @@ class StaticWalk:
         self.since_td = [1.0] * 4  # s since each leg's touch-down
         self.time = 0.0
         self.loads = [0.0] * 4
+        self.load_lp = [0.0] * 4  # N: each foot's measured load, low-passed over T_FORCE (the force tracking's)
         self.shift_rate = [0.0, 0.0]  # the shift's rate and acceleration (trunk frame)
         self.shift_acc = [0.0, 0.0]
         self._replan_in = 0
@@ -300,6 +379,8 @@ class StaticWalk:
         self.v_meas = 0.0
         self._yaw_cs = (1.0, 0.0)
         self._zs = [0.0] * 4
+        self._quat = (0.0, 0.0, 0.0, 1.0)
+        self._asked = False  # a clock gait asked for the legs this physics step (can_hand_back)
 
     # ------------------------------------------------------------------ hand-over
     def activate(self, state: object) -> None:
@@ -324,11 +405,25 @@ class StaticWalk:
         self.shift_rate = [0.0, 0.0]
         self.shift_acc = [0.0, 0.0]
         self.v_meas = 0.0
+        # the achieved speed is measured from here: the walk's clock stood still while the clock gaits walked, so the
+        # last step's start (time, x, y) would read the trot's metres over the walk's milliseconds — 67 m/s after
+        # RFC's trot → crawl switch in scenario4 seed 3, which planned no progress for 9 s and ended "stuck"
+        self.step_start = (self.time, float(state.base_pos[0]), float(state.base_pos[1]))
         self._begin_step(leg, state)
 
     def can_hand_back(self) -> bool:
-        """Every foot stands: the clock gaits may take the legs."""
-        return self.step.phase in ("shift", "unload")
+        """Every foot stands and the trunk stands over the four feet's centre: the clock gaits may take the legs.
+        Asked between two swings, the walk first shifts the trunk from the step's triangle to the centre of the four
+        measured feet (``centre``, at ``A_SHIFT``), which also loads the foot that landed last with the others: handed
+        back in the middle of a step, the trot had started with the COM at a triangle's centroid and a foot landed
+        0.3 s before in deep mud (3 of its 9 cm sunk), and fell within 0.2 s (RFC, scenario4 seed 3, at 40 s)."""
+        st = self.step
+        self._asked = True
+        if st.phase == "centre":
+            return st.t >= st.t_shift
+        if st.phase in ("shift", "unload"):
+            st.phase, st.t, st.t_shift = "centre", 0.0, math.inf  # planned on the feet measured at the next step
+        return False
 
     def deactivate(self) -> None:
         self.active = False
@@ -343,6 +438,11 @@ class StaticWalk:
         st = self.step
         st.t += dt
         loads = self.loads = state.foot_force.tolist()
+        lp, a_lp = self.load_lp, dt / (self.T_FORCE + dt)
+        lp[0] += a_lp * (loads[0] - lp[0])
+        lp[1] += a_lp * (loads[1] - lp[1])
+        lp[2] += a_lp * (loads[2] - lp[2])
+        lp[3] += a_lp * (loads[3] - lp[3])
         weight = c.MASS * 9.81
         feet_h, com = self._measured(state)
         zs = self._zs
@@ -352,6 +452,13 @@ class StaticWalk:
             if not swing[i]:
                 self.since_td[i] += dt
         # --- the step's events --------------------------------------------------------------------------------
+        if st.phase == "centre":
+            if not self._asked:  # the crawl is asked for again before the hand-back: the step goes on
+                st.phase = "shift"
+                self._plan_shift(feet_h, com, start=True)
+            elif st.t_shift == math.inf:  # the shift to the four feet's centre, on the feet measured now
+                self._plan_centre(feet_h, com)
+        self._asked = False
         if st.phase == "shift":
             if standing and st.t < 2.0 * dt:  # nothing commanded: stand, and start the step afresh when asked
                 self.progress = 0.0
@@ -363,7 +470,7 @@ class StaticWalk:
             if st.t >= st.t_shift and not standing:
                 tri = [feet_h[k] for k in range(4) if k != leg]
                 if triangle_margin(com[0], com[1], tri) >= self.GATE_MARGIN or st.reshifts > self.RESHIFTS:
-                    st.phase, st.t = "unload", 0.0
+                    st.phase, st.t, st.t_carry = "unload", 0.0, 0.0
                 elif st.t >= st.t_shift + self.T_WAIT:  # re-shift: on the feet measured now
                     n = st.reshifts + 1
                     self._plan_shift(feet_h, com, start=True)
@@ -371,31 +478,19 @@ class StaticWalk:
             elif standing:
                 st.t = 0.0
         elif st.phase == "unload":
-            carried = all(loads[k] >= self.CARRY_LOAD * weight for k in range(4) if k != leg)
-            if st.t >= self.T_UNLOAD and ((loads[leg] < self.LIFT_LOAD * weight and carried)
-                                          or st.t >= self.T_UNLOAD + self.T_WAIT):
-                self._lift(zs)
+            self._unload_event(loads, weight, zs, dt)
         elif st.phase in ("swing", "reach"):
-            s = st.t / self.T_SWING
-            if st.z_first is None and state.foot_contact[leg] and s >= 0.3:
-                st.z_first = zs[leg]
-            if (s >= self.TD_FROM and loads[leg] >= self.TD_LOAD * weight) or (
-                    st.phase == "reach" and st.z_reach >= self.REACH_MAX):
-                self._touch_down(state, zs)
-            elif st.phase == "swing" and s >= 1.0:
-                st.phase = "reach"
-            if st.phase == "reach":
-                st.z_reach += self.REACH_RATE * dt
+            self._swing_event(state, loads, weight, zs, dt)
         # --- the trunk shift (a minimum-jerk path to the planned point) and the turn over the feet ---------------
         st = self.step
         sh, shv, rate, acc = c.shift, c.shift_v, self.shift_rate, self.shift_acc
         dyaw = 0.0
-        if st.phase == "shift":
+        if st.phase in ("shift", "centre"):
             t_rem = st.t_shift - st.t
             t_rem = t_rem if t_rem > self.T_REM_MIN else self.T_REM_MIN
             for k in (0, 1):
                 sh[k], rate[k], acc[k] = min_jerk_step(sh[k], rate[k], acc[k], st.s1[k], t_rem, dt)
-            if st.t <= st.t_shift:
+            if st.t <= st.t_shift and st.phase == "shift":
                 u = st.t / st.t_shift
                 dyaw = self.yaw_step * 30.0 * u * u * (1.0 - u) * (1.0 - u) * dt / st.t_shift
         else:
@@ -403,12 +498,41 @@ class StaticWalk:
         shv[0], shv[1] = rate[0], rate[1]
         return self._torques(state, feet_h, com, zs, weight, dyaw)
 
+    def _unload_event(self, loads: list[float], weight: float, zs: list[float], dt: float) -> None:
+        """The leg lifts once it carries < ``LIFT_LOAD`` and the other three have carried ``CARRY_LOAD`` for
+        ``T_CARRY`` without a break (or ``T_WAIT`` after its unload ended)."""
+        st = self.step
+        leg = st.leg
+        carry = self.CARRY_LOAD * weight
+        if all(loads[k] >= carry for k in range(4) if k != leg):
+            st.t_carry += dt
+        else:
+            st.t_carry = 0.0
+        if st.t >= self.T_UNLOAD and ((loads[leg] < self.LIFT_LOAD * weight and st.t_carry >= self.T_CARRY)
+                                      or st.t >= self.T_UNLOAD + self.T_WAIT):
+            self._lift(zs)
+
+    def _swing_event(self, state: object, loads: list[float], weight: float, zs: list[float], dt: float) -> None:
+        """The swing's first contact, its touch-down on load, and the reach past its end."""
+        st = self.step
+        leg = st.leg
+        s = st.t / st.t_swing
+        if st.z_first is None and state.foot_contact[leg] and s >= 0.3:
+            st.z_first = zs[leg]
+        if (s >= self.TD_FROM and loads[leg] >= self.TD_LOAD * weight) or (
+                st.phase == "reach" and st.z_reach >= self.REACH_MAX):
+            self._touch_down(state, zs)
+        elif st.phase == "swing" and s >= 1.0:
+            st.phase = "reach"
+        if st.phase == "reach":
+            st.z_reach += self.REACH_RATE * dt
+
     # ------------------------------------------------------------------ measurement and planning
     def _measured(self, state: object) -> tuple[list[tuple[float, float]], tuple[float, float]]:
         """Feet (x, y) in the heading frame relative to the trunk, from their measured positions, and the whole
         robot's COM there (the A1's at its stand pose)."""
         c = self.ctrl
-        x, y, z, w = state.base_quat.tolist()
+        self._quat = x, y, z, w = state.base_quat.tolist()
         yaw = math.atan2(2.0 * (x * y + z * w), 1.0 - 2.0 * (y * y + z * z))
         cy, sy = math.cos(yaw), math.sin(yaw)
         self._yaw_cs = (cy, sy)  # (the stance law's heading frame, this step)
@@ -480,8 +604,23 @@ class StaticWalk:
         st.s1 = (px - com[0], py - com[1])
         if start:
             dist = math.hypot(st.s1[0] - sh[0], st.s1[1] - sh[1])
-            st.t_shift = max(self.T_SHIFT_MIN, math.sqrt(5.7735 * dist / self.A_SHIFT))
+            # long enough for its length at A_SHIFT (a quintic's peak acceleration is 5.77·d/T²) and for its turn at
+            # YAW_RATE_MAX (the turn's profile 30u²(1 − u)² peaks at 1.875 × its mean rate)
+            st.t_shift = max(self.T_SHIFT_MIN, math.sqrt(5.7735 * dist / self.A_SHIFT),
+                             1.875 * abs(self.yaw_step) / self.YAW_RATE_MAX)
             st.t = 0.0
+
+    def _plan_centre(self, feet_h: list, com: tuple[float, float]) -> None:
+        """The hand-back's shift: the COM to the centre of the four measured feet (the frame of ``_plan_shift``)."""
+        c = self.ctrl
+        st = self.step
+        sh = c.shift
+        cx = sum(feet_h[k][0] + sh[0] for k in range(4)) / 4.0  # the measured feet, relative to the unshifted trunk
+        cy = sum(feet_h[k][1] + sh[1] for k in range(4)) / 4.0
+        st.s1 = (cx - com[0], cy - com[1])
+        dist = math.hypot(st.s1[0] - sh[0], st.s1[1] - sh[1])
+        st.t_shift = max(self.T_SHIFT_MIN, math.sqrt(5.7735 * dist / self.A_SHIFT))
+        st.t = 0.0
 
     def _lift(self, zs: list[float]) -> None:
         c = self.ctrl
@@ -495,6 +634,10 @@ class StaticWalk:
         st.z_land = surf - self.LAND_BELOW
         st.z_reach = 0.0
         st.z_first = None
+        # the swing lasts as long as its lift needs at the flat swing's peak vertical acceleration (a cosine lift of dz
+        # in T peaks at 2π²·dz/T²): a sunk foot's deep lift no longer takes its diagonal's load with it
+        dz = max(st.z_apex - st.z_lift, st.z_apex - st.z_land)
+        st.t_swing = max(self.T_SWING, math.sqrt(2.0 * math.pi ** 2 * dz / self.A_SWING_Z))
         c.swing[leg] = True
         c.z_td[leg] = None
         c.sink[leg] = 0.0
@@ -523,7 +666,7 @@ class StaticWalk:
         q_swing = self._targets(state, dyaw)
         q, dq, kin, ff, spring, (cyw, syw) = self._stance(state, feet_h, com, zs, weight)
         r20, r21, r22 = sv.r20, sv.r21, sv.r22
-        qx, qy, qz, qw = state.base_quat.tolist()
+        qx, qy, qz, qw = self._quat  # (from this step's _measured)
         r00, r01, r02 = 1.0 - 2.0 * (qy * qy + qz * qz), 2.0 * (qx * qy - qz * qw), 2.0 * (qx * qz + qy * qw)
         r10, r11, r12 = 2.0 * (qx * qy + qz * qw), 1.0 - 2.0 * (qx * qx + qz * qz), 2.0 * (qy * qz - qx * qw)
         q_des = c.q_des
@@ -565,17 +708,24 @@ class StaticWalk:
         # the foothold: half a stride (two steps' progress) ahead of the trunk's mean position, turned by two steps'
         # turn, so the foot's stance is centred on its nominal point
         ahead, turn = 2.0 * self.progress, 2.0 * self.yaw_step
+        reach = c.STRIDE_REACH
         px0, py0 = self.path
         q_swing: list = [None] * 4
         for i in range(4):
             f = feet[i]
             if swing[i]:
                 nx, ny = NOM[i]
-                s = st.t / self.T_SWING
+                s = st.t / st.t_swing
                 s = 1.0 if s > 1.0 else s
                 sig = s - sin(TWO_PI * s) / TWO_PI
                 lx0, ly0 = st.lift_xy
-                f[0] = lx0 + (nx - turn * ny + px0 + ahead - lx0) * sig
+                # the foothold within the leg's reach of where the trunk stands (the shift holds the trunk back for a
+                # front swing: planned from the mean path alone it lay 0.22 m past nominal at the first steps, and the
+                # foot reached for it into the air)
+                fx = nx - turn * ny + px0 + ahead
+                lo_x, hi_x = c.shift[0] + nx - reach, c.shift[0] + nx + reach
+                fx = lo_x if fx < lo_x else hi_x if fx > hi_x else fx
+                f[0] = lx0 + (fx - lx0) * sig
                 f[1] = ly0 + (ny + turn * nx + py0 - ly0) * sig
                 z1 = st.z_lift if s < 0.5 else st.z_land
                 zw = z1 + (st.z_apex - z1) * 0.5 * (1.0 - cos(TWO_PI * s)) - st.z_reach
@@ -631,6 +781,7 @@ class StaticWalk:
         and length spring, and the vertical feed-forward forces that carry the weight and balance the horizontal
         forces' moment over the loaded feet. Returns (q, dq, per-leg kinematics or None, forces, springs, yaw)."""
         c = self.ctrl
+        st = self.step
         sv = c._sv
         feet, swing, loads = c.feet, c.swing, self.loads
         shx, shy = c.shift[0] + c.COM_X, c.shift[1]
@@ -680,12 +831,27 @@ class StaticWalk:
             sfy += hy_
         self._blend_in = False
         hc = c.SWAY_H
-        ff = stance_forces(rows, weight * c.FF_GAIN, hc * sfy, hc * sfx, self.F_MIN * weight)
-        spring = [kz[i] * (kin[i][5] - kin[i][0]) if kin[i] is not None else 0.0 for i in range(4)]
-        for i in range(4):  # a stance foot off the ground is never drawn up: it only reaches down
-            if spring[i] > 0.0 and loads[i] <= self.LOADED_N:
-                spring[i] = 0.0
-        if not any(swing):  # four feet down: the springs hold heave, roll and pitch, not the twist (fl + hr against
+        f_min = self.F_MIN * weight
+        ff = stance_forces(rows, weight * c.FF_GAIN, hc * sfy, hc * sfx, f_min)
+        spring = [0.0] * 4
+        leaving = st.leg if st.phase == "unload" else -1
+        tracking = swing[0] or swing[1] or swing[2] or swing[3]
+        lp, k_force, loaded_n = self.load_lp, self.K_FORCE, self.LOADED_N
+        for i in range(4):
+            ki = kin[i]
+            if ki is None:
+                continue
+            sp = kz[i] * (ki[5] - ki[0])
+            if loads[i] > loaded_n:
+                spring[i] = sp
+                if tracking:  # force tracking: the foot pushes harder where the ground carries less than planned
+                    f = ff[i] + k_force * (ff[i] - lp[i])
+                    ff[i] = f if f > 0.0 else 0.0  # (the ground only pushes)
+            else:  # a stance foot off the ground is never drawn up (it only reaches down), and presses for the
+                spring[i] = sp if sp < 0.0 else 0.0  # ground with f_min (not the foot that leaves)
+                if i != leaving and ff[i] < f_min:
+                    ff[i] = f_min
+        if not tracking:  # four feet down: the springs hold heave, roll and pitch, not the twist (fl + hr against
             tw = 0.25 * (spring[0] - spring[1] - spring[2] + spring[3])  # fr + hl), which the feed-forward shares
             spring = [spring[0] - tw, spring[1] + tw, spring[2] + tw, spring[3] - tw]
         return q, dq, kin, ff, spring, (cyw, syw)
