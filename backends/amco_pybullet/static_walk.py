@@ -606,8 +606,7 @@ class StaticWalk:
             dist = math.hypot(st.s1[0] - sh[0], st.s1[1] - sh[1])
             # long enough for its length at A_SHIFT (a quintic's peak acceleration is 5.77·d/T²) and for its turn at
             # YAW_RATE_MAX (the turn's profile 30u²(1 − u)² peaks at 1.875 × its mean rate)
-            st.t_shift = max(self.T_SHIFT_MIN, math.sqrt(5.7735 * dist / self.A_SHIFT),
-                             1.875 * abs(self.yaw_step) / self.YAW_RATE_MAX)
+            st.t_shift = max(self._shift_time(dist), 1.875 * abs(self.yaw_step) / self.YAW_RATE_MAX)
             st.t = 0.0
 
     def _plan_centre(self, feet_h: list, com: tuple[float, float]) -> None:
@@ -619,8 +618,12 @@ class StaticWalk:
         cy = sum(feet_h[k][1] + sh[1] for k in range(4)) / 4.0
         st.s1 = (cx - com[0], cy - com[1])
         dist = math.hypot(st.s1[0] - sh[0], st.s1[1] - sh[1])
-        st.t_shift = max(self.T_SHIFT_MIN, math.sqrt(5.7735 * dist / self.A_SHIFT))
+        st.t_shift = self._shift_time(dist)
         st.t = 0.0
+
+    def _shift_time(self, dist: float) -> float:
+        """A shift's duration for its length ``dist`` at the peak acceleration ``A_SHIFT`` (at least T_SHIFT_MIN)."""
+        return max(self.T_SHIFT_MIN, math.sqrt(5.7735 * dist / self.A_SHIFT))
 
     def _lift(self, zs: list[float]) -> None:
         c = self.ctrl
