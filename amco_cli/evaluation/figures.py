@@ -372,6 +372,8 @@ class SweepLine:
     rate_err: tuple[list[float], list[float]]
     epm: list[float]
     epm_err: tuple[list[float], list[float]]
+    dashed: bool = False  # an earlier run's line, drawn beside the new one (tools/sweep_compare.py)
+    color: str | None = None  # the same method's colour in both runs (None: matplotlib's cycle)
 
 
 def plot_sweep(lines: list[SweepLine], path: str | Path, xlabel: str, title: str,
@@ -389,8 +391,11 @@ def plot_sweep(lines: list[SweepLine], path: str | Path, xlabel: str, title: str
         shift = (j - (len(lines) - 1) / 2) * 0.012
         x = np.asarray(ln.x, dtype=float)
         x = x * 10 ** (shift * np.log10(max(xs) / min(xs))) if log_x else x + shift * span
-        left.errorbar(x, ln.rate, yerr=np.asarray(ln.rate_err, dtype=float), marker="o", capsize=3, label=ln.label)
-        right.errorbar(x, ln.epm, yerr=np.asarray(ln.epm_err, dtype=float), marker="o", capsize=3, label=ln.label)
+        style: dict = {"linestyle": "--", "marker": "s", "mfc": "none", "alpha": 0.7} if ln.dashed else {"marker": "o"}
+        if ln.color:
+            style["color"] = ln.color
+        left.errorbar(x, ln.rate, yerr=np.asarray(ln.rate_err, dtype=float), capsize=3, label=ln.label, **style)
+        right.errorbar(x, ln.epm, yerr=np.asarray(ln.epm_err, dtype=float), capsize=3, label=ln.label, **style)
     left.set_ylim(-0.05, 1.05)
     left.set_ylabel(f"success rate (Wilson {confidence} interval)", fontsize=9)
     right.set_ylabel(f"IMU energy per metre (successful trials, ± {confidence} CI)", fontsize=9)
