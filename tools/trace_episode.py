@@ -20,6 +20,7 @@ for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
 
 import pybullet as p  # noqa: E402
 
+from amco_cli.core.motion_gate import unwrapped  # noqa: E402
 from amco_cli.evaluation.executors import EpisodeRunner  # noqa: E402
 from amco_cli.evaluation.plan import EpisodeSpec, EvalPlan  # noqa: E402
 
@@ -32,7 +33,7 @@ def main() -> None:
     ap.add_argument("--from", dest="t_from", type=float, default=0.0, help="first simulated second to print")
     args = ap.parse_args()
     runner = EpisodeRunner(EvalPlan(methods=[args.method], scenarios=[args.scenario], seeds=[args.seed]))
-    sim = runner._sim()
+    sim = unwrapped(runner._sim())  # the simulator behind its motion gate: wrapping the gate's step recurses
     step = sim.step
 
     def traced(cmd):
