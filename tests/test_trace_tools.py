@@ -21,3 +21,26 @@ def test_trace_episode_prints_the_controller_and_reaches_the_goal_on_flat() -> N
     assert all(float(r.split()[0]) >= 17.0 for r in rows)
     assert "roll" in rows[0] and "sink" in rows[0]
     assert out.strip().endswith("s") and "goal after" in out
+
+
+def _rec(method: str, seed: int, success: bool, ys: list[float], gaits: list[str]) -> dict:
+    xs = [float(i) for i in range(len(ys))]
+    return {"method": method, "scenario": "s.yaml", "seed": seed, "success": success, "failure": None if success
+            else "fallen", "track": {"t": [0.1 * i for i in range(len(ys))], "x": xs, "y": ys, "gait": gaits}}
+
+
+def test_episode_table_counts_routes_off_the_line_and_pairs_two_runs() -> None:
+    sys.path.insert(0, str(TOOLS))
+    from episode_table import _groups, falls, lateral, paired
+
+    trot = ["trot"] * 5
+    a = [_rec("amco", 0, True, [0, 0, 2.5, 0, 0], trot), _rec("amco", 1, True, [0, 0, 0.5, 0, 0], trot),
+         _rec("amco", 2, False, [0, 0.1], ["crawl", "trot"])]
+    rows = lateral(_groups(a), 2.0, 3.0, 2.0)
+    assert rows[2] == "| s | amco | 1 | 2 |"  # seed 2 never reached x 2; of the two that did, one went past 2 m
+    fell = falls(_groups(a))[2]
+    assert "| 2 | fallen | 1.0 | trot | crawl → trot | 0.0 |" in fell
+    b = [_rec("amco", k, ok, [0], ["trot"]) for k, ok in ((0, False), (1, True), (2, False))]
+    text = paired(a, b)[0]
+    assert "reached in both 1, only in DIR 1, only in OTHER 0, in neither 1" in text
+    assert "gait switches 1 in DIR" in text

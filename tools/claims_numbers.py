@@ -15,27 +15,15 @@ with its 95 % interval and p (amco_cli/evaluation/paired.py).
 from __future__ import annotations
 
 import argparse
-import gzip
-import json
 import math
 from collections import defaultdict
 from pathlib import Path
 from typing import Any
 
-from amco_cli.evaluation.episode_log import latest_records
+from sweep_table import read_records  # the same episodes file, plain or gzipped, its latest records
+
 from amco_cli.evaluation.paired import PairedRatio, paired_ratio, paired_success
 from amco_cli.evaluation.results_table import METHOD_ORDER, SHORT_NAMES, t_interval, wilson_interval
-
-
-def read_records(folder: Path) -> list[dict[str, Any]]:
-    """Every record of an eval directory's episodes file (plain or gzipped), the last of each triple."""
-    path = folder / "episodes.jsonl"
-    opener: Any = open
-    if not path.exists():
-        path, opener = folder / "episodes.jsonl.gz", gzip.open
-    with opener(path, "rt") as f:
-        records = [json.loads(line) for line in f if line.strip()]
-    return list(latest_records(records).values())
 
 
 def _num(x: Any) -> float | None:
