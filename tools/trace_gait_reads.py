@@ -7,11 +7,17 @@ type the window reads as, the gait that type's smallest ellipse names (the next 
 rule) the window's PCA point and its squared Mahalanobis distance to each terrain's ellipse of the gait walked; for
 RFC the forest's class probabilities. The episode is the eval's own (EpisodeRunner, the method preset, the seed), so
 the gait oscillation of docs/results/claims.md can be looked at decision by decision.
+
+    python tools/trace_gait_reads.py --method inbuilt --scenario scenario1 --seed 0 --read-as pronav
+
+``--read-as pronav`` drives any method (a fixed trot, say) and reads each of its windows, once per hop, with
+ProNav's rule on the shipped ellipses, without acting on it: what that rule makes of a steady navigation walk.
 """
 
 from __future__ import annotations
 
 import argparse
+import math
 import os
 
 for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
@@ -19,9 +25,11 @@ for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
 
 import numpy as np  # noqa: E402
 
+from amco_cli.core.resources import resource  # noqa: E402
 from amco_cli.core.terrain import TERRAIN_TYPES, Label  # noqa: E402
 from amco_cli.evaluation.executors import EpisodeRunner  # noqa: E402
 from amco_cli.evaluation.plan import EpisodeSpec, EvalPlan  # noqa: E402
+from amco_cli.perception.proprio import EllipseModel  # noqa: E402
 from amco_cli.planning import gaits  # noqa: E402
 
 
@@ -34,12 +42,18 @@ def main() -> None:
     ap.add_argument("--method", required=True, help="pronav or rfc")
     ap.add_argument("--scenario", required=True)
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--read-as", choices=["pronav"], default=None,
+                    help="read the driven method's windows with ProNav's rule (no effect on the walk)")
     args = ap.parse_args()
-    now = {"t": 0.0}
+    now = {"t": 0.0, "read": -math.inf}
     at_step = gaits.GaitChooser.at_step
+    reader = gaits.PcaGait(EllipseModel.load(resource("models/ellipses/default.yaml"))) if args.read_as else None
 
     def timed(self, t, features):
         now["t"] = t
+        if reader is not None and features is not None and t - now["read"] >= reader.model.hop_s - 1e-9:
+            now["read"] = t
+            reader.terrain(features, self.gait)  # printed by the wrapped terrain below
         return at_step(self, t, features)
 
     pca_terrain, forest_terrain = gaits.PcaGait.terrain, gaits.ForestGait.terrain
