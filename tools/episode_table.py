@@ -1,6 +1,6 @@
 """Per scenario × method of an eval or sweep directory: outcomes, paths and gaits from the records' tracks.
 
-    python tools/episode_table.py DIR                      # the table of run READMEs
+    python tools/episode_table.py DIR [--regions bog-2]    # the table of run READMEs (+ seconds in each region)
     python tools/episode_table.py DIR --lateral 12,15,2    # trials off the line: max |y| > 2 m over x 12–15
     python tools/episode_table.py DIR --falls              # each failed trial: where, and how long after a switch
     python tools/episode_table.py DIR --paired-with OTHER  # the same episodes in two runs: reached in both, one, none
@@ -23,7 +23,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from sweep_table import read_records
+from sweep_table import read_records, span
 
 from amco_cli.evaluation.episode_log import record_key
 from amco_cli.evaluation.paired import mcnemar_exact_p
@@ -43,9 +43,10 @@ def _crawl_share(r: dict[str, Any]) -> float:
     return sum(g == "crawl" for g in gaits) / len(gaits) if gaits else math.nan
 
 
-def table(groups: dict[tuple[str, str], list[dict[str, Any]]]) -> list[str]:
-    out = ["| scenario | method | success | failures | duration s | max y | min y | crawl share | IMU/m | ξ |",
-           "|---|---|---|---|---|---|---|---|---|---|"]
+def table(groups: dict[tuple[str, str], list[dict[str, Any]]], regions: list[str]) -> list[str]:
+    out = ["| scenario | method | success | failures | duration s | max y | min y | crawl share | IMU/m | ξ |"
+           + "".join(f" s in {g} |" for g in regions),
+           "|---|---|---|---|---|---|---|---|---|---|" + "---|" * len(regions)]
     for (scenario, method), rs in groups.items():
         rs = sorted(rs, key=lambda r: r["seed"])
         ok = [r for r in rs if r["success"]]
@@ -57,7 +58,9 @@ def table(groups: dict[tuple[str, str], list[dict[str, Any]]]) -> list[str]:
                    f"| {np.mean([max(r['track']['y']) for r in rs]):+.2f} "
                    f"| {np.mean([min(r['track']['y']) for r in rs]):+.2f} "
                    f"| {np.mean([_crawl_share(r) for r in rs]):.2f} "
-                   f"| {np.mean(imu) if imu else math.nan:,.0f} | {np.mean(xi) if xi else math.nan:.2f} |")
+                   f"| {np.mean(imu) if imu else math.nan:,.0f} | {np.mean(xi) if xi else math.nan:.2f} |"
+                   + "".join(f" {span([float((r.get('ground') or {}).get(g, {}).get('s', 0.0)) for r in rs])} |"
+                             for g in regions))
     return out
 
 
@@ -112,6 +115,7 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("folder", type=Path)
     ap.add_argument("--lateral", default="", help="X0,X1,Y: trials with max |y| > Y over X0 ≤ x ≤ X1")
+    ap.add_argument("--regions", default="", help="comma-separated region names: seconds spent in each (min–max)")
     ap.add_argument("--falls", action="store_true", help="each failed trial and the switch before it")
     ap.add_argument("--paired-with", type=Path, default=None, help="another run of the same episodes")
     args = ap.parse_args()
@@ -125,7 +129,7 @@ def main() -> None:
     elif args.falls:
         print("\n".join(falls(groups)))
     else:
-        print("\n".join(table(groups)))
+        print("\n".join(table(groups, [g for g in args.regions.split(",") if g])))
 
 
 if __name__ == "__main__":
