@@ -173,10 +173,10 @@ def test_every_way_of_ending_keeps_the_record(inbuilt, fail, failure):
         assert backend.commands[-1] == Command.stop(backend.commands[-2].gait)
 
 
-@pytest.mark.filterwarnings("ignore::pytest.PytestUnraisableExceptionWarning")  # the dropped exception itself
 def test_a_stop_dropped_on_its_way_ends_the_episode_at_the_next_step(inbuilt, monkeypatch):
-    """A KeyboardInterrupt raised inside a weakref callback is reported and dropped by Python; the CLI's hook
-    (core.interrupts.install) notes it, so the loop raises it at its next step (the robot is told to stand)."""
+    """A KeyboardInterrupt raised inside a weakref callback is dropped by Python; the CLI's hook
+    (core.interrupts.install) notes it instead of printing Python's "Exception ignored … Traceback", so the loop
+    raises it at its next step (the robot is told to stand); any other dropped exception is still reported."""
     import sys
     import weakref
 
@@ -188,13 +188,19 @@ def test_a_stop_dropped_on_its_way_ends_the_episode_at_the_next_step(inbuilt, mo
     def ctrl_c() -> None:  # Python's Ctrl-C handler, landing inside a finalizer
         raise KeyboardInterrupt
 
-    monkeypatch.setattr(sys, "unraisablehook", sys.unraisablehook)  # put back after the test
+    def other() -> None:
+        raise ValueError("a finalizer's own bug")
+
+    reported: list[type] = []
+    monkeypatch.setattr(sys, "unraisablehook", lambda u: reported.append(type(u.exc_value)))
     interrupts.install()
     cfg, nav = inbuilt
-    node = Node()
+    node, spare = Node(), Node()
     weakref.finalize(node, ctrl_c)
-    del node  # the finalizer raises: Python reports it and goes on
+    weakref.finalize(spare, other)
+    del node, spare  # the finalizers raise: Python hands both to the hook and goes on
     assert isinstance(interrupts.pending(), KeyboardInterrupt)
+    assert reported == [ValueError]  # the stop is not printed as a traceback; the other error is
     backend = Scripted(end_after=200)
     r = run_episode(backend, nav, nav.model, cfg.episode, scenario=None, seed=0, goal=(50.0, 0.0))
     assert r.failure == "interrupted" and interrupts.pending() is None

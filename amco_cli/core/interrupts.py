@@ -2,7 +2,8 @@
 raised while Python runs a weakref or ``__del__`` callback — matplotlib's figure teardown, for one — is reported as
 "Exception ignored" and dropped, which would leave a robot walking and the run going. ``install()`` notes every such
 dropped stop (Python hands them to ``sys.unraisablehook``), and the episode loop raises the noted one at its next
-step."""
+step; the stop is then reported the CLI's way (one "amco: interrupted" line), not as Python's "Exception ignored …
+Traceback" (which a Ctrl-C landing in matplotlib's teardown printed, CI stop 53)."""
 
 from __future__ import annotations
 
@@ -35,7 +36,9 @@ def clear() -> None:
 
 
 def install() -> None:
-    """Note every KeyboardInterrupt that Python drops as unraisable, then report it as before (once per hook chain)."""
+    """Note every KeyboardInterrupt that Python drops as unraisable instead of printing it (the episode loop takes
+    it as the stop, and the CLI reports it in one line); any other unraisable exception is reported as before (once
+    per hook chain)."""
     previous = sys.unraisablehook
     if getattr(previous, "amco_notes_stops", False):
         return
@@ -43,6 +46,7 @@ def install() -> None:
     def hook(unraisable: Any) -> None:
         if isinstance(unraisable.exc_value, KeyboardInterrupt):
             request(unraisable.exc_value)
+            return
         previous(unraisable)
 
     hook.amco_notes_stops = True  # type: ignore[attr-defined]
