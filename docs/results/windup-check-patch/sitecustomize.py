@@ -1,4 +1,4 @@
-"""A disclosed experiment, not shipped code (docs/results/windup-check-2026-12-25/README.md).
+"""A disclosed experiment, not shipped code (its results: docs/results/windup-check-2026-12-25/README.md).
 
 With ``AMCO_FOOTED_INTEGRALS=1`` and this folder on ``PYTHONPATH``, every Python process (the eval's spawned workers
 too) runs the trot's and the amble's speed, lateral and yaw integrals only while two or more feet touch the ground
