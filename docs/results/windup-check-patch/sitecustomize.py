@@ -1,10 +1,16 @@
-"""A disclosed experiment, not shipped code (its results: docs/results/windup-check-2026-12-25/README.md).
+"""Disclosed experiments, not shipped code (their results: docs/results/windup-check-2026-12-25/README.md and
+docs/results/diagonal-check-2026-12-25/README.md).
 
 With ``AMCO_FOOTED_INTEGRALS=1`` and this folder on ``PYTHONPATH``, every Python process (the eval's spawned workers
 too) runs the trot's and the amble's speed, lateral and yaw integrals only while two or more feet touch the ground
 (conditional integration, the textbook anti-windup: a stride cannot change the trunk's speed while it is in the air).
 Every other line of ``GaitController._stride`` runs as shipped; the gains are set to zero on the instance for the
 steps without footing and put back after them.
+
+With ``AMCO_BETTER_DIAGONAL=1``, a trot that takes the legs from the static walk swings first the diagonal pair that
+leaves the better support: the one whose two other feet's line passes nearer the whole robot's COM (the shipped
+clock always swings fl + hr first). The clock then starts at 0.5 instead of 0, which keeps every leg's phase on the
+trot's offsets and the first lift-off a quarter cycle away, as shipped.
 """
 
 from __future__ import annotations
@@ -35,3 +41,37 @@ if os.environ.get("AMCO_FOOTED_INTEGRALS") == "1":
 
     locomotion.GaitController.torques = torques
     locomotion.GaitController._stride = stride
+
+if os.environ.get("AMCO_BETTER_DIAGONAL") == "1":
+    import math
+
+    from amco_pybullet import locomotion, static_walk
+
+    _deactivate = static_walk.StaticWalk.deactivate
+    _start_gait = locomotion.GaitController._start_gait
+
+    def deactivate(self):
+        self.ctrl._handing_back = True
+        return _deactivate(self)
+
+    def _offset(ctrl, a: int, b: int) -> float:
+        """Distance (m) of the whole robot's COM from the line through feet ``a`` and ``b`` (trunk frame)."""
+        cx = ctrl.shift[0] + ctrl.COM_X + ctrl.COM_OFFSET[0]
+        cy = ctrl.shift[1] + ctrl.COM_OFFSET[1]
+        (xa, ya), (xb, yb) = ctrl.feet[a], ctrl.feet[b]
+        ex, ey = xb - xa, yb - ya
+        return abs(ex * (cy - ya) - ey * (cx - xa)) / (math.hypot(ex, ey) or 1e-9)
+
+    def start_gait(self, gait):
+        _start_gait(self, gait)
+        if getattr(self, "_handing_back", False) and gait == "trot":
+            self._handing_back = False
+            # clock 0: fl + hr lift first and fr + hl stand; clock 0.5: the reverse
+            if _offset(self, 0, 3) < _offset(self, 1, 2):
+                self.clock = 0.5
+                offsets = locomotion._LIFTOFF[gait]
+                self.phase = [max((self.clock - o) % 1.0, 1.0 - self.duty) for o in offsets.tolist()]
+        self._handing_back = False
+
+    static_walk.StaticWalk.deactivate = deactivate
+    locomotion.GaitController._start_gait = start_gait
