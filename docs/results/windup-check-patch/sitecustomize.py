@@ -10,7 +10,12 @@ steps without footing and put back after them.
 With ``AMCO_BETTER_DIAGONAL=1``, a trot that takes the legs from the static walk swings first the diagonal pair that
 leaves the better support: the one whose two other feet's line passes nearer the whole robot's COM (the shipped
 clock always swings fl + hr first). The clock then starts at 0.5 instead of 0, which keeps every leg's phase on the
-trot's offsets and the first lift-off a quarter cycle away, as shipped.
+trot's offsets and the first lift-off a quarter cycle away, as shipped. (It judged the support by the controller's
+foot targets in the trunk frame, which at a hand-back are not where the feet stand: see the diagonal check.)
+
+With ``AMCO_MEASURED_DIAGONAL=1``, the same choice judged on the measured feet: the world positions of the four feet
+and of the trunk (the whole robot's COM lies 1.8 cm behind it) at the hand-back, the COM's ground projection against
+the line through each diagonal's two feet.
 """
 
 from __future__ import annotations
@@ -75,3 +80,41 @@ if os.environ.get("AMCO_BETTER_DIAGONAL") == "1":
 
     static_walk.StaticWalk.deactivate = deactivate
     locomotion.GaitController._start_gait = start_gait
+
+if os.environ.get("AMCO_MEASURED_DIAGONAL") == "1":
+    import math
+
+    from amco_pybullet import locomotion, static_walk
+
+    _deactivate_m = static_walk.StaticWalk.deactivate
+    _start_gait_m = locomotion.GaitController._start_gait
+    _torques_m = locomotion.GaitController.torques
+
+    def torques_m(self, t, state, v_cmd, omega_cmd, gait):
+        self._state = state
+        return _torques_m(self, t, state, v_cmd, omega_cmd, gait)
+
+    def deactivate_m(self):
+        self.ctrl._handing_back = True
+        return _deactivate_m(self)
+
+    def _off(p, a, b) -> float:
+        """Distance (m) of the point ``p`` from the line through ``a`` and ``b`` (x, y)."""
+        ex, ey = b[0] - a[0], b[1] - a[1]
+        return abs(ex * (p[1] - a[1]) - ey * (p[0] - a[0])) / (math.hypot(ex, ey) or 1e-9)
+
+    def start_gait_m(self, gait):
+        _start_gait_m(self, gait)
+        state = getattr(self, "_state", None)
+        if getattr(self, "_handing_back", False) and gait == "trot" and state is not None:
+            feet, com = state.foot_pos.tolist(), state.base_pos.tolist()
+            # clock 0: fl + hr lift first and fr + hl stand; clock 0.5: the reverse
+            if _off(com, feet[0], feet[3]) < _off(com, feet[1], feet[2]):
+                self.clock = 0.5
+                offsets = locomotion._LIFTOFF[gait]
+                self.phase = [max((self.clock - o) % 1.0, 1.0 - self.duty) for o in offsets.tolist()]
+        self._handing_back = False
+
+    locomotion.GaitController.torques = torques_m
+    static_walk.StaticWalk.deactivate = deactivate_m
+    locomotion.GaitController._start_gait = start_gait_m
