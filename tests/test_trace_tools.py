@@ -3,6 +3,7 @@ wraps the simulator behind the motion gate; wrapping the gate itself recursed (i
 
 from __future__ import annotations
 
+import math
 import subprocess
 import sys
 from pathlib import Path
@@ -44,3 +45,20 @@ def test_episode_table_counts_routes_off_the_line_and_pairs_two_runs() -> None:
     text = paired(a, b)[0]
     assert "reached in both 1, only in DIR 1, only in OTHER 0, in neither 1" in text
     assert "gait switches 1 in DIR" in text
+
+
+def test_first_support_measures_the_trunk_against_each_diagonal() -> None:
+    sys.path.insert(0, str(TOOLS))
+    from first_support import line_distance, supports
+
+    assert line_distance((0.0, 0.0), (1.0, -1.0), (1.0, 1.0)) == 1.0
+    assert abs(line_distance((0.0, 0.0), (0.0, 1.0), (1.0, 0.0)) - math.sqrt(0.5)) < 1e-12
+    # feet fl, fr, hl, hr on a 0.4 × 0.26 m rectangle; trunk 0.1 m ahead of its centre: the fr–hl line is y = −0.65 x,
+    # so the trunk stands 0.1·0.65/√(1 + 0.65²) from it; the fl–hr line (y = 0.65 x), the same by symmetry
+    feet = [[0.2, 0.13], [0.2, -0.13], [-0.2, 0.13], [-0.2, -0.13]]
+    d12, d03 = supports(feet, [0.1, 0.0])
+    assert abs(d12 - 0.065 / math.sqrt(1 + 0.65**2)) < 1e-12 and abs(d03 - d12) < 1e-12
+    # the hind left foot drawn back 0.1 m: fr–hl passes behind the trunk, fl–hr through it
+    feet[2] = [-0.3, 0.13]
+    d12, d03 = supports(feet, [0.0, 0.0])
+    assert d03 < 1e-12 < 0.01 < d12
