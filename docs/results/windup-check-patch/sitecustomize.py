@@ -20,6 +20,7 @@ the line through each diagonal's two feet.
 
 from __future__ import annotations
 
+import math
 import os
 
 if os.environ.get("AMCO_FOOTED_INTEGRALS") == "1":
@@ -47,32 +48,30 @@ if os.environ.get("AMCO_FOOTED_INTEGRALS") == "1":
     locomotion.GaitController.torques = torques
     locomotion.GaitController._stride = stride
 
-if os.environ.get("AMCO_BETTER_DIAGONAL") == "1":
-    import math
+def _line_distance(p, a, b) -> float:
+    """Distance (m) of the point ``p`` from the line through ``a`` and ``b`` (x, y)."""
+    ex, ey = b[0] - a[0], b[1] - a[1]
+    return abs(ex * (p[1] - a[1]) - ey * (p[0] - a[0])) / (math.hypot(ex, ey) or 1e-9)
 
+
+def _start_trot_on_the_better_diagonal(supports) -> None:
+    """Patch the hand-back: ``supports(ctrl)`` gives (the fl–hr line's distance, the fr–hl line's) from the COM, or
+    None; when the fl–hr line is the nearer, the trot's clock starts at 0.5, so that fr + hl lift first (clock 0: fl +
+    hr lift first and fr + hl stand, as shipped)."""
     from amco_pybullet import locomotion, static_walk
 
-    _deactivate = static_walk.StaticWalk.deactivate
-    _start_gait = locomotion.GaitController._start_gait
+    deactivate_shipped = static_walk.StaticWalk.deactivate
+    start_gait_shipped = locomotion.GaitController._start_gait
 
     def deactivate(self):
         self.ctrl._handing_back = True
-        return _deactivate(self)
-
-    def _offset(ctrl, a: int, b: int) -> float:
-        """Distance (m) of the whole robot's COM from the line through feet ``a`` and ``b`` (trunk frame)."""
-        cx = ctrl.shift[0] + ctrl.COM_X + ctrl.COM_OFFSET[0]
-        cy = ctrl.shift[1] + ctrl.COM_OFFSET[1]
-        (xa, ya), (xb, yb) = ctrl.feet[a], ctrl.feet[b]
-        ex, ey = xb - xa, yb - ya
-        return abs(ex * (cy - ya) - ey * (cx - xa)) / (math.hypot(ex, ey) or 1e-9)
+        return deactivate_shipped(self)
 
     def start_gait(self, gait):
-        _start_gait(self, gait)
+        start_gait_shipped(self, gait)
         if getattr(self, "_handing_back", False) and gait == "trot":
-            self._handing_back = False
-            # clock 0: fl + hr lift first and fr + hl stand; clock 0.5: the reverse
-            if _offset(self, 0, 3) < _offset(self, 1, 2):
+            d = supports(self)
+            if d is not None and d[0] < d[1]:
                 self.clock = 0.5
                 offsets = locomotion._LIFTOFF[gait]
                 self.phase = [max((self.clock - o) % 1.0, 1.0 - self.duty) for o in offsets.tolist()]
@@ -81,40 +80,33 @@ if os.environ.get("AMCO_BETTER_DIAGONAL") == "1":
     static_walk.StaticWalk.deactivate = deactivate
     locomotion.GaitController._start_gait = start_gait
 
+
+if os.environ.get("AMCO_BETTER_DIAGONAL") == "1":
+
+    def _target_supports(ctrl) -> tuple[float, float]:
+        """The diagonals judged on the controller's foot targets and its COM estimate (trunk frame)."""
+        com = (ctrl.shift[0] + ctrl.COM_X + ctrl.COM_OFFSET[0], ctrl.shift[1] + ctrl.COM_OFFSET[1])
+        feet = ctrl.feet
+        return _line_distance(com, feet[0], feet[3]), _line_distance(com, feet[1], feet[2])
+
+    _start_trot_on_the_better_diagonal(_target_supports)
+
 if os.environ.get("AMCO_MEASURED_DIAGONAL") == "1":
-    import math
+    from amco_pybullet import locomotion
 
-    from amco_pybullet import locomotion, static_walk
-
-    _deactivate_m = static_walk.StaticWalk.deactivate
-    _start_gait_m = locomotion.GaitController._start_gait
     _torques_m = locomotion.GaitController.torques
 
     def torques_m(self, t, state, v_cmd, omega_cmd, gait):
         self._state = state
         return _torques_m(self, t, state, v_cmd, omega_cmd, gait)
 
-    def deactivate_m(self):
-        self.ctrl._handing_back = True
-        return _deactivate_m(self)
-
-    def _off(p, a, b) -> float:
-        """Distance (m) of the point ``p`` from the line through ``a`` and ``b`` (x, y)."""
-        ex, ey = b[0] - a[0], b[1] - a[1]
-        return abs(ex * (p[1] - a[1]) - ey * (p[0] - a[0])) / (math.hypot(ex, ey) or 1e-9)
-
-    def start_gait_m(self, gait):
-        _start_gait_m(self, gait)
-        state = getattr(self, "_state", None)
-        if getattr(self, "_handing_back", False) and gait == "trot" and state is not None:
-            feet, com = state.foot_pos.tolist(), state.base_pos.tolist()
-            # clock 0: fl + hr lift first and fr + hl stand; clock 0.5: the reverse
-            if _off(com, feet[0], feet[3]) < _off(com, feet[1], feet[2]):
-                self.clock = 0.5
-                offsets = locomotion._LIFTOFF[gait]
-                self.phase = [max((self.clock - o) % 1.0, 1.0 - self.duty) for o in offsets.tolist()]
-        self._handing_back = False
+    def _measured_supports(ctrl) -> tuple[float, float] | None:
+        """The diagonals judged on PyBullet's world positions of the feet and the trunk at the hand-back."""
+        state = getattr(ctrl, "_state", None)
+        if state is None:
+            return None
+        feet, com = state.foot_pos.tolist(), state.base_pos.tolist()
+        return _line_distance(com, feet[0], feet[3]), _line_distance(com, feet[1], feet[2])
 
     locomotion.GaitController.torques = torques_m
-    static_walk.StaticWalk.deactivate = deactivate_m
-    locomotion.GaitController._start_gait = start_gait_m
+    _start_trot_on_the_better_diagonal(_measured_supports)
