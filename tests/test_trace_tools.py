@@ -45,6 +45,11 @@ def test_episode_table_counts_routes_off_the_line_and_pairs_two_runs() -> None:
     text = paired(a, b)[0]
     assert "reached in both 1, only in DIR 1, only in OTHER 0, in neither 1" in text
     assert "gait switches 1 in DIR" in text
+    # costs, episode by episode where both reached the goal: IMU per metre halved on every seed, so ×0.5 exactly
+    a = [{**_rec("amco", k, True, [0], ["trot"]), "imu_energy_per_metre": 100.0 * (k + 1)} for k in range(3)]
+    b = [{**_rec("amco", k, True, [0], ["trot"]), "imu_energy_per_metre": 200.0 * (k + 1)} for k in range(3)]
+    imu = next(line for line in paired(a, b) if "imu_energy_per_metre" in line)
+    assert imu.startswith("amco imu_energy_per_metre: DIR / OTHER ×0.500 [0.500, 0.500] over 3 episodes")
 
 
 def test_first_support_measures_the_trunk_against_each_diagonal() -> None:
@@ -62,3 +67,21 @@ def test_first_support_measures_the_trunk_against_each_diagonal() -> None:
     feet[2] = [-0.3, 0.13]
     d12, d03 = supports(feet, [0.0, 0.0])
     assert d03 < 1e-12 < 0.01 < d12
+
+
+def test_switch_starts_reads_the_pitch_after_the_trots_first_lift_off(tmp_path) -> None:
+    sys.path.insert(0, str(TOOLS))
+    from switch_starts import starts
+
+    def row(t: float, gait: str, f: float, swing: str, pitch: int) -> str:
+        return (f"{t:6.2f} x 1.00 | {gait} 0.10 +0.00 | v +0.00 i +0.00 vs 0.00 | f {f:.2f} d 0.55 {swing} cccc "
+                f"| x +0.18 +0.18 -0.18 -0.18 | sink 0 0 0 0 | h 0.270 | roll +0 pitch {pitch:+d}")
+
+    lines = [row(0.98, "crawl", 0.26, "....", 0), row(1.00, "trot", 0.26, "S...", 2),  # the walk's last swing
+             row(1.10, "trot", 2.50, "....", 3), row(1.20, "trot", 2.50, "S..S", 4),  # the clock's first lift-off
+             row(1.40, "trot", 2.50, "S..S", 12), row(1.50, "trot", 2.50, ".SS.", 11),
+             row(1.60, "trot", 2.50, ".SS.", 30), "fallen after 1.6 s"]  # 30° comes 0.4 s after the lift-off
+    trace = tmp_path / "t.txt"
+    trace.write_text("\n".join(lines), encoding="utf-8")
+    (s,) = starts(trace)
+    assert s["t"] == 1.0 and s["fatal"] and s["pitch_max"] == 30 and s["pitch_lift"] == 12

@@ -26,7 +26,7 @@ import numpy as np
 from sweep_table import read_records, span
 
 from amco_cli.evaluation.episode_log import record_key
-from amco_cli.evaluation.paired import mcnemar_exact_p
+from amco_cli.evaluation.paired import mcnemar_exact_p, paired_ratio
 from amco_cli.evaluation.results_table import METHOD_ORDER
 
 
@@ -94,6 +94,10 @@ def falls(groups: dict[tuple[str, str], list[dict[str, Any]]]) -> list[str]:
     return out
 
 
+#: the costs that --paired-with compares episode by episode, where both runs reached the goal
+PAIRED_METRICS = ("imu_energy_per_metre", "vibration_cost", "duration_s")
+
+
 def paired(records: list[dict[str, Any]], other: list[dict[str, Any]]) -> list[str]:
     a = {record_key(r): r for r in records}
     b = {record_key(r): r for r in other}
@@ -105,10 +109,19 @@ def paired(records: list[dict[str, Any]], other: list[dict[str, Any]]) -> list[s
     def switches(run: dict) -> int:
         return sum(sum(g[i] != g[i - 1] for i in range(1, len(g))) for g in (run[k]["track"]["gait"] for k in keys))
 
-    return [f"{len(keys)} episodes in both: reached in both {both}, only in DIR {only_a}, only in OTHER {only_b}, "
-            f"in neither {len(keys) - both - only_a - only_b} (McNemar exact p {mcnemar_exact_p(only_a, only_b):.2g}); "
-            f"failures {len(keys) - both - only_a} in DIR, {len(keys) - both - only_b} in OTHER; gait switches "
-            f"{switches(a)} in DIR, {switches(b)} in OTHER"]
+    lines = [f"{len(keys)} episodes in both: reached in both {both}, only in DIR {only_a}, only in OTHER {only_b}, "
+             f"in neither {len(keys) - both - only_a - only_b} "
+             f"(McNemar exact p {mcnemar_exact_p(only_a, only_b):.2g}); "
+             f"failures {len(keys) - both - only_a} in DIR, {len(keys) - both - only_b} in OTHER; gait switches "
+             f"{switches(a)} in DIR, {switches(b)} in OTHER"]
+    reached = [k for k in keys if a[k]["success"] and b[k]["success"]]
+    for method in sorted({k[0] for k in reached}):
+        mine = [k for k in reached if k[0] == method]
+        for metric in PAIRED_METRICS:
+            r = paired_ratio({k: a[k].get(metric) for k in mine}, {k: b[k].get(metric) for k in mine})
+            lines.append(f"{method} {metric}: DIR / OTHER ×{r.ratio:.3f} [{r.low:.3f}, {r.high:.3f}] over {r.n} "
+                         f"episodes reached in both (paired log-ratio t interval, p {r.p:.2g})")
+    return lines
 
 
 def main() -> None:

@@ -4,7 +4,8 @@
     python tools/switch_starts.py rfc-s4-8.txt [more traces ...]
 
 Reads the output of tools/trace_episode.py (traced from t = 0). Per start: its time, the lowest filtered forward
-speed, the largest speed integral and stride velocity, the largest pitch, and "fatal" when the episode ended
+speed, the largest speed integral and stride velocity, the largest pitch, the largest pitch within 0.3 s of the
+trot's first lift-off (positive: nose-down; docs/results/windup-check-2026-12-25/), and "fatal" when the episode ended
 `fallen` within 2.6 s of it with no switch between; then, over all starts, how often the fatal and the other starts
 reached the integral's clamp and a stride velocity above --stride (docs/results/handback-check-2026-12-25/).
 """
@@ -16,7 +17,9 @@ import re
 from pathlib import Path
 
 ROW = re.compile(r"\s*([\d.]+) x [\d.\-]+ \| (\w+) [\d.\-]+ [+\-\d.]+ \| v ([+\-\d.]+) i ([+\-\d.]+) vs ([+\-\d.]+) "
-                 r".*\| roll [+\-\d]+ pitch ([+\-\d]+)")
+                 r"\| f ([\d.]+) d [\d.]+ (\S+) .*\| roll [+\-\d]+ pitch ([+\-\d]+)")
+#: the trot's clock runs once the frequency is the trot's (2.5 Hz; the static walk's rows show 0.2–0.3)
+CLOCK_HZ = 2.0
 
 
 def starts(path: Path) -> list[dict]:
@@ -26,7 +29,7 @@ def starts(path: Path) -> list[dict]:
         m = ROW.match(line)
         if m:
             rows.append({"t": float(m[1]), "gait": m[2], "v": float(m[3]), "i": float(m[4]), "vs": float(m[5]),
-                         "pitch": int(m[6])})
+                         "f": float(m[6]), "swing": "S" in m[7], "pitch": int(m[8])})
         elif line.startswith("fallen after"):
             fell = True
     out = []
@@ -35,9 +38,12 @@ def starts(path: Path) -> list[dict]:
             t0 = rows[k]["t"]
             first = [r for r in rows[k:] if r["t"] <= t0 + 2.0]
             fatal = fell and rows[-1]["t"] - t0 <= 2.6 and all(r["gait"] == "trot" for r in rows[k:])
+            lift = next((r["t"] for r in rows[k:] if r["f"] >= CLOCK_HZ and r["swing"]), None)
+            after = [r["pitch"] for r in rows[k:] if lift is not None and lift <= r["t"] <= lift + 0.3]
             out.append({"trace": path.name, "t": t0, "v_min": min(r["v"] for r in first),
                         "i_max": max(r["i"] for r in first), "vs_max": max(r["vs"] for r in first),
-                        "pitch_max": max(r["pitch"] for r in first), "fatal": fatal})
+                        "pitch_max": max(r["pitch"] for r in first), "pitch_lift": max(after, default=None),
+                        "fatal": fatal})
     return out
 
 
@@ -46,16 +52,19 @@ def main() -> None:
     ap.add_argument("traces", type=Path, nargs="+")
     ap.add_argument("--clamp", type=float, default=0.399, help="the speed integral's clamp, less rounding (0.40)")
     ap.add_argument("--stride", type=float, default=1.15, help="stride velocity threshold (m/s)")
+    ap.add_argument("--pitch", type=int, default=10, help="nose-down pitch within 0.3 s of the lift-off (deg)")
     args = ap.parse_args()
     found = [s for p in args.traces for s in starts(p)]
     for s in found:
         print(f"{s['trace']} t {s['t']:6.2f} v_min {s['v_min']:+.2f} i_max {s['i_max']:+.2f} vs_max {s['vs_max']:.2f} "
-              f"pitch_max {s['pitch_max']:+d}{' FATAL' if s['fatal'] else ''}")
+              f"pitch_max {s['pitch_max']:+d} pitch_lift {s['pitch_lift'] if s['pitch_lift'] is not None else '-'}"
+              f"{' FATAL' if s['fatal'] else ''}")
     for name, group in (("fatal", [s for s in found if s["fatal"]]), ("other", [s for s in found if not s["fatal"]])):
         clamp = sum(s["i_max"] >= args.clamp for s in group)
         stride = sum(s["vs_max"] > args.stride for s in group)
+        pitched = sum(s["pitch_lift"] is not None and s["pitch_lift"] >= args.pitch for s in group)
         print(f"{name}: {len(group)} starts, integral at its clamp in {clamp}, stride velocity > {args.stride} in "
-              f"{stride}")
+              f"{stride}, pitch ≥ {args.pitch}° within 0.3 s of the first lift-off in {pitched}")
 
 
 if __name__ == "__main__":
